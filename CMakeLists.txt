@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+project(talkface VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Real-time talking-face player for kiosks and embedded boards")
+
+# Options default from "am I the top-level project" (fmt's habit), so that talkface can be
+# embedded without dragging its tests along.
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(TALKFACE_TOP_LEVEL ON)
+else()
+  set(TALKFACE_TOP_LEVEL OFF)
+endif()
+option(TALKFACE_BUILD_TESTS "Build the test suite" ${TALKFACE_TOP_LEVEL})
+option(TALKFACE_BUILD_BENCHMARKS "Build the benchmark programs" ${TALKFACE_TOP_LEVEL})
+option(TALKFACE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+set(TALKFACE_CMUDICT "/usr/share/pocketsphinx/model/en-us/cmudict-en-us.dict"
+    CACHE FILEPATH "CMUdict source file (Debian package pocketsphinx-en-us)")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(TalkfaceWarnings)
+
+if(TALKFACE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Build-time tools (lexicon compiler, letter-to-sound trainer, face generator) run on the build
+# machine. When cross-compiling they come from a native build given by TALKFACE_HOST_TOOLS_DIR.
+set(TALKFACE_HOST_TOOLS_DIR "" CACHE PATH "Folder with native build tools when cross-compiling")
+
+add_subdirectory(core)
+add_subdirectory(tools)
+add_subdirectory(assets)
+add_subdirectory(platform)
+add_subdirectory(firmware_app)
+
+if(TALKFACE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TALKFACE_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,1 @@
+# Generated assets: build outputs, never committed.

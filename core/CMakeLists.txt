@@ -1,0 +1,19 @@
+# talkface::core — the method: text to visemes, timing, RBF warps, frame sampling.
+# The standard library and Eigen only: no OS, GL or device headers; time is a parameter.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+add_library(talkface_core STATIC
+  src/face_model.cpp
+  src/phoneme.cpp
+  src/viseme.cpp
+)
+add_library(talkface::core ALIAS talkface_core)
+target_include_directories(talkface_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(talkface_core PUBLIC Eigen3::Eigen)
+# The core never throws: failures come back as Result<T>. Eigen is told not to use exceptions
+# either, and asserts stay off in release builds.
+target_compile_options(talkface_core PRIVATE -fno-exceptions)
+target_compile_definitions(talkface_core PUBLIC EIGEN_NO_EXCEPTIONS=1)
+set_target_properties(talkface_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+talkface_warnings(talkface_core)

@@ -1,0 +1,17 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# talkface_test(name SOURCES... [LIBS ...]): one GoogleTest binary, its cases registered with
+# CTest one by one so that the summary shows what ran.
+function(talkface_test name)
+  cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${T_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main ${T_LIBS})
+  target_compile_definitions(${name} PRIVATE
+    TALKFACE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    TALKFACE_BUILD_ASSETS_DIR="${PROJECT_BINARY_DIR}/assets")
+  talkface_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+talkface_test(viseme_test core/viseme_test.cpp LIBS talkface::core)
