@@ -3,7 +3,9 @@
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_library(talkface_core STATIC
+  src/cmudict_reader.cpp
   src/face_model.cpp
+  src/lexicon.cpp
   src/phoneme.cpp
   src/viseme.cpp
 )
