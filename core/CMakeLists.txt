@@ -7,6 +7,9 @@ add_library(talkface_core STATIC
   src/face_model.cpp
   src/lexicon.cpp
   src/phoneme.cpp
+  src/phonemizer.cpp
+  src/timing_model.cpp
+  src/track.cpp
   src/viseme.cpp
 )
 add_library(talkface::core ALIAS talkface_core)
