@@ -4,3 +4,4 @@
 add_executable(talkface-lexicon-compile lexicon_compile/main.cpp)
 target_link_libraries(talkface-lexicon-compile PRIVATE talkface::core)
 talkface_warnings(talkface-lexicon-compile)
+add_subdirectory(lts_train)

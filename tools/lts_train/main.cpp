@@ -1,0 +1,194 @@
+/// talkface-lts-train: trains the letter-to-sound model (graphone n-gram) from CMUdict.
+///
+///   talkface-lts-train --dict cmudict-en-us.dict --out lts.bin
+///   talkface-lts-train --dict cmudict-en-us.dict --out lts-eval.bin
+///                      --exclude-heldout --heldout-out lts-heldout.txt
+///
+/// --exclude-heldout leaves out the 5% held-out words (dictionary.hpp: is_heldout) and writes
+/// them with every reference pronunciation, one "word PH PH ..." line per pronunciation.
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <stdexcept>
+#include <string>
+
+#include "dictionary.hpp"
+#include "graphone_aligner.hpp"
+#include "kneser_ney.hpp"
+#include "talkface/core/lts_model_format.hpp"
+#include "talkface/core/phoneme.hpp"
+
+namespace talkface::lts_train {
+namespace {
+
+struct Options {
+  std::string dict, out, heldout_out;
+  bool exclude_heldout = false;
+  bool variants = false;
+  AlignerOptions align;
+  NgramOptions ngram;
+};
+
+[[noreturn]] void usage(const char* why) {
+  std::fprintf(stderr,
+               "talkface-lts-train: %s\n"
+               "usage: talkface-lts-train --dict FILE --out FILE [--exclude-heldout --heldout-out FILE]\n"
+               "       [--order N] [--min-count K:C,...] [--iterations N] [--threads N]\n"
+               "       [--penalty P] [--two-two] [--variants]\n",
+               why);
+  std::exit(2);
+}
+
+Options parse(int argc, char** argv) {
+  Options o;
+  o.ngram.min_count = {0, 1, 1, 1, 1, 1, 2, 2, 2};
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) usage(("missing value after " + a).c_str());
+      return argv[++i];
+    };
+    if (a == "--dict") o.dict = next();
+    else if (a == "--out") o.out = next();
+    else if (a == "--heldout-out") o.heldout_out = next();
+    else if (a == "--exclude-heldout") o.exclude_heldout = true;
+    else if (a == "--variants") o.variants = true;
+    else if (a == "--two-two") o.align.allow_two_two = true;
+    else if (a == "--order") o.ngram.order = std::stoi(next());
+    else if (a == "--iterations") o.align.iterations = std::stoi(next());
+    else if (a == "--threads") o.align.threads = std::stoi(next());
+    else if (a == "--penalty") o.align.multi_penalty = std::stod(next());
+    else if (a == "--min-count") {
+      o.ngram.min_count.assign(1, 0);
+      std::string spec = next();
+      for (std::size_t p = 0; p < spec.size();) {
+        std::size_t comma = spec.find(',', p);
+        std::string item = spec.substr(p, comma == std::string::npos ? std::string::npos : comma - p);
+        std::size_t colon = item.find(':');
+        if (colon == std::string::npos) usage("--min-count wants K:C pairs");
+        std::size_t k = std::stoul(item.substr(0, colon));
+        if (o.ngram.min_count.size() <= k) o.ngram.min_count.resize(k + 1, 1);
+        o.ngram.min_count[k] = static_cast<std::uint32_t>(std::stoul(item.substr(colon + 1)));
+        p = comma == std::string::npos ? spec.size() : comma + 1;
+      }
+    } else usage(("unknown argument " + a).c_str());
+  }
+  if (o.dict.empty() || o.out.empty()) usage("--dict and --out are required");
+  if (o.exclude_heldout && o.heldout_out.empty()) usage("--exclude-heldout needs --heldout-out");
+  return o;
+}
+
+void put32(std::vector<std::uint8_t>& b, std::uint32_t v) {
+  for (int i = 0; i < 4; ++i) b.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+}
+void put16(std::vector<std::uint8_t>& b, std::uint16_t v) {
+  b.push_back(static_cast<std::uint8_t>(v));
+  b.push_back(static_cast<std::uint8_t>(v >> 8));
+}
+
+void write_file(const std::string& path, const std::vector<std::uint8_t>& bytes) {
+  std::ofstream f(path, std::ios::binary | std::ios::trunc);
+  f.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  if (!f) throw std::runtime_error(path + ": cannot write");
+}
+
+int run(const Options& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto words = read_dictionary(o.dict);
+  std::vector<TrainingPair> pairs;
+  std::size_t held = 0;
+  std::string heldout_text;
+  for (const DictWord& w : words) {
+    if (o.exclude_heldout && is_heldout(w.spelling)) {
+      ++held;
+      for (const auto& pron : w.pronunciations) {
+        heldout_text += w.spelling;
+        for (std::uint8_t p : pron) {
+          heldout_text += ' ';
+          heldout_text += core::phoneme_name(static_cast<core::Phoneme>(p - 1));
+        }
+        heldout_text += '\n';
+      }
+      continue;
+    }
+    for (const auto& pron : w.pronunciations) {
+      pairs.push_back({&w.letters, &pron});
+      if (!o.variants) break;
+    }
+  }
+  std::fprintf(stderr, "lts_train: %zu words, %zu held out, %zu training pairs\n", words.size(), held,
+               pairs.size());
+
+  const auto aligned = align(pairs, o.align);
+  // Graphone ids in key order, after the end (0) and start (1) tokens: deterministic.
+  std::map<std::uint32_t, std::uint16_t> ids;
+  for (const auto& seq : aligned)
+    for (std::uint32_t k : seq) ids.emplace(k, 0);
+  std::uint16_t next_id = 2;
+  for (auto& [k, id] : ids) id = next_id++;
+  std::vector<std::vector<std::uint16_t>> seqs;
+  std::size_t failed = 0;
+  for (const auto& seq : aligned) {
+    if (seq.empty()) {
+      ++failed;
+      continue;
+    }
+    seqs.emplace_back();
+    for (std::uint32_t k : seq) seqs.back().push_back(ids[k]);
+  }
+  const auto t1 = std::chrono::steady_clock::now();
+  std::fprintf(stderr, "lts_train: %zu graphones, %zu pairs without alignment, aligned in %.1f s\n",
+               ids.size(), failed, std::chrono::duration<double>(t1 - t0).count());
+
+  const NgramTrie trie = train_kneser_ney(seqs, next_id, o.ngram);
+  namespace fmt = core::lts_format;
+  std::vector<std::uint8_t> b(fmt::kMagic, fmt::kMagic + 8);
+  const auto nodes = static_cast<std::uint32_t>(trie.token.size());
+  put32(b, fmt::kVersion);
+  put32(b, static_cast<std::uint32_t>(o.ngram.order));
+  put32(b, next_id);
+  put32(b, nodes);
+  put32(b, static_cast<std::uint32_t>(o.ngram.cost_scale));
+  put32(b, 0);
+  for (int i = 0; i < 8; ++i) b.push_back(0);  // ids 0 and 1 carry no letters or phones
+  for (const auto& [k, id] : ids) {
+    Graphone g = Graphone::from_key(k);
+    b.insert(b.end(), {g.letter1, g.letter2, g.phone1, g.phone2});
+  }
+  for (auto v : trie.token) put16(b, v);
+  for (auto v : trie.cost) put16(b, v);
+  for (auto v : trie.backoff) put16(b, v);
+  for (auto v : trie.child_begin) put32(b, v);
+  put32(b, fmt::fnv1a32(b.data(), b.size()));
+  write_file(o.out, b);
+  if (o.exclude_heldout) {
+    std::ofstream f(o.heldout_out, std::ios::trunc);
+    f << heldout_text;
+    if (!f) throw std::runtime_error(o.heldout_out + ": cannot write");
+  }
+  const auto t2 = std::chrono::steady_clock::now();
+  std::string per;
+  for (std::size_t k = 1; k < trie.per_order.size(); ++k) {
+    per += ' ';
+    per += std::to_string(trie.per_order[k]);
+  }
+  std::fprintf(stderr, "lts_train: order %d, n-grams per order%s; %u nodes, %zu bytes -> %s; %.1f s total\n",
+               o.ngram.order, per.c_str(), nodes, b.size(), o.out.c_str(),
+               std::chrono::duration<double>(t2 - t0).count());
+  return 0;
+}
+
+}  // namespace
+}  // namespace talkface::lts_train
+
+int main(int argc, char** argv) {
+  try {
+    return talkface::lts_train::run(talkface::lts_train::parse(argc, argv));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "talkface-lts-train: %s\n", e.what());
+    return 1;
+  }
+}
