@@ -6,3 +6,34 @@ add_library(talkface::platform_io ALIAS talkface_platform_io)
 target_include_directories(talkface_platform_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(talkface_platform_io PUBLIC talkface::core)
 talkface_warnings(talkface_platform_io)
+
+# Headless EGL, GLES2 render targets and the renderer. Display-backend-neutral: the renderer
+# draws into whatever framebuffer is current (an FBO here, a GBM surface on KMS).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TALKFACE_EGL REQUIRED IMPORTED_TARGET egl glesv2)
+add_library(talkface_platform_gl STATIC
+  gl/gl_handles.cpp
+  gl/headless_context.cpp
+  gl/offscreen_target.cpp
+)
+add_library(talkface::platform_gl ALIAS talkface_platform_gl)
+target_include_directories(talkface_platform_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(talkface_platform_gl PUBLIC talkface::core PkgConfig::TALKFACE_EGL)
+talkface_warnings(talkface_platform_gl)
+
+# Offline video output: Y4M and PNG writers, contact sheets labelled with FreeType.
+find_package(PNG REQUIRED)
+find_package(Freetype REQUIRED)
+find_file(TALKFACE_DEFAULT_FONT DejaVuSans.ttf PATHS /usr/share/fonts/truetype/dejavu
+          DOC "Font for contact-sheet labels (Debian package fonts-dejavu-core)" REQUIRED)
+add_library(talkface_platform_video STATIC
+  video/contact_sheet.cpp
+  video/png_writer.cpp
+  video/text_painter.cpp
+  video/y4m_writer.cpp
+)
+add_library(talkface::platform_video ALIAS talkface_platform_video)
+target_include_directories(talkface_platform_video PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(talkface_platform_video PUBLIC talkface::core PRIVATE PNG::PNG Freetype::Freetype)
+target_compile_definitions(talkface_platform_video PRIVATE TALKFACE_DEFAULT_FONT="${TALKFACE_DEFAULT_FONT}")
+talkface_warnings(talkface_platform_video)

@@ -15,3 +15,5 @@ function(talkface_test name)
 endfunction()
 
 talkface_test(viseme_test core/viseme_test.cpp LIBS talkface::core)
+talkface_test(y4m_writer_test platform/y4m_writer_test.cpp LIBS talkface::platform_video)
+talkface_test(headless_context_gl_test platform/headless_context_gl_test.cpp LIBS talkface::platform_gl)
