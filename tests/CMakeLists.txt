@@ -15,5 +15,8 @@ function(talkface_test name)
 endfunction()
 
 talkface_test(viseme_test core/viseme_test.cpp LIBS talkface::core)
+talkface_test(lexicon_test core/lexicon_test.cpp LIBS talkface::core)
+add_dependencies(lexicon_test talkface_lexicon)
+talkface_test(timing_model_test core/timing_model_test.cpp LIBS talkface::core)
 talkface_test(y4m_writer_test platform/y4m_writer_test.cpp LIBS talkface::platform_video)
 talkface_test(headless_context_gl_test platform/headless_context_gl_test.cpp LIBS talkface::platform_gl)
