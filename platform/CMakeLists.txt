@@ -37,3 +37,23 @@ target_include_directories(talkface_platform_video PUBLIC ${CMAKE_CURRENT_SOURCE
 target_link_libraries(talkface_platform_video PUBLIC talkface::core PRIVATE PNG::PNG Freetype::Freetype)
 target_compile_definitions(talkface_platform_video PRIVATE TALKFACE_DEFAULT_FONT="${TALKFACE_DEFAULT_FONT}")
 talkface_warnings(talkface_platform_video)
+
+# Faces: face.json, key images (PNG via libpng, JPEG via libjpeg-turbo), LabelMe point files,
+# validation that lists every problem (docs/face-format.md).
+find_package(JPEG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+add_library(talkface_platform_face STATIC
+  face/face_loader.cpp
+  face/image_io.cpp
+  face/json_strict.cpp
+  face/labelme.cpp
+)
+add_library(talkface::platform_face ALIAS talkface_platform_face)
+target_include_directories(talkface_platform_face PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(talkface_platform_face
+  PUBLIC talkface::core nlohmann_json::nlohmann_json
+  PRIVATE talkface::platform_io PNG::PNG JPEG::JPEG)
+target_compile_definitions(talkface_platform_face PRIVATE
+  TALKFACE_BUILD_FACE_DIR="${PROJECT_BINARY_DIR}/assets/faces/default"
+  TALKFACE_INSTALLED_FACE_DIR="${CMAKE_INSTALL_FULL_DATADIR}/talkface/faces/default")
+talkface_warnings(talkface_platform_face)
