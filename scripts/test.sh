@@ -1,0 +1,9 @@
+#!/bin/bash
+# The whole test suite: installs what is missing, builds the release preset (tests included)
+# and runs every test through CTest.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+cmake --preset release >/dev/null
+cmake --build --preset release
+ctest --preset release --output-on-failure -j2
