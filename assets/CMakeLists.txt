@@ -13,3 +13,24 @@ add_custom_command(
   VERBATIM)
 add_custom_target(talkface_lexicon ALL DEPENDS ${TALKFACE_ASSETS_DIR}/lexicon.bin)
 install(FILES ${TALKFACE_ASSETS_DIR}/lexicon.bin DESTINATION ${CMAKE_INSTALL_DATADIR}/talkface)
+
+# Letter-to-sound model (tools/lts_train, docs/letter-to-sound.md): lts.bin is trained on every
+# word and shipped; lts-eval.bin leaves out the fixed 5% held-out split, written to
+# lts-heldout.txt, for the accuracy test.
+talkface_host_tool(lts_train talkface-lts-train)
+add_custom_command(
+  OUTPUT ${TALKFACE_ASSETS_DIR}/lts.bin
+  COMMAND ${lts_train} --dict ${TALKFACE_CMUDICT} --out ${TALKFACE_ASSETS_DIR}/lts.bin
+  DEPENDS ${TALKFACE_CMUDICT} talkface-lts-train
+  COMMENT "Training the letter-to-sound model from ${TALKFACE_CMUDICT}"
+  VERBATIM)
+add_custom_command(
+  OUTPUT ${TALKFACE_ASSETS_DIR}/lts-eval.bin ${TALKFACE_ASSETS_DIR}/lts-heldout.txt
+  COMMAND ${lts_train} --dict ${TALKFACE_CMUDICT} --out ${TALKFACE_ASSETS_DIR}/lts-eval.bin
+          --exclude-heldout --heldout-out ${TALKFACE_ASSETS_DIR}/lts-heldout.txt
+  DEPENDS ${TALKFACE_CMUDICT} talkface-lts-train
+  COMMENT "Training the held-out evaluation letter-to-sound model"
+  VERBATIM)
+add_custom_target(talkface_lts_assets ALL DEPENDS ${TALKFACE_ASSETS_DIR}/lts.bin
+                  ${TALKFACE_ASSETS_DIR}/lts-eval.bin ${TALKFACE_ASSETS_DIR}/lts-heldout.txt)
+install(FILES ${TALKFACE_ASSETS_DIR}/lts.bin DESTINATION ${CMAKE_INSTALL_DATADIR}/talkface)

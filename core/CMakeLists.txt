@@ -5,6 +5,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 add_library(talkface_core STATIC
   src/cmudict_reader.cpp
   src/face_model.cpp
+  src/letter_to_sound.cpp
   src/lexicon.cpp
   src/phoneme.cpp
   src/phonemizer.cpp
