@@ -7,10 +7,14 @@ add_library(talkface_core STATIC
   src/face_model.cpp
   src/letter_to_sound.cpp
   src/lexicon.cpp
+  src/number_words.cpp
   src/phoneme.cpp
   src/phonemizer.cpp
+  src/text_normalizer.cpp
+  src/text_normalizer_scanner.cpp
   src/timing_model.cpp
   src/track.cpp
+  src/utf8.cpp
   src/viseme.cpp
 )
 add_library(talkface::core ALIAS talkface_core)

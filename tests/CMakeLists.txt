@@ -22,3 +22,4 @@ talkface_test(y4m_writer_test platform/y4m_writer_test.cpp LIBS talkface::platfo
 talkface_test(headless_context_gl_test platform/headless_context_gl_test.cpp LIBS talkface::platform_gl)
 talkface_test(letter_to_sound_test core/letter_to_sound_test.cpp LIBS talkface::core)
 add_dependencies(letter_to_sound_test talkface_lts_assets)
+talkface_test(text_normalizer_test core/text_normalizer_test.cpp LIBS talkface::core)
