@@ -31,17 +31,21 @@
 //   1900 → nineteen hundred, 2005 → two thousand five, 2024 → twenty twenty four. Outside that
 //   range (1066, 2100, 3000) it is a cardinal. "1999 people" is therefore read as a year too:
 //   without grammar we cannot tell, and years are the more common 4-digit number in speech.
+//   Known limit: digit groups joined by '-' are separate numbers, so "555-1234" ends in
+//   "twelve thirty four"; phone numbers are not recognised.
 // - Currency: $ € £ ¥ before (or right after) a number: $1 → one dollar, $5.50 → five dollars
 //   fifty cents, $0.99 → ninety nine cents, $5.00 → five dollars; three or more decimals read as
 //   a decimal ("five point one two five dollars"); a scale word moves the unit after it
 //   ("$5 million" → five million dollars). £ uses penny/pence, ¥ has no sub-unit. 50¢ → fifty
 //   cents. Percent: 10% → ten percent.
-// - Abbreviations (table below): with a period in any case; Mr Mrs Ms Mx Dr St also without a
-//   period when written capitalised, vs. also bare. "No." is "number" only before a digit
-//   (else it is the word no and a full stop). "St." is street after a number or after a
-//   capitalised word that does not begin the sentence ("Baker St."), saint before a capitalised
-//   word ("St. Louis"), else street. Dotted forms: e.g., i.e. expand; other dotted runs of
-//   single letters (U.S.A., a.m.) become single letters. The period of an abbreviation is not a
+// - Abbreviations (table in text_normalizer_scanner.cpp): with a period in any case; Mr Mrs Ms
+//   Mx Dr St also without a period when written capitalised, vs. also bare. "No." is "number"
+//   only before a digit (else it is the word no and a full stop); month abbreviations (Jan. ...
+//   Dec., Sept.) only with a period and before a digit, since "Jan." may be a name. "St." is
+//   street after a number or after a capitalised word that does not begin the sentence
+//   ("Baker St."), saint before a capitalised word ("St. Louis"), else street. Dotted forms:
+//   e.g., i.e. expand; other dotted runs of single letters (U.S.A., a.m.) become single
+//   letters. The period of an abbreviation is not a
 //   pause unless nothing but punctuation follows it, or the abbreviation can end a sentence
 //   (etc., Inc., Jr., street ...) and the next word is capitalised.
 // - Symbols read as words: & and, + plus, @ at, = equals, × times, ÷ divided by, % percent,

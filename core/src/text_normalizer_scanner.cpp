@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstdint>
+#include <utility>
 
 #include "talkface/core/utf8.hpp"
 
@@ -68,6 +69,13 @@ constexpr std::array<Abbreviation, 25> kAbbreviations{{
     {"blvd", "boulevard", Bare::No, true},
     {"hwy", "highway", Bare::No, true},
 }};
+
+// Month abbreviations are read only with a period and before a day number ("Jan. 5th"): "Jan."
+// alone may be a name, "Mar." or "May." a word.
+constexpr std::array<std::pair<std::string_view, std::string_view>, 12> kMonths{{
+    {"jan", "january"},   {"feb", "february"}, {"mar", "march"},    {"apr", "april"},
+    {"jun", "june"},      {"jul", "july"},     {"aug", "august"},   {"sep", "september"},
+    {"sept", "september"}, {"oct", "october"},  {"nov", "november"}, {"dec", "december"}}};
 
 struct Dotted {
   std::string_view key;  ///< lower-case parts joined by '.', without a final period
@@ -449,6 +457,14 @@ std::size_t TextScanner::scan_word(std::size_t i) {
     emit_word("number", false, false);
     return j + 1;
   }
+  if (dot && next_is_digit(j + 1)) {
+    for (const auto& [key, month] : kMonths) {
+      if (text == key) {
+        emit_word(std::string(month), false, false);
+        return j + 1;
+      }
+    }
+  }
   const bool bare_capitalised = capitalised && upper == 1;
   if (text == "st" && (dot || bare_capitalised)) {
     const bool street = prev_number_ || (prev_capitalised_ && !prev_sentence_initial_) ||
@@ -458,7 +474,8 @@ std::size_t TextScanner::scan_word(std::size_t i) {
   }
   for (const auto& a : kAbbreviations) {
     if (text != a.key) continue;
-    const bool match = dot || a.bare == Bare::Any || (a.bare == Bare::Capitalised && bare_capitalised);
+    const bool match =
+        dot || a.bare == Bare::Any || (a.bare == Bare::Capitalised && bare_capitalised);
     if (!match) break;
     emit_phrase(a.expansion);
     return abbreviation_period(j, a.can_end_sentence);

@@ -62,6 +62,7 @@ const std::vector<Case> kCases{
     {"1234567890123456", "one two three four five six seven eight nine zero one two three four "
                          "five six"},
     {"3-4", "three four"},
+    {"555-1234", "five hundred fifty five twelve thirty four"},  // known limit: read as a year
     {"1990–1995", "nineteen ninety to nineteen ninety five"},
     // Years.
     {"1999", "nineteen ninety nine"},
@@ -135,6 +136,9 @@ const std::vector<Case> kCases{
     {"Acme Inc. Next", "acme incorporated . next"},
     {"Prof. Plum", "professor plum"},
     {"Dr.", "doctor ."},
+    {"on Jan. 5th", "on january fifth"},
+    {"Sept. 11", "september eleven"},
+    {"I met Jan. He", "i met jan . he"},
     // Symbols.
     {"salt & pepper", "salt and pepper"},
     {"AT&T", "AT and t"},
@@ -403,7 +407,8 @@ TEST(TextNormalizerTest, RandomFragmentsKeepInvariants) {
   // Random bytes rarely form numbers or abbreviations; shuffled fragments reach those paths.
   const std::vector<std::string> fragments{
       "1",  "9",   "0",  ",",  ".",  "-",  "$",  "\xE2\x82\xAC", "%", ":",  "'",  "st", "nd",
-      "s",  "Dr",  "St", "No", "e",  "g",  "U",  " ",            "!", "\xC3\xA9", "\xF0\x9F\x98\x80",
+      "s",  "Dr",  "St", "No", "e",  "g",  "U",  " ",            "!", "\xC3\xA9",
+      "\xF0\x9F\x98\x80",
       "\xE2\x80\x99", "&", "#", "\xC2\xA2", "\xE2\x80\x93", "A", "\t", "\xFF", "1999", "million",
       "etc", "pm", "\xCC\x81"};
   std::mt19937 rng(777);
