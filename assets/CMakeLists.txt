@@ -34,3 +34,16 @@ add_custom_command(
 add_custom_target(talkface_lts_assets ALL DEPENDS ${TALKFACE_ASSETS_DIR}/lts.bin
                   ${TALKFACE_ASSETS_DIR}/lts-eval.bin ${TALKFACE_ASSETS_DIR}/lts-heldout.txt)
 install(FILES ${TALKFACE_ASSETS_DIR}/lts.bin DESTINATION ${CMAKE_INSTALL_DATADIR}/talkface)
+
+# Default face (tools/face_gen, docs/face-format.md): 26 viseme keys and blink, with face.json.
+set(TALKFACE_DEFAULT_FACE_DIR ${TALKFACE_ASSETS_DIR}/faces/default)
+talkface_host_tool(face_gen talkface-face-gen)
+add_custom_command(
+  OUTPUT ${TALKFACE_DEFAULT_FACE_DIR}/face.json
+  COMMAND ${face_gen} ${TALKFACE_DEFAULT_FACE_DIR}
+  DEPENDS talkface-face-gen
+  COMMENT "Generating the default face"
+  VERBATIM)
+add_custom_target(talkface_default_face ALL DEPENDS ${TALKFACE_DEFAULT_FACE_DIR}/face.json)
+install(DIRECTORY ${TALKFACE_DEFAULT_FACE_DIR}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/talkface/faces/default
+        FILES_MATCHING PATTERN "*.json" PATTERN "*.png")
