@@ -4,18 +4,25 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_library(talkface_core STATIC
   src/cmudict_reader.cpp
+  src/cpu_renderer.cpp
+  src/displacement_bank.cpp
+  src/face_mesh.cpp
   src/face_model.cpp
+  src/fold_check.cpp
+  src/frame_sampler.cpp
   src/letter_to_sound.cpp
   src/lexicon.cpp
   src/number_words.cpp
   src/phoneme.cpp
   src/phonemizer.cpp
+  src/rbf_warp.cpp
   src/text_normalizer.cpp
   src/text_normalizer_scanner.cpp
   src/timing_model.cpp
   src/track.cpp
   src/utf8.cpp
   src/viseme.cpp
+  src/warp_metrics.cpp
 )
 add_library(talkface::core ALIAS talkface_core)
 target_include_directories(talkface_core PUBLIC
