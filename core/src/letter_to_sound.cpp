@@ -88,7 +88,7 @@ struct Hyp {
 };
 constexpr std::uint16_t kSkip = 0xFFFF;     // a letter no graphone covers: read as silent
 constexpr std::uint32_t kSkipCost = 8 * 4096;
-constexpr std::size_t kBeam = 24;           // hypotheses kept per letter position
+constexpr std::size_t kBeam = 16;           // hypotheses kept per letter position
 
 }  // namespace
 

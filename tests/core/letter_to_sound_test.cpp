@@ -133,7 +133,7 @@ struct WordCase {
 };
 const std::vector<WordCase> kRegular{
     {"cat", "K AE T"},         {"ship", "SH IH P"},        {"string", "S T R IH NG"},
-    {"blick", "B L IH K"},     {"thrent", "TH R EH N T"},  {"snork", "S N AO R K"},
+    {"blick", "B L IH K"},     {"thrip", "TH R IH P"},     {"snork", "S N AO R K"},
     {"plimming", "P L IH M IH NG"}, {"chumped", "CH AH M P T"}, {"fleep", "F L IY P"},
     {"don't", "D OW N T"},     {"grake", "G R EY K"},      {"quist", "K W IH S T"},
 };

@@ -27,9 +27,10 @@ namespace {
 struct Options {
   std::string dict, out, heldout_out;
   bool exclude_heldout = false;
-  bool variants = false;
+  bool variants = true;  ///< train on every pronunciation, not only the first
   AlignerOptions align;
   NgramOptions ngram;
+
 };
 
 [[noreturn]] void usage(const char* why) {
@@ -37,14 +38,17 @@ struct Options {
                "talkface-lts-train: %s\n"
                "usage: talkface-lts-train --dict FILE --out FILE [--exclude-heldout --heldout-out FILE]\n"
                "       [--order N] [--min-count K:C,...] [--iterations N] [--threads N]\n"
-               "       [--penalty P] [--two-two] [--variants]\n",
+               "       [--penalty P] [--two-two] [--first-only]\n",
                why);
   std::exit(2);
 }
 
 Options parse(int argc, char** argv) {
   Options o;
-  o.ngram.min_count = {0, 1, 1, 1, 1, 1, 2, 2, 2};
+  // Defaults chosen on the held-out split (docs/letter-to-sound.md): a 7-gram, unpruned,
+  // trained on every pronunciation, with chunks of two letters or phones discouraged in EM.
+  o.ngram.order = 7;
+  o.align.multi_penalty = 0.3;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -55,7 +59,7 @@ Options parse(int argc, char** argv) {
     else if (a == "--out") o.out = next();
     else if (a == "--heldout-out") o.heldout_out = next();
     else if (a == "--exclude-heldout") o.exclude_heldout = true;
-    else if (a == "--variants") o.variants = true;
+    else if (a == "--first-only") o.variants = false;
     else if (a == "--two-two") o.align.allow_two_two = true;
     else if (a == "--order") o.ngram.order = std::stoi(next());
     else if (a == "--iterations") o.align.iterations = std::stoi(next());
@@ -129,21 +133,23 @@ int run(const Options& o) {
     for (std::uint32_t k : seq) ids.emplace(k, 0);
   std::uint16_t next_id = 2;
   for (auto& [k, id] : ids) id = next_id++;
-  std::vector<std::vector<std::uint16_t>> seqs;
+  // One id sequence per pair, empty where the pair has no alignment.
+  std::vector<std::vector<std::uint16_t>> seqs(aligned.size());
   std::size_t failed = 0;
-  for (const auto& seq : aligned) {
-    if (seq.empty()) {
-      ++failed;
-      continue;
-    }
-    seqs.emplace_back();
-    for (std::uint32_t k : seq) seqs.back().push_back(ids[k]);
+  for (std::size_t i = 0; i < aligned.size(); ++i) {
+    failed += aligned[i].empty();
+    for (std::uint32_t k : aligned[i]) seqs[i].push_back(ids[k]);
   }
+  auto usable = [&] {
+    std::vector<std::vector<std::uint16_t>> u;
+    for (const auto& s : seqs)
+      if (!s.empty()) u.push_back(s);
+    return u;
+  };
   const auto t1 = std::chrono::steady_clock::now();
   std::fprintf(stderr, "lts_train: %zu graphones, %zu pairs without alignment, aligned in %.1f s\n",
                ids.size(), failed, std::chrono::duration<double>(t1 - t0).count());
-
-  const NgramTrie trie = train_kneser_ney(seqs, next_id, o.ngram);
+  const NgramTrie trie = train_kneser_ney(usable(), next_id, o.ngram);
   namespace fmt = core::lts_format;
   std::vector<std::uint8_t> b(fmt::kMagic, fmt::kMagic + 8);
   const auto nodes = static_cast<std::uint32_t>(trie.token.size());
