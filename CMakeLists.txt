@@ -37,7 +37,10 @@ endif()
 set(TALKFACE_HOST_TOOLS_DIR "" CACHE PATH "Folder with native build tools when cross-compiling")
 
 add_subdirectory(core)
-add_subdirectory(tools)
+# A cross build does not build them for the target: talkface_host_tool() declares the native ones.
+if(NOT CMAKE_CROSSCOMPILING)
+  add_subdirectory(tools)
+endif()
 add_subdirectory(assets)
 add_subdirectory(platform)
 add_subdirectory(firmware_app)
