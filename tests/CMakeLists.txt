@@ -23,3 +23,14 @@ talkface_test(headless_context_gl_test platform/headless_context_gl_test.cpp LIB
 talkface_test(letter_to_sound_test core/letter_to_sound_test.cpp LIBS talkface::core)
 add_dependencies(letter_to_sound_test talkface_lts_assets)
 talkface_test(text_normalizer_test core/text_normalizer_test.cpp LIBS talkface::core)
+# The warp engine (rbf_warp, face_mesh, fold_check, displacement_bank, frame_sampler,
+# cpu_renderer) on the synthetic test face; one binary, since the face is drawn once per binary.
+# frame_sampler_test.cpp replaces the global operator new with a counting one for the binary.
+talkface_test(warp_test core/rbf_warp_test.cpp core/face_mesh_test.cpp core/fold_check_test.cpp
+  core/displacement_bank_test.cpp core/frame_sampler_test.cpp core/cpu_renderer_test.cpp
+  core/test_face.cpp LIBS talkface::core)
+# Faces: the loader's table of malformed faces and the generated default face, measured on pixels.
+talkface_test(face_loader_test platform/face_loader_test.cpp LIBS talkface::platform_face talkface::platform_io)
+talkface_test(default_face_test platform/default_face_test.cpp LIBS talkface::platform_face)
+add_dependencies(face_loader_test talkface_default_face)
+add_dependencies(default_face_test talkface_default_face)

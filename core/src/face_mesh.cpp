@@ -16,6 +16,9 @@ struct Builder {
   std::map<std::pair<int, int>, std::uint16_t> face_index;  // face grid (i, j) -> node
 
   std::uint16_t add(Vec2 p) {
+    // Snap to the Q12.4 grid (1/16 px) so that the rest positions, which are the texture
+    // coordinates, are exact in the fixed-point path too.
+    p = {std::round(p.x * 16.0f) / 16.0f, std::round(p.y * 16.0f) / 16.0f};
     mesh.nodes.push_back(p);
     std::uint8_t lock = kLockNone;
     if (p.x <= 0.0f || p.x >= static_cast<float>(mesh.width)) lock |= kLockX;

@@ -1,0 +1,115 @@
+#include "talkface/core/face_mesh.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "talkface/core/cpu_renderer.hpp"
+#include "talkface/core/fold_check.hpp"
+#include "talkface/core/frame_sampler.hpp"
+#include "warp_fixture.hpp"
+
+namespace talkface::core {
+namespace {
+
+using test::basic_face;
+
+struct GridCase {
+  GridSettings grid;
+  int size;
+};
+
+// Cell counts are configurable; every mesh tiles the image exactly with counter-clockwise
+// triangles and holds the mouth grid's (cols+1)(rows+1) nodes.
+TEST(FaceMeshTest, TilesTheImageForEveryGrid) {
+  const std::vector<GridCase> cases{
+      {{3, 4, 14, 13, 0.06f}, 512}, {{3, 4, 14, 13, 0.06f}, 256}, {{1, 1, 4, 4, 0.06f}, 256},
+      {{6, 8, 20, 18, 0.03f}, 512}, {{3, 4, 14, 13, 0.25f}, 256}, {{2, 2, 7, 5, 0.0f}, 512},
+  };
+  for (const GridCase& c : cases) {
+    const FaceModel face = test::make_test_face(c.size, test::basic_shapes(), false);
+    auto mesh = build_face_mesh(face, c.grid);
+    ASSERT_TRUE(mesh.ok()) << mesh.error().message;
+    const FaceMesh& m = mesh.value();
+    double area = 0;
+    for (const auto& t : m.triangles) {
+      const float a2 = signed_area2(m.nodes[t[0]], m.nodes[t[1]], m.nodes[t[2]]);
+      EXPECT_GT(a2, 0.0f);
+      area += a2 / 2;
+    }
+    EXPECT_NEAR(area, double(c.size) * c.size, 1e-2 * c.size);
+    EXPECT_EQ(m.mouth_node_end - m.mouth_node_begin, (c.grid.mouth_cols + 1) * (c.grid.mouth_rows + 1));
+    // The mouth region holds every lip point of every key.
+    for (const FaceKey& k : face.keys)
+      for (int i = 0; i < kLipPointCount; ++i) {
+        EXPECT_GE(k.points[i].x, m.mouth.x0);
+        EXPECT_LE(k.points[i].x, m.mouth.x1);
+        EXPECT_GE(k.points[i].y, m.mouth.y0);
+        EXPECT_LE(k.points[i].y, m.mouth.y1);
+      }
+    // Rasterised at rest, every pixel is covered exactly once.
+    std::vector<std::int16_t> q(std::size_t(2 * m.node_count()));
+    for (int n = 0; n < m.node_count(); ++n) {
+      ASSERT_TRUE(to_q4(m.nodes[n].x, q[std::size_t(2 * n)]));
+      ASSERT_TRUE(to_q4(m.nodes[n].y, q[std::size_t(2 * n + 1)]));
+    }
+    std::vector<std::uint8_t> counts(std::size_t(c.size) * std::size_t(c.size));
+    rasterize_coverage(m, q, c.size, c.size, counts);
+    for (std::uint8_t v : counts) ASSERT_EQ(v, 1);
+  }
+}
+
+TEST(FaceMeshTest, RefusesBadGrids) {
+  const std::vector<GridSettings> bad{{0, 4, 14, 13, 0.06f}, {3, 4, 0, 13, 0.06f}, {3, 4, 500, 13, 0.0f}};
+  for (const GridSettings& g : bad) EXPECT_FALSE(build_face_mesh(basic_face(), g).ok());
+  EXPECT_FALSE(build_face_mesh(FaceModel{}).ok());
+}
+
+// The two grids meet without a gap over every transition and c, and the warped mesh still
+// covers every pixel exactly once (no crack, no double coverage), with the fixed-point
+// positions the renderer uses.
+TEST(FaceMeshTest, NoGapNoOverlapAlongTheMouthBorderInEveryTransition) {
+  const FaceMesh& mesh = test::basic_mesh();
+  const DisplacementBank& bank = test::basic_bank();
+  FrameSampler sampler(bank);
+  FrameGeometry g(mesh.node_count());
+  FrameDescription d;
+  std::vector<Vec2> pos(std::size_t(mesh.node_count()));
+  std::vector<std::uint8_t> counts(512 * 512);
+  float worst = 0;
+  for (const auto& [a, b] : test::ordered_pairs())
+    for (int c : {0, 8192, 16384, 24576, 32768}) {
+      ASSERT_TRUE(sampler.sample({std::uint16_t(a), std::uint16_t(b), std::uint16_t(c)}, d, g));
+      for (int p = 0; p < d.pass_count; ++p) {
+        for (int n = 0; n < mesh.node_count(); ++n)
+          pos[std::size_t(n)] = {from_q4(g.positions[p][std::size_t(2 * n)]),
+                                 from_q4(g.positions[p][std::size_t(2 * n + 1)])};
+        worst = std::max(worst, max_border_gap(mesh, pos));
+        std::fill(counts.begin(), counts.end(), 0);
+        rasterize_coverage(mesh, g.positions[p], 512, 512, counts);
+        int bad = 0;
+        for (std::uint8_t v : counts) bad += v != 1;
+        EXPECT_EQ(bad, 0) << "pass " << p << " of " << a << "->" << b << " c=" << c;
+      }
+    }
+  EXPECT_LE(worst, 0.5f);
+}
+
+TEST(FaceMeshTest, LocateAndInterpolateReproduceNodeValues) {
+  const FaceMesh& mesh = test::basic_mesh();
+  std::vector<Vec2> d(std::size_t(mesh.node_count()));
+  // An affine field is reproduced exactly by linear interpolation anywhere.
+  for (int n = 0; n < mesh.node_count(); ++n)
+    d[std::size_t(n)] = {0.1f * mesh.nodes[n].x + 2, -0.05f * mesh.nodes[n].y + 0.02f * mesh.nodes[n].x};
+  for (const Vec2 p : {Vec2{10, 10}, Vec2{256, 360}, Vec2{300.5f, 401.25f}, Vec2{511, 3}}) {
+    const MeshLocation at = locate(mesh, p);
+    ASSERT_GE(at.triangle, 0);
+    const Vec2 v = interpolate(mesh, at, d);
+    EXPECT_NEAR(v.x, 0.1f * p.x + 2, 1e-3);
+    EXPECT_NEAR(v.y, -0.05f * p.y + 0.02f * p.x, 1e-3);
+  }
+  EXPECT_LT(locate(mesh, {-5, 10}).triangle, 0);
+}
+
+}  // namespace
+}  // namespace talkface::core
