@@ -1,10 +1,51 @@
-// talkface: one binary, git-style subcommands.
+// talkface: one binary, git-style subcommands. main() only dispatches; each subcommand parses
+// its own arguments and returns an exit code (exit_codes.hpp).
 #include <cstdio>
 #include <cstring>
+#include <string_view>
+
+#include "commands.hpp"
+#include "exit_codes.hpp"
+
+namespace {
+
+struct Command {
+  const char* name;
+  int (*run)(int, char**);
+  const char* summary;
+};
+
+const Command kCommands[] = {
+    {"phonemes", talkface::app::cmd_phonemes, "print the phonemes of each word of a text"},
+    {"track", talkface::app::cmd_track, "print the timed viseme track of a text (JSON or TSV)"},
+};
+
+void usage(std::FILE* to) {
+  std::fprintf(to, "usage: talkface <command> [options]   (talkface <command> --help for more)\n\ncommands:\n");
+  for (const auto& c : kCommands) std::fprintf(to, "  %-12s %s\n", c.name, c.summary);
+  std::fprintf(to, "\nexit codes: 0 ok, 1 failure, 2 usage, 3 data missing or corrupt, 4 display,\n"
+                   "            5 output not written, 6 face has errors\n");
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  if (argc < 2 || std::strcmp(argv[1], "--help") == 0) {
-    std::puts("usage: talkface <command> [options]");
-    return argc < 2 ? 2 : 0;
+  if (argc < 2) {
+    usage(stderr);
+    return talkface::app::kExitUsage;
   }
-  return 2;
+  const std::string_view cmd = argv[1];
+  if (cmd == "--help" || cmd == "-h" || cmd == "help") {
+    usage(stdout);
+    return talkface::app::kExitOk;
+  }
+  if (cmd == "--version") {
+    std::printf("talkface %s\n", TALKFACE_VERSION);
+    return talkface::app::kExitOk;
+  }
+  for (const auto& c : kCommands)
+    if (cmd == c.name) return c.run(argc - 1, argv + 1);
+  std::fprintf(stderr, "talkface: '%s' is not a command\n\n", argv[1]);
+  usage(stderr);
+  return talkface::app::kExitUsage;
 }

@@ -34,3 +34,28 @@ talkface_test(face_loader_test platform/face_loader_test.cpp LIBS talkface::plat
 talkface_test(default_face_test platform/default_face_test.cpp LIBS talkface::platform_face)
 add_dependencies(face_loader_test talkface_default_face)
 add_dependencies(default_face_test talkface_default_face)
+
+# Golden outputs of the command line: tests/cli/golden/NAME.out holds what the command prints.
+function(talkface_cli_golden name)
+  cmake_parse_arguments(G "" "STDIN;EXIT" "ARGS" ${ARGN})
+  set(extra "")
+  if(G_STDIN)
+    list(APPEND extra -DSTDIN=${CMAKE_CURRENT_SOURCE_DIR}/cli/${G_STDIN})
+  endif()
+  if(DEFINED G_EXIT)
+    list(APPEND extra -DEXPECT_EXIT=${G_EXIT})
+  endif()
+  string(REPLACE ";" "|" args "${G_ARGS}")  # lists cannot cross -D; run_golden splits at |
+  add_test(NAME cli_${name}
+           COMMAND ${CMAKE_COMMAND} -DTALKFACE=$<TARGET_FILE:talkface> "-DARGS=${args}"
+                   -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/cli/golden/${name}.out ${extra}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_golden.cmake)
+endfunction()
+talkface_cli_golden(phonemes_sources ARGS phonemes "Dr. Smith paid $5 for 21st-century NASA tech at the café, XYZ! Blorptastic zorgle.")
+talkface_cli_golden(phonemes_stdin ARGS phonemes - STDIN stdin.txt)
+talkface_cli_golden(track_json ARGS track "Hello, world. Don't stop!")
+talkface_cli_golden(track_tsv_slow ARGS track --format tsv --wpm 120 "I'm at 10% of 1,999 o'clock.")
+talkface_cli_golden(track_empty ARGS track - STDIN empty.txt)  # CMake drops an empty argument; stdin carries it
+talkface_cli_golden(track_punctuation_only ARGS track "?!... ,,;")
+talkface_cli_golden(track_bad_format ARGS track --format xml hello EXIT 2)
+talkface_cli_golden(unknown_command ARGS frobnicate EXIT 2)

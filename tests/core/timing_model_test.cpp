@@ -89,11 +89,13 @@ TEST(TimingModelTest, KlattRulesShapeVowels) {
   // longest before a voiced fricative (Klatt's rule 9).
   EXPECT_LT(vowel_ms("cat"), vowel_ms("cab"));
   EXPECT_LT(vowel_ms("cab"), vowel_ms("calves"));
-  // Phrase-final lengthening: the same word is longer before a pause than inside a phrase.
+  // Phrase-final lengthening: the same vowel is longer before a pause than inside a phrase.
+  // Klatt's rules stretch only its compressible part (inherent minus minimum), by 1.4 / 0.6
+  // before the post-vocalic rule, so the whole vowel grows by about 40 % here.
   const auto t = timed(words({"cat", "cat"}));
   const double first = t.segments[1].end - t.segments[1].start;
   const double last = t.segments[4].end - t.segments[4].start;
-  EXPECT_GT(last, first * 1.5);
+  EXPECT_GT(last, first * 1.3);
 }
 
 TEST(TimingModelTest, EmptyTextIsRestOnly) {

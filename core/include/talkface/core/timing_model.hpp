@@ -43,7 +43,7 @@ double klatt_duration_ms(const UtterancePhoneme& p, const UtterancePhoneme* prev
 
 /// The speech rate, in words per minute, at which Klatt's rules speak unscaled; measured over
 /// running text (docs/timing.md), used to scale durations to the requested rate.
-inline constexpr double kKlattNaturalWpm = 182.0;
+inline constexpr double kKlattNaturalWpm = 190.5;
 
 /// Times every phoneme and pause of an utterance.
 TimedUtterance time_utterance(const Utterance& u, const TimingOptions& options = {});

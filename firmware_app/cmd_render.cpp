@@ -1,0 +1,220 @@
+// talkface render --text TEXT --out FILE.y4m [--size WxH] [--fps N] [--face DIR]
+//                 [--contact-sheet FILE.png] [--png-dir DIR] [--renderer gles2|cpu] [--fit fit|fill]
+//
+// Renders an utterance headless at a fixed frame rate. Frame i shows time i / fps (never a
+// clock), the frame count is ceil(duration * fps), and both renderers are integer- or
+// GL-deterministic, so the same text, face, size and fps give byte-identical files.
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "face/face_loader.hpp"
+#include "render/frame_source.hpp"
+#include "text_input.hpp"
+#include "video/contact_sheet.hpp"
+#include "video/png_writer.hpp"
+#include "video/text_painter.hpp"
+#include "video/y4m_writer.hpp"
+
+namespace talkface::app {
+namespace {
+
+struct RenderArgs {
+  std::string out;
+  std::string size = "1280x720";
+  int fps = 30;
+  std::string face_dir;
+  std::string contact_sheet;
+  std::string png_dir;
+  std::string renderer = "gles2";
+  std::string fit = "fit";
+  int sheet_tiles = 24;
+};
+
+bool parse_size(const std::string& s, int& w, int& h) {
+  char x = 0;
+  char extra = 0;
+  return std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &extra) == 3 && (x == 'x' || x == 'X') && w > 0 &&
+         h > 0 && w <= 8192 && h <= 8192;
+}
+
+/// Frames of a track of `duration` seconds at `fps`: ceil(duration * fps), at least 1. The
+/// small tolerance keeps a duration of exactly k / fps (up to rounding) at k frames.
+int frame_count(double duration, int fps) {
+  const double n = std::ceil(duration * fps - 1e-9);
+  return std::max(1, static_cast<int>(n));
+}
+
+std::string tile_label(double t, const core::TrackSample& s) {
+  char buf[96];
+  const std::string a(core::viseme_name(s.a)), b(core::viseme_name(s.b));
+  // The key that dominates the picture first; the transition and its position after it.
+  const std::string& shown = s.c < 0.5f ? a : b;
+  if (s.a == s.b || s.c <= 0.0f || s.c >= 1.0f)
+    std::snprintf(buf, sizeof buf, "%.2f s  %s", t, shown.c_str());
+  else
+    std::snprintf(buf, sizeof buf, "%.2f s  %s (%s>%s %.2f)", t, shown.c_str(), a.c_str(), b.c_str(), double(s.c));
+  return buf;
+}
+
+}  // namespace
+
+int cmd_render(int argc, char** argv) {
+  CLI::App app{"Render TEXT spoken by a face to a Y4M video, headless", "talkface render"};
+  TextInput in;
+  in.add_to(app, /*positional=*/false);
+  RenderArgs a;
+  app.add_option("--out", a.out, "Output video (YUV4MPEG2, plays in mpv and ffplay)")->required();
+  app.add_option("--size", a.size, "Output size WxH")->capture_default_str();
+  app.add_option("--fps", a.fps, "Frames per second")->check(CLI::Range(1, 240))->capture_default_str();
+  app.add_option("--face", a.face_dir, "Face folder (default: the generated default face)");
+  app.add_option("--contact-sheet", a.contact_sheet, "Also write a PNG of sampled frames labelled with time and viseme");
+  app.add_option("--sheet-tiles", a.sheet_tiles, "Frames on the contact sheet")->check(CLI::Range(1, 400))->capture_default_str();
+  app.add_option("--png-dir", a.png_dir, "Also write every frame as DIR/frame_00000.png ...");
+  app.add_option("--renderer", a.renderer, "gles2 (headless EGL) or cpu (reference renderer, no EGL)")
+      ->check(CLI::IsMember({"gles2", "cpu"}))->capture_default_str();
+  app.add_option("--fit", a.fit, "fit: whole face visible; fill: target covered, face cropped")
+      ->check(CLI::IsMember({"fit", "fill"}))->capture_default_str();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? kExitOk : kExitUsage;
+  }
+  platform::render::SourceOptions so;
+  if (!parse_size(a.size, so.width, so.height)) {
+    std::fprintf(stderr, "talkface render: --size %s: expected WxH, e.g. 1280x720\n", a.size.c_str());
+    return kExitUsage;
+  }
+  so.fit = a.fit == "fill" ? platform::render::FitMode::Fill : platform::render::FitMode::Fit;
+
+  int code = kExitOk;
+  const auto spoken = in.speak("talkface render", code);
+  if (!spoken) return code;
+  const core::Track& track = spoken->track;
+
+  const std::string face_dir = a.face_dir.empty() ? platform::face::default_face_dir() : a.face_dir;
+  platform::face::FaceLoadOptions lo;
+  lo.check_fold_overs = false;  // the bank below counts folds of what is actually drawn
+  auto face = platform::face::load_face(face_dir, lo);
+  if (!face) {
+    std::fprintf(stderr, "talkface render: face %s:\n%s\n", face_dir.c_str(), face.error().message.c_str());
+    return kExitData;
+  }
+  auto prepared = platform::render::prepare_face(std::move(face.value()));
+  if (!prepared) {
+    std::fprintf(stderr, "talkface render: face %s: %s\n", face_dir.c_str(), prepared.error().message.c_str());
+    return kExitData;
+  }
+  const platform::render::RenderFace& rf = prepared.value();
+  for (int v = 0; v < core::kVisemeCount; ++v)
+    if (platform::render::key_of(rf.face, core::Viseme(v)) < 0) {
+      std::fprintf(stderr, "talkface render: face %s has no key %s\n", face_dir.c_str(),
+                   std::string(core::viseme_name(core::Viseme(v))).c_str());
+      return kExitData;
+    }
+
+  auto source = a.renderer == "cpu" ? platform::render::make_cpu_source(rf, so) : platform::render::make_gl_source(rf, so);
+  if (!source) {
+    std::fprintf(stderr, "talkface render: %s\n", source.error().message.c_str());
+    return a.renderer == "cpu" ? kExitFailure : kExitDisplay;
+  }
+  platform::render::FrameSource& src = *source.value();
+
+  const int frames = frame_count(track.duration(), a.fps);
+  std::fprintf(stderr, "render: face %s (%zu keys, %dx%d, %d folds), %s\nrender: %dx%d at %d fps, %.3f s, %d frames -> %s\n",
+               face_dir.c_str(), rf.face.keys.size(), rf.face.width(), rf.face.height(), rf.bank.folds(),
+               src.description().c_str(), so.width, so.height, a.fps, track.duration(), frames, a.out.c_str());
+
+  auto video = platform::video::Y4mWriter::open(a.out, so.width, so.height, a.fps);
+  if (!video) {
+    std::fprintf(stderr, "talkface render: %s\n", video.error().message.c_str());
+    return kExitOutput;
+  }
+  if (!a.png_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(a.png_dir, ec);
+    if (ec) {
+      std::fprintf(stderr, "talkface render: %s: cannot create folder: %s\n", a.png_dir.c_str(), ec.message().c_str());
+      return kExitOutput;
+    }
+  }
+  std::optional<platform::video::TextPainter> painter;
+  std::unique_ptr<platform::video::ContactSheet> sheet;
+  std::vector<int> sheet_frames;
+  if (!a.contact_sheet.empty()) {
+    auto p = platform::video::TextPainter::open(platform::video::default_font_path(), 13);
+    if (!p) {
+      std::fprintf(stderr, "talkface render: %s\n", p.error().message.c_str());
+      return kExitData;
+    }
+    painter.emplace(std::move(p.value()));
+    const int tiles = std::min(a.sheet_tiles, frames);
+    sheet = std::make_unique<platform::video::ContactSheet>(*painter, tiles <= 12 ? std::min(tiles, 4) : 6, 200);
+    // Evenly spaced frames, the first and the last included.
+    for (int i = 0; i < tiles; ++i)
+      sheet_frames.push_back(tiles == 1 ? 0 : int((std::int64_t(i) * (frames - 1) + (tiles - 1) / 2) / (tiles - 1)));
+  }
+
+  const bool progress = isatty(STDERR_FILENO) != 0;
+  core::ImageRgba8 frame;
+  std::size_t next_tile = 0;
+  for (int i = 0; i < frames; ++i) {
+    const double t = double(i) / double(a.fps);
+    const core::TrackSample s = track.sample(t);
+    const auto bf = platform::gl::two_key_frame(platform::render::key_of(rf.face, s.a),
+                                                platform::render::key_of(rf.face, s.b), s.c);
+    if (auto st = src.render(bf, frame); !st) {
+      std::fprintf(stderr, "%stalkface render: frame %d: %s\n", progress ? "\n" : "", i, st.error.message.c_str());
+      return a.renderer == "cpu" ? kExitFailure : kExitDisplay;
+    }
+    if (auto st = video.value().write_frame(frame); !st) {
+      std::fprintf(stderr, "%stalkface render: %s\n", progress ? "\n" : "", st.error.message.c_str());
+      return kExitOutput;
+    }
+    if (!a.png_dir.empty()) {
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%05d.png", i);
+      if (auto st = platform::video::write_png((std::filesystem::path(a.png_dir) / name).string(), frame); !st) {
+        std::fprintf(stderr, "%stalkface render: %s\n", progress ? "\n" : "", st.error.message.c_str());
+        return kExitOutput;
+      }
+    }
+    while (sheet && next_tile < sheet_frames.size() && sheet_frames[next_tile] == i) {
+      (void)sheet->add(frame, tile_label(t, s));  // every frame has the source's size
+      ++next_tile;
+    }
+    if (progress && (i % 5 == 0 || i + 1 == frames))
+      std::fprintf(stderr, "\rrender: frame %d/%d (%d%%)", i + 1, frames, (i + 1) * 100 / frames);
+  }
+  if (progress) std::fputc('\n', stderr);
+  if (auto st = video.value().close(); !st) {
+    std::fprintf(stderr, "talkface render: %s\n", st.error.message.c_str());
+    return kExitOutput;
+  }
+  if (sheet) {
+    auto img = sheet->compose();
+    if (!img) {
+      std::fprintf(stderr, "talkface render: %s\n", img.error().message.c_str());
+      return kExitOutput;
+    }
+    if (auto st = platform::video::write_png(a.contact_sheet, img.value()); !st) {
+      std::fprintf(stderr, "talkface render: %s\n", st.error.message.c_str());
+      return kExitOutput;
+    }
+  }
+  std::fprintf(stderr, "render: wrote %d frames to %s%s%s\n", frames, a.out.c_str(),
+               sheet ? ", contact sheet " : "", sheet ? a.contact_sheet.c_str() : "");
+  return kExitOk;
+}
+
+}  // namespace talkface::app

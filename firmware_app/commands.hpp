@@ -1,0 +1,13 @@
+#pragma once
+/// \file commands.hpp
+/// The subcommands of `talkface`. Each takes the arguments after its own name (argv[0] is the
+/// subcommand's name) and returns an exit code from exit_codes.hpp.
+
+namespace talkface::app {
+
+int cmd_phonemes(int argc, char** argv);
+int cmd_track(int argc, char** argv);
+/// check-face DIR [--contact-sheet FILE.png] [--points] (cmd_check_face.cpp).
+int cmd_check_face(int argc, char** argv);
+
+}  // namespace talkface::app

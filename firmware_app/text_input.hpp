@@ -1,0 +1,28 @@
+#pragma once
+/// \file text_input.hpp
+/// The options every text-speaking subcommand shares (TEXT or '-', --data-dir, --max-chars,
+/// --wpm), added to a CLI11 app, and the step that turns them into a spoken track.
+
+#include <CLI/CLI.hpp>
+#include <optional>
+#include <string>
+
+#include "speech_pipeline.hpp"
+
+namespace talkface::app {
+
+struct TextInput {
+  std::string text;  ///< the TEXT argument; "-" reads standard input
+  std::string data_dir;
+  std::size_t max_chars = 1000;
+  double wpm = 165;
+
+  /// Adds TEXT (positional when `positional`, else --text), --data-dir, --max-chars, --wpm.
+  void add_to(CLI::App& app, bool positional = true);
+
+  /// Loads the pipeline and speaks the text. On failure prints the reason (prefixed with
+  /// `who`) and sets `exit_code`.
+  std::optional<SpokenText> speak(const char* who, int& exit_code) const;
+};
+
+}  // namespace talkface::app

@@ -1,0 +1,26 @@
+# Runs one talkface command and compares its standard output with a golden file, byte for byte.
+# -DTALKFACE=binary -DARGS="a|b" -DGOLDEN=file [-DSTDIN=file] [-DEXPECT_EXIT=0]
+string(REPLACE "|" ";" ARGS "${ARGS}")
+if(NOT DEFINED EXPECT_EXIT)
+  set(EXPECT_EXIT 0)
+endif()
+if(DEFINED STDIN)
+  execute_process(COMMAND ${TALKFACE} ${ARGS} INPUT_FILE ${STDIN}
+                  OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE rc)
+else()
+  execute_process(COMMAND ${TALKFACE} ${ARGS} OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE rc)
+endif()
+if(NOT rc EQUAL EXPECT_EXIT)
+  message(FATAL_ERROR "talkface ${ARGS}: exit ${rc}, expected ${EXPECT_EXIT}\nstderr: ${err}")
+endif()
+if(DEFINED ENV{TALKFACE_UPDATE_GOLDEN})
+  file(WRITE ${GOLDEN} "${out}")
+  message(STATUS "updated ${GOLDEN}")
+  return()
+endif()
+file(READ ${GOLDEN} want)
+if(NOT out STREQUAL want)
+  file(WRITE ${GOLDEN}.actual "${out}")
+  message(FATAL_ERROR "talkface ${ARGS}: output differs from ${GOLDEN}; actual output in ${GOLDEN}.actual\n"
+                      "(TALKFACE_UPDATE_GOLDEN=1 ctest -R cli_ rewrites the golden files after a deliberate change)")
+endif()
