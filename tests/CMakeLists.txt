@@ -18,6 +18,8 @@ talkface_test(viseme_test core/viseme_test.cpp LIBS talkface::core)
 talkface_test(lexicon_test core/lexicon_test.cpp LIBS talkface::core)
 add_dependencies(lexicon_test talkface_lexicon)
 talkface_test(timing_model_test core/timing_model_test.cpp LIBS talkface::core)
+talkface_test(speech_rate_test core/speech_rate_test.cpp LIBS talkface::core)
+add_dependencies(speech_rate_test talkface_lexicon)
 talkface_test(y4m_writer_test platform/y4m_writer_test.cpp LIBS talkface::platform_video)
 talkface_test(headless_context_gl_test platform/headless_context_gl_test.cpp LIBS talkface::platform_gl)
 talkface_test(letter_to_sound_test core/letter_to_sound_test.cpp LIBS talkface::core)
@@ -59,3 +61,8 @@ talkface_cli_golden(track_empty ARGS track - STDIN empty.txt)  # CMake drops an 
 talkface_cli_golden(track_punctuation_only ARGS track "?!... ,,;")
 talkface_cli_golden(track_bad_format ARGS track --format xml hello EXIT 2)
 talkface_cli_golden(unknown_command ARGS frobnicate EXIT 2)
+# GLES2 renderer on headless EGL (llvmpipe in CI): against the key images, the CPU reference
+# renderer, and for leaks.
+talkface_test(gles2_renderer_gl_test platform/gles2_renderer_gl_test.cpp LIBS talkface::platform_render)
+talkface_test(gl_vs_cpu_gl_test platform/gl_vs_cpu_gl_test.cpp LIBS talkface::platform_render talkface::platform_face)
+add_dependencies(gl_vs_cpu_gl_test talkface_default_face)
