@@ -5,9 +5,28 @@ add_executable(render_bench render_bench.cpp)
 target_link_libraries(render_bench PRIVATE talkface::platform_gl)
 talkface_warnings(render_bench)
 
+# text_bench: lexicon load, normalisation, text -> track for a 200-character sentence.
+add_executable(text_bench text_bench.cpp)
+target_link_libraries(text_bench PRIVATE talkface::core benchmark::benchmark)
+target_compile_definitions(text_bench PRIVATE TALKFACE_BUILD_ASSETS_DIR="${PROJECT_BINARY_DIR}/assets")
+add_dependencies(text_bench talkface_lexicon talkface_lts_assets)
+talkface_warnings(text_bench)
+
 # lts_bench: letter-to-sound decoding per word (held-out and long words) and model load time.
 add_executable(lts_bench lts_bench.cpp)
 target_link_libraries(lts_bench PRIVATE talkface::core benchmark::benchmark)
 target_compile_definitions(lts_bench PRIVATE TALKFACE_BUILD_ASSETS_DIR="${PROJECT_BINARY_DIR}/assets")
 add_dependencies(lts_bench talkface_lts_assets)
 talkface_warnings(lts_bench)
+
+# warp_bench: precompute of 27 keys, frame sampler, CPU reference frame, dense per-pixel RBF
+# baseline and the mesh/dense ratio; warp_kernel_table: the measured kernel table of docs/warp.md.
+# Both use the synthetic test face of the tests.
+add_executable(warp_bench warp_bench.cpp ${PROJECT_SOURCE_DIR}/tests/core/test_face.cpp)
+target_include_directories(warp_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
+target_link_libraries(warp_bench PRIVATE talkface::core benchmark::benchmark)
+talkface_warnings(warp_bench)
+add_executable(warp_kernel_table warp_kernel_table.cpp ${PROJECT_SOURCE_DIR}/tests/core/test_face.cpp)
+target_include_directories(warp_kernel_table PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
+target_link_libraries(warp_kernel_table PRIVATE talkface::core)
+talkface_warnings(warp_kernel_table)

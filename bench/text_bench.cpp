@@ -1,0 +1,105 @@
+// text_bench: the text half of the pipeline. Lexicon load (from memory and from the file), text
+// normalisation, and text → track for a 200-character sentence (target ≤ 200 µs here).
+#include <benchmark/benchmark.h>
+
+#include <fstream>
+#include <string>
+
+#include "talkface/core/letter_to_sound.hpp"
+#include "talkface/core/lexicon.hpp"
+#include "talkface/core/phonemizer.hpp"
+#include "talkface/core/text_normalizer.hpp"
+#include "talkface/core/timing_model.hpp"
+#include "talkface/core/track.hpp"
+
+namespace {
+
+using namespace talkface::core;
+
+std::vector<std::uint8_t> slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  std::vector<std::uint8_t> bytes(std::size_t(in.tellg()));
+  in.seekg(0);
+  in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(bytes.size()));
+  return bytes;
+}
+
+const std::string kAssets = TALKFACE_BUILD_ASSETS_DIR;
+
+// 200 characters with numbers, an abbreviation, an acronym, an unknown word and punctuation.
+const std::string kSentence =
+    "Dr. Smith paid $5.50 for 21 tickets to the kiosk at 10:30, and NASA's new talkface said: "
+    "Hello there! Would you like to hear a story about the blorptastic zebras of 1999? Yes, please "
+    "tell us it all.";
+
+const Lexicon& lexicon() {
+  static const Lexicon lex = Lexicon::from_bytes(slurp(kAssets + "/lexicon.bin"), "lexicon.bin").value();
+  return lex;
+}
+const LetterToSound& lts() {
+  static const LetterToSound m = LetterToSound::from_bytes(slurp(kAssets + "/lts.bin"), "lts.bin").value();
+  return m;
+}
+
+void BM_LexiconLoadFromMemory(benchmark::State& state) {
+  const auto bytes = slurp(kAssets + "/lexicon.bin");
+  for (auto _ : state) {
+    auto copy = bytes;  // from_bytes adopts its buffer; the copy is part of a real load
+    auto lex = Lexicon::from_bytes(std::move(copy), "lexicon.bin");
+    benchmark::DoNotOptimize(lex.ok());
+  }
+  state.counters["bytes"] = double(bytes.size());
+}
+BENCHMARK(BM_LexiconLoadFromMemory)->Unit(benchmark::kMillisecond);
+
+void BM_LexiconLoadFromFile(benchmark::State& state) {
+  for (auto _ : state) {
+    auto lex = Lexicon::from_bytes(slurp(kAssets + "/lexicon.bin"), "lexicon.bin");
+    benchmark::DoNotOptimize(lex.ok());
+  }
+}
+BENCHMARK(BM_LexiconLoadFromFile)->Unit(benchmark::kMillisecond);
+
+void BM_LexiconLookup(benchmark::State& state) {
+  const Lexicon& lex = lexicon();
+  const char* words[] = {"hello", "kiosk", "grandmother", "the", "zebra", "qqqq"};
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(lex.first(words[i++ % 6]).size());
+}
+BENCHMARK(BM_LexiconLookup);
+
+void BM_Normalize200(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(normalize_text(kSentence).tokens.size());
+  state.counters["chars"] = double(kSentence.size());
+}
+BENCHMARK(BM_Normalize200)->Unit(benchmark::kMicrosecond);
+
+void BM_TextToTrack200(benchmark::State& state) {
+  const Lexicon& lex = lexicon();
+  const LetterToSound& model = lts();
+  std::size_t keys = 0;
+  for (auto _ : state) {
+    const Track track(time_utterance(phonemize(normalize_text(kSentence), lex, &model)));
+    keys = track.keys().size();
+    benchmark::DoNotOptimize(keys);
+  }
+  state.counters["chars"] = double(kSentence.size());
+  state.counters["keys"] = double(keys);
+}
+BENCHMARK(BM_TextToTrack200)->Unit(benchmark::kMicrosecond);
+
+void BM_TextToTrack200KnownWordsOnly(benchmark::State& state) {
+  // The same sentence without its one unknown word: shows what letter-to-sound costs.
+  std::string s = kSentence;
+  s.replace(s.find("blorptastic"), 11, "fantastic");
+  const Lexicon& lex = lexicon();
+  for (auto _ : state) {
+    const Track track(time_utterance(phonemize(normalize_text(s), lex, &lts())));
+    benchmark::DoNotOptimize(track.keys().size());
+  }
+}
+BENCHMARK(BM_TextToTrack200KnownWordsOnly)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
