@@ -39,13 +39,16 @@ add_dependencies(default_face_test talkface_default_face)
 
 # Golden outputs of the command line: tests/cli/golden/NAME.out holds what the command prints.
 function(talkface_cli_golden name)
-  cmake_parse_arguments(G "" "STDIN;EXIT" "ARGS" ${ARGN})
+  cmake_parse_arguments(G "" "STDIN;EXIT;STDERR" "ARGS" ${ARGN})
   set(extra "")
   if(G_STDIN)
     list(APPEND extra -DSTDIN=${CMAKE_CURRENT_SOURCE_DIR}/cli/${G_STDIN})
   endif()
   if(DEFINED G_EXIT)
     list(APPEND extra -DEXPECT_EXIT=${G_EXIT})
+  endif()
+  if(DEFINED G_STDERR)
+    list(APPEND extra "-DSTDERR_MATCH=${G_STDERR}")
   endif()
   string(REPLACE ";" "|" args "${G_ARGS}")  # lists cannot cross -D; run_golden splits at |
   add_test(NAME cli_${name}
@@ -60,7 +63,17 @@ talkface_cli_golden(track_tsv_slow ARGS track --format tsv --wpm 120 "I'm at 10%
 talkface_cli_golden(track_empty ARGS track - STDIN empty.txt)  # CMake drops an empty argument; stdin carries it
 talkface_cli_golden(track_punctuation_only ARGS track "?!... ,,;")
 talkface_cli_golden(track_bad_format ARGS track --format xml hello EXIT 2)
-talkface_cli_golden(unknown_command ARGS frobnicate EXIT 2)
+talkface_cli_golden(unknown_command ARGS frobnicate EXIT 2 STDERR "'frobnicate' is not a command")
+# Bad data: a missing lexicon and a corrupt one name the file and the reason, exit 3.
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/cli-data/missing ${CMAKE_CURRENT_BINARY_DIR}/cli-data/corrupt)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/cli-data/corrupt/lexicon.bin "TFLX not really a lexicon")
+talkface_cli_golden(missing_lexicon ARGS track --data-dir ${CMAKE_CURRENT_BINARY_DIR}/cli-data/missing hi
+                    EXIT 3 STDERR "lexicon: .*/missing/lexicon.bin: cannot open: No such file or directory")
+talkface_cli_golden(corrupt_lexicon ARGS phonemes --data-dir ${CMAKE_CURRENT_BINARY_DIR}/cli-data/corrupt hi
+                    EXIT 3 STDERR "lexicon: .*/corrupt/lexicon.bin: corrupt lexicon: ")
+# Text over --max-chars is cut at a word boundary, and the cut is said on stderr.
+talkface_cli_golden(phonemes_truncated ARGS phonemes --max-chars 20 "one two three four five six seven"
+                    STDERR "text of 33 characters cut at a word boundary before 20")
 # GLES2 renderer on headless EGL (llvmpipe in CI): against the key images, the CPU reference
 # renderer, and for leaks.
 talkface_test(gles2_renderer_gl_test platform/gles2_renderer_gl_test.cpp LIBS talkface::platform_render)

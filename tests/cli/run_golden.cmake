@@ -1,5 +1,6 @@
 # Runs one talkface command and compares its standard output with a golden file, byte for byte.
 # -DTALKFACE=binary -DARGS="a|b" -DGOLDEN=file [-DSTDIN=file] [-DEXPECT_EXIT=0]
+# [-DSTDERR_MATCH=regex]: standard error must match too (error messages that name the file).
 string(REPLACE "|" ";" ARGS "${ARGS}")
 if(NOT DEFINED EXPECT_EXIT)
   set(EXPECT_EXIT 0)
@@ -12,6 +13,9 @@ else()
 endif()
 if(NOT rc EQUAL EXPECT_EXIT)
   message(FATAL_ERROR "talkface ${ARGS}: exit ${rc}, expected ${EXPECT_EXIT}\nstderr: ${err}")
+endif()
+if(DEFINED STDERR_MATCH AND NOT err MATCHES "${STDERR_MATCH}")
+  message(FATAL_ERROR "talkface ${ARGS}: stderr does not match '${STDERR_MATCH}':\n${err}")
 endif()
 if(DEFINED ENV{TALKFACE_UPDATE_GOLDEN})
   file(WRITE ${GOLDEN} "${out}")
