@@ -83,32 +83,70 @@ bool CpuRenderer::render(const FaceModel& face, const FaceMesh& mesh,
     const std::span<const std::int16_t> pos = g.positions[std::size_t(p)];
     for (const auto& t : mesh.triangles) {
       const Pt a = pt(pos, t[0]), b = pt(pos, t[1]), c = pt(pos, t[2]);
-      // Texture coordinates in 1/256 texel, relative to texel centres: Q4 rest * 16, - 128.
+      const std::int64_t area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+      if (area <= 0) continue;
+      // The texture coordinate is an affine function of the pixel: u = au x + bu y + cu, in
+      // 1/256 texel relative to texel centres (Q4 rest * 16 - 128). Solved once per triangle
+      // in double, then stepped in 16.16 fixed point; at rest the coefficients are exact
+      // integers, so a pass at rest copies its texels exactly.
       const Pt ta = pt(rest, t[0]), tb = pt(rest, t[1]), tc = pt(rest, t[2]);
-      const double ua = double(ta.x) * 16 - 128, va = double(ta.y) * 16 - 128;
-      const double dub = double(tb.x - ta.x) * 16, dvb = double(tb.y - ta.y) * 16;
-      const double duc = double(tc.x - ta.x) * 16, dvc = double(tc.y - ta.y) * 16;
-      raster_triangle(a, b, c, w, h, [&](int x, int y, std::int64_t e1, std::int64_t e2, std::int64_t area) {
-        const double l1 = double(e1) / double(area), l2 = double(e2) / double(area);
-        const std::int64_t u = std::llround(ua + l1 * dub + l2 * duc);
-        const std::int64_t v = std::llround(va + l1 * dvb + l2 * dvc);
-        std::int64_t ix = u >> 8, iy = v >> 8;
+      const double inv = 1.0 / double(area);
+      const double e1x = double(b.x - a.x), e1y = double(b.y - a.y);
+      const double e2x = double(c.x - a.x), e2y = double(c.y - a.y);
+      // d(l1)/dX = e2y / area, d(l1)/dY = -e2x / area, d(l2)/dX = -e1y / area, d(l2)/dY = e1x / area
+      // (X, Y in Q4); per pixel step that is * 16.
+      const double du1 = double(tb.x - ta.x) * 16, du2 = double(tc.x - ta.x) * 16;
+      const double dv1 = double(tb.y - ta.y) * 16, dv2 = double(tc.y - ta.y) * 16;
+      const double l1x = e2y * inv * 16, l1y = -e2x * inv * 16, l2x = -e1y * inv * 16, l2y = e1x * inv * 16;
+      const double au = du1 * l1x + du2 * l2x, bu = du1 * l1y + du2 * l2y;
+      const double av = dv1 * l1x + dv2 * l2x, bv = dv1 * l1y + dv2 * l2y;
+      // Value at pixel (0, 0)'s centre: (8, 8) in Q4.
+      const double l1o = (e2y * (8 - double(a.x)) - e2x * (8 - double(a.y))) * inv;
+      const double l2o = (e1x * (8 - double(a.y)) - e1y * (8 - double(a.x))) * inv;
+      const double cu = double(ta.x) * 16 - 128 + du1 * l1o + du2 * l2o;
+      const double cv = double(ta.y) * 16 - 128 + dv1 * l1o + dv2 * l2o;
+      constexpr double kFix = 65536.0;
+      const std::int64_t su = std::llround(au * kFix), sv = std::llround(av * kFix);
+      int row_y = -1;
+      std::int64_t fu = 0, fv = 0;
+      int next_x = 0;
+      raster_triangle(a, b, c, w, h, [&](int x, int y, std::int64_t, std::int64_t, std::int64_t) {
+        if (y != row_y || x != next_x) {  // start of a span: exact value, then steps
+          row_y = y;
+          fu = std::llround((au * x + bu * y + cu) * kFix);
+          fv = std::llround((av * x + bv * y + cv) * kFix);
+        } else {
+          fu += su;
+          fv += sv;
+        }
+        next_x = x + 1;
+        const std::int64_t u = (fu + 32768) >> 16, v = (fv + 32768) >> 16;
+        const std::int64_t ix = u >> 8, iy = v >> 8;
         const std::uint32_t fx = static_cast<std::uint32_t>(u & 255), fy = static_cast<std::uint32_t>(v & 255);
         const int x0 = static_cast<int>(std::clamp<std::int64_t>(ix, 0, w - 1));
         const int y0 = static_cast<int>(std::clamp<std::int64_t>(iy, 0, h - 1));
         const int x1 = static_cast<int>(std::clamp<std::int64_t>(ix + 1, 0, w - 1));
         const int y1 = static_cast<int>(std::clamp<std::int64_t>(iy + 1, 0, h - 1));
-        const std::uint8_t* p00 = tex.at(x0, y0);
-        const std::uint8_t* p10 = tex.at(x1, y0);
-        const std::uint8_t* p01 = tex.at(x0, y1);
-        const std::uint8_t* p11 = tex.at(x1, y1);
+        std::uint32_t q00, q10, q01, q11;
+        std::memcpy(&q00, tex.at(x0, y0), 4);
+        std::memcpy(&q10, tex.at(x1, y0), 4);
+        std::memcpy(&q01, tex.at(x0, y1), 4);
+        std::memcpy(&q11, tex.at(x1, y1), 4);
+        // Two channels per 32-bit lane pair (bytes 0 and 2, then 1 and 3): 8-bit weights keep
+        // every lane under 16 bits.
+        constexpr std::uint32_t kM = 0x00FF00FFu;
+        const std::uint32_t gx = 256 - fx, gy = 256 - fy;
+        const std::uint32_t t02 = (((q00 & kM) * gx + (q10 & kM) * fx) >> 8) & kM;
+        const std::uint32_t b02 = (((q01 & kM) * gx + (q11 & kM) * fx) >> 8) & kM;
+        const std::uint32_t t13 = ((((q00 >> 8) & kM) * gx + ((q10 >> 8) & kM) * fx) >> 8) & kM;
+        const std::uint32_t b13 = ((((q01 >> 8) & kM) * gx + ((q11 >> 8) & kM) * fx) >> 8) & kM;
+        const std::uint32_t v02 = ((t02 * gy + b02 * fy) >> 8) & kM;
+        const std::uint32_t v13 = ((t13 * gy + b13 * fy) >> 8) & kM;
         std::uint32_t* dst = acc_.data() + (std::size_t(y) * std::size_t(w) + std::size_t(x)) * 4;
-        for (int ch = 0; ch < 4; ++ch) {
-          const std::uint32_t top = p00[ch] * (256 - fx) + p10[ch] * fx;
-          const std::uint32_t bot = p01[ch] * (256 - fx) + p11[ch] * fx;
-          const std::uint32_t val = (top * (256 - fy) + bot * fy + 32768) >> 16;
-          dst[ch] += bw * val;
-        }
+        dst[0] += bw * (v02 & 255u);
+        dst[1] += bw * (v13 & 255u);
+        dst[2] += bw * (v02 >> 16);
+        dst[3] += bw * (v13 >> 16);
       });
     }
   }

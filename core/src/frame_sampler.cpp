@@ -86,6 +86,15 @@ void FrameSampler::positions(const FrameDescription& d, FrameGeometry& out) cons
       blocks[t] = all + std::size_t(pass.terms[t].pair) * block;
       weights[t] = pass.terms[t].weight_q15;
     }
+    if (pass.term_count == 1) {  // the two-key case: one term, a loop the compiler vectorises
+      const std::int32_t w0 = weights[0];
+      const std::int16_t* d0 = blocks[0];
+      for (std::size_t i = 0; i < block; ++i) {
+        const std::int32_t v = rest[i] + ((w0 * d0[i] + (1 << 14)) >> 15);
+        pos[i] = static_cast<std::int16_t>(v < -32768 ? -32768 : (v > 32767 ? 32767 : v));
+      }
+      continue;
+    }
     for (std::size_t i = 0; i < block; ++i) {
       // Sum of weights <= 32768 and |d| <= 32767, so the sum fits int32.
       std::int32_t acc = 0;

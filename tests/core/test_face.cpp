@@ -1,5 +1,8 @@
 #include "test_face.hpp"
 
+// GCC 12 reports a -Wrestrict false positive inside std::string assignment (GCC bug 105329).
+#pragma GCC diagnostic ignored "-Wrestrict"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -96,7 +99,10 @@ std::vector<TestMouthShape> many_shapes(int n) {
     }
     const std::uint32_t h = hash(i, 77);
     auto u = [&](int shift) { return static_cast<float>((h >> shift) & 255u) / 255.0f; };
-    names[static_cast<std::size_t>(i)] = "K" + std::to_string(i);
+    // (Appending instead of "K" + to_string avoids a GCC 12 -Wrestrict false positive.)
+    std::string& name = names[static_cast<std::size_t>(i)];
+    name = "K";
+    name += std::to_string(i);
     const float open = 36.0f * u(0);
     out.push_back({names[static_cast<std::size_t>(i)].c_str(), open, open * 1.1f, 14.0f * u(8) - 6.0f,
                    u(16) > 0.6f ? 18.0f * u(20) : 0.0f, 8.0f * u(4) - 4.0f, 6.0f * u(12) - 3.0f});

@@ -111,6 +111,13 @@ class RbfBasis {
   /// One row of design() for one point, into row (system_size() values).
   void design_row(Vec2 p, double* row) const;
 
+  /// The parts, for evaluators elsewhere (the dense baseline of the benchmark, a shader).
+  const Eigen::MatrixX2d& centres() const { return centres_; }  ///< kernel units
+  const Eigen::VectorXd& widths() const { return widths_; }
+  double scale() const { return scale_; }                       ///< pixels -> kernel units
+  RbfKernel kernel_kind() const { return kernel_; }
+  bool has_affine() const { return affine_; }
+
  private:
   double kernel(int i, double r2) const;
 
