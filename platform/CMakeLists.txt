@@ -13,6 +13,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(TALKFACE_EGL REQUIRED IMPORTED_TARGET egl glesv2)
 add_library(talkface_platform_gl STATIC
   gl/gl_handles.cpp
+  gl/gles2_renderer.cpp
   gl/headless_context.cpp
   gl/offscreen_target.cpp
 )
@@ -57,3 +58,9 @@ target_compile_definitions(talkface_platform_face PRIVATE
   TALKFACE_BUILD_FACE_DIR="${PROJECT_BINARY_DIR}/assets/faces/default"
   TALKFACE_INSTALLED_FACE_DIR="${CMAKE_INSTALL_FULL_DATADIR}/talkface/faces/default")
 talkface_warnings(talkface_platform_face)
+
+# Frame sources for offline rendering: the GLES2 renderer headless, or the CPU reference.
+add_library(talkface_platform_render STATIC render/frame_source.cpp)
+add_library(talkface::platform_render ALIAS talkface_platform_render)
+target_include_directories(talkface_platform_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(talkface_platform_render PUBLIC talkface::core talkface::platform_gl)
