@@ -45,6 +45,7 @@ find_package(JPEG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 add_library(talkface_platform_face STATIC
   face/face_loader.cpp
+  face/face_sheet.cpp
   face/image_io.cpp
   face/json_strict.cpp
   face/labelme.cpp
@@ -52,7 +53,7 @@ add_library(talkface_platform_face STATIC
 add_library(talkface::platform_face ALIAS talkface_platform_face)
 target_include_directories(talkface_platform_face PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(talkface_platform_face
-  PUBLIC talkface::core nlohmann_json::nlohmann_json
+  PUBLIC talkface::core talkface::platform_video nlohmann_json::nlohmann_json
   PRIVATE talkface::platform_io PNG::PNG JPEG::JPEG)
 target_compile_definitions(talkface_platform_face PRIVATE
   TALKFACE_BUILD_FACE_DIR="${PROJECT_BINARY_DIR}/assets/faces/default"

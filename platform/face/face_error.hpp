@@ -28,8 +28,10 @@ enum class FaceIssue : std::uint8_t {
   LabelMissing,       ///< one of the 17 feature point labels is absent
   LabelDuplicate,     ///< a label given twice
   LabelUnknown,       ///< a label not among the 17
+  PointOrder,         ///< points out of order (left/right or top/bottom swapped)
   ShapeType,          ///< a LabelMe shape carrying a feature label is not a single point
   FoldOver,           ///< a transition between two keys folds the mesh
+  WarpInvalid,        ///< the warp engine refuses the points (coinciding points, singular system)
 };
 
 /// The name of an issue kind, e.g. "point-outside".

@@ -11,6 +11,7 @@
 #include "face/json_strict.hpp"
 #include "face/labelme.hpp"
 #include "io/file_io.hpp"
+#include "talkface/core/fold_check.hpp"
 #include "talkface/core/viseme.hpp"
 
 namespace talkface::platform::face {
@@ -247,7 +248,8 @@ class Loader {
   }
 
   void read_labelme_points(KeyDraft& d, const std::string& lm_file) {
-    d.points_file = lm_file;
+    // points_file stays empty until the file is read, so that an unreadable file is one error,
+    // not seventeen missing labels as well.
     auto text = read_text_file((dir_ / lm_file).string());
     if (!text) {
       error(FaceIssue::FileUnreadable, lm_file, d.name, "keys." + d.name + ".labelme",
@@ -256,6 +258,7 @@ class Loader {
     }
     auto doc = parse_labelme(text.value(), lm_file, d.name, report_.errors);
     if (!doc) return;
+    d.points_file = lm_file;
     d.points = std::move(doc->points);
     d.labelme_width = doc->image_width;
     d.labelme_height = doc->image_height;
@@ -287,6 +290,7 @@ class Loader {
     key.name = d.name;
     if (d.points_file.empty()) return;  // no point source: already reported
     std::array<const LabelledPoint*, core::kFeaturePointCount> seen{};
+    bool inside = true;
     for (const auto& p : d.points) {
       auto fp = core::parse_feature_point(p.label);
       if (!fp) {
@@ -303,20 +307,91 @@ class Loader {
       slot = &p;
       key.points[std::size_t(*fp)] = p.position;
       if (d.image_ok && (p.position.x < 0 || p.position.y < 0 || p.position.x > float(d.image.width) ||
-                         p.position.y > float(d.image.height)))
+                         p.position.y > float(d.image.height))) {
+        inside = false;
         error(FaceIssue::PointOutside, d.points_file, d.name, p.field,
               point_text(p.position) + " is outside the " + size_text(d.image.width, d.image.height) + " image");
+      }
     }
+    bool complete = true;
     for (int i = 0; i < core::kFeaturePointCount; ++i)
       if (seen[std::size_t(i)] == nullptr) {
+        complete = false;
         const std::string label(core::feature_point_label(core::FeaturePoint(i)));
         error(FaceIssue::LabelMissing, d.points_file, d.name, label, "feature point \"" + label + "\" is missing");
       }
+    if (complete && inside) check_order(d, key.points, seen);
+  }
+
+  /// The order of the points on a face that is upright to within a few degrees: left of right
+  /// (the viewer's left), lips stacked top to bottom, nose between forehead and lips. Swapped
+  /// labels are the commonest labelling mistake; the warp's fold repair would otherwise hide
+  /// them and draw a face turned inside out.
+  void check_order(const KeyDraft& d, const core::FeaturePoints& p,
+                   const std::array<const LabelledPoint*, core::kFeaturePointCount>& seen) {
+    using FP = core::FeaturePoint;
+    struct Rule {
+      FP first, second;
+      bool along_x;  ///< first.x < second.x, else first.y <= second.y
+      const char* what;
+    };
+    static constexpr Rule kRules[] = {
+        {FP::MouthLeft, FP::MouthRight, true, "left of"},
+        {FP::LowerLipLeft, FP::LowerLipRight, true, "left of"},
+        {FP::MouthLeft, FP::LowerLipLeft, true, "left of"},
+        {FP::LowerLipRight, FP::MouthRight, true, "left of"},
+        {FP::TempleLeft, FP::TempleRight, true, "left of"},
+        {FP::CheekLeft, FP::CheekRight, true, "left of"},
+        {FP::JawLeft, FP::JawRight, true, "left of"},
+        {FP::UpperLipTop, FP::UpperLipBottom, false, "above"},
+        {FP::UpperLipBottom, FP::LowerLipTop, false, "above"},
+        {FP::LowerLipTop, FP::LowerLipBottom, false, "above"},
+        {FP::Forehead, FP::NoseTip, false, "above"},
+        {FP::NoseTip, FP::UpperLipTop, false, "above"},
+        {FP::LowerLipBottom, FP::Chin, false, "above"},
+    };
+    for (const Rule& r : kRules) {
+      const auto a = p[std::size_t(r.first)], b = p[std::size_t(r.second)];
+      if (r.along_x ? a.x < b.x : a.y <= b.y) continue;
+      const std::string la(core::feature_point_label(r.first)), lb(core::feature_point_label(r.second));
+      error(FaceIssue::PointOrder, d.points_file, d.name, seen[std::size_t(r.first)]->field,
+            la + " " + point_text(a) + " must be " + r.what + " " + lb + " " + point_text(b) +
+                " (left and right are the viewer's; swapped labels?)");
+    }
   }
 
   fs::path dir_;
   FaceLoadReport& report_;
 };
+
+/// Every ordered transition through the warp engine's own check (fold_check.hpp), with the
+/// settings the player will use. A transition folds when either of its two passes does.
+void check_folds(const core::FaceModel& face, const FaceLoadOptions& options, FaceLoadReport& report) {
+  const std::string mfile = fs::path(report.manifest_path).filename().string();
+  auto folds = core::check_fold_overs(face, options.warp);
+  if (!folds) {
+    report.errors.push_back({FaceIssue::WarpInvalid, mfile, "", "", folds.error().message});
+    return;
+  }
+  const auto& f = folds.value();
+  report.transitions_checked = f.pairs_checked;
+  report.fold_overs = f.pairs_folded;
+  int listed = 0;
+  for (const auto& pair : f.folded) {
+    if (listed++ == options.max_fold_errors_listed) break;
+    const auto& a = face.keys[std::size_t(pair.key_a)].name;
+    const auto& b = face.keys[std::size_t(pair.key_b)].name;
+    report.errors.push_back({FaceIssue::FoldOver, mfile, a, "transition " + a + "->" + b,
+                             std::to_string(pair.triangles) +
+                                 " mesh triangles fold over; check the order of the points of " + a +
+                                 " and " + b + " (left and right swapped? lips crossed?)"});
+  }
+  if (f.pairs_folded > options.max_fold_errors_listed)
+    report.errors.push_back({FaceIssue::FoldOver, mfile, "", "",
+                             "... and " + std::to_string(f.pairs_folded - options.max_fold_errors_listed) +
+                                 " more folding transitions (" + std::to_string(f.pairs_folded) + " of " +
+                                 std::to_string(f.pairs_checked) + ")"});
+}
 
 }  // namespace
 
@@ -329,7 +404,10 @@ FaceLoadReport load_face_report(const std::string& dir, const FaceLoadOptions& o
   Loader loader(manifest.parent_path().empty() ? fs::path(".") : manifest.parent_path(), report);
   auto face = loader.run(manifest);
   if (!face || !report.errors.empty()) return report;
-  (void)options;  // FOLD-CHECK: wired once core's fold check lands
+  if (options.check_fold_overs) {
+    check_folds(*face, options, report);
+    if (!report.errors.empty()) return report;
+  }
   report.face = std::move(*face);
   return report;
 }

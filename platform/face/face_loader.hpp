@@ -14,6 +14,7 @@
 #include "face/face_error.hpp"
 #include "talkface/core/face_model.hpp"
 #include "talkface/core/result.hpp"
+#include "talkface/core/rbf_warp.hpp"
 
 namespace talkface::platform::face {
 
@@ -32,6 +33,8 @@ struct FaceLoadOptions {
   bool check_fold_overs = true;
   /// At most this many fold-over transitions are listed one by one; the rest are counted.
   int max_fold_errors_listed = 40;
+  /// The warp the fold check uses: the player's default unless told otherwise.
+  core::WarpSettings warp;
 };
 
 /// What loading found: the face when there were no errors, and every error.

@@ -8,7 +8,10 @@
 #include <jpeglib.h>
 
 #include <csetjmp>
+#include <algorithm>
+#include <cstdlib>
 #include <cstring>
+#include <vector>
 
 namespace talkface::platform::face {
 namespace {
@@ -150,6 +153,58 @@ core::Status write_png(const std::string& path, const ImageRgba8& image) {
   if (!png_image_write_to_file(&img, path.c_str(), 0, image.pixels.data(), 0, nullptr))
     return Error{path + ": cannot write PNG: " + img.message};
   return {};
+}
+
+namespace {
+
+/// Encodes into a buffer that libjpeg allocates (freed by the caller with free()); false on a
+/// libjpeg error. As with decoding, no C++ object lives across the setjmp.
+bool encode_jpeg(const ImageRgba8* image, int quality, const std::vector<std::uint8_t>* rgb, unsigned char** out,
+                 unsigned long* out_size, char* msg) {
+  jpeg_compress_struct cinfo;
+  JpegErrorMgr err;
+  cinfo.err = jpeg_std_error(&err.base);
+  err.base.error_exit = jpeg_error_exit;
+  err.message[0] = 0;
+  if (setjmp(err.jump)) {
+    std::strncpy(msg, err.message, JMSG_LENGTH_MAX);
+    jpeg_destroy_compress(&cinfo);
+    return false;
+  }
+  jpeg_create_compress(&cinfo);
+  jpeg_mem_dest(&cinfo, out, out_size);
+  cinfo.image_width = static_cast<JDIMENSION>(image->width);
+  cinfo.image_height = static_cast<JDIMENSION>(image->height);
+  cinfo.input_components = 3;
+  cinfo.in_color_space = JCS_RGB;
+  jpeg_set_defaults(&cinfo);
+  jpeg_set_quality(&cinfo, quality, TRUE);
+  jpeg_start_compress(&cinfo, TRUE);
+  while (cinfo.next_scanline < cinfo.image_height) {
+    JSAMPROW row[1] = {const_cast<JSAMPLE*>(rgb->data() + std::size_t(cinfo.next_scanline) * std::size_t(image->width) * 3)};
+    jpeg_write_scanlines(&cinfo, row, 1);
+  }
+  jpeg_finish_compress(&cinfo);
+  jpeg_destroy_compress(&cinfo);
+  return true;
+}
+
+}  // namespace
+
+core::Status write_jpeg(const std::string& path, const ImageRgba8& image, int quality) {
+  if (image.empty()) return Error{path + ": refusing to write an empty image"};
+  std::vector<std::uint8_t> rgb(std::size_t(image.width) * std::size_t(image.height) * 3);
+  for (std::size_t i = 0, n = rgb.size() / 3; i < n; ++i)
+    for (int c = 0; c < 3; ++c) rgb[3 * i + std::size_t(c)] = image.pixels[4 * i + std::size_t(c)];
+  unsigned char* buf = nullptr;
+  unsigned long size = 0;
+  char msg[JMSG_LENGTH_MAX] = {0};
+  const bool ok = encode_jpeg(&image, std::clamp(quality, 1, 100), &rgb, &buf, &size, msg);
+  std::string bytes;
+  if (ok) bytes.assign(reinterpret_cast<const char*>(buf), size);
+  std::free(buf);
+  if (!ok) return Error{path + ": cannot encode JPEG: " + msg};
+  return write_file_atomic(path, bytes);
 }
 
 }  // namespace talkface::platform::face

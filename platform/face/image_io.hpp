@@ -27,4 +27,8 @@ core::Result<core::ImageRgba8> read_image(const std::string& path);
 /// Writes `image` as an 8-bit RGBA PNG. Overwrites an existing file.
 core::Status write_png(const std::string& path, const core::ImageRgba8& image);
 
+/// Writes `image` as a baseline JPEG (alpha dropped), quality 1..100. For tests and for faces
+/// whose keys are photographs.
+core::Status write_jpeg(const std::string& path, const core::ImageRgba8& image, int quality = 92);
+
 }  // namespace talkface::platform::face

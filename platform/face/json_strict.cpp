@@ -22,8 +22,10 @@ std::string_view face_issue_name(FaceIssue issue) {
     case FaceIssue::LabelMissing: return "label-missing";
     case FaceIssue::LabelDuplicate: return "label-duplicate";
     case FaceIssue::LabelUnknown: return "label-unknown";
+    case FaceIssue::PointOrder: return "point-order";
     case FaceIssue::ShapeType: return "shape-type";
     case FaceIssue::FoldOver: return "fold-over";
+    case FaceIssue::WarpInvalid: return "warp-invalid";
   }
   return "unknown";
 }
