@@ -18,3 +18,15 @@ talkface_warnings(talkface)
 install(TARGETS talkface RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # Run from the build tree, the binary finds its data in <build>/assets: make it first.
 add_dependencies(talkface talkface_lexicon talkface_lts_assets)
+
+# The kiosk's pure logic (config, state machine) as a library of its own, so that tests link it
+# without the devices.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TALKFACE_INIH REQUIRED IMPORTED_TARGET inih)
+add_library(talkface_app_logic STATIC app_config.cpp kiosk_state.cpp)
+add_library(talkface::app_logic ALIAS talkface_app_logic)
+target_include_directories(talkface_app_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(talkface_app_logic PUBLIC talkface::core PkgConfig::TALKFACE_INIH)
+target_include_directories(talkface_app_logic PUBLIC ${PROJECT_SOURCE_DIR}/platform)
+talkface_warnings(talkface_app_logic)
+target_link_libraries(talkface PRIVATE talkface::app_logic)

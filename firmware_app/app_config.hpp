@@ -1,0 +1,68 @@
+#pragma once
+/// \file app_config.hpp
+/// The kiosk's settings: /etc/talkface/talkface.conf (or --config FILE), an INI file whose every
+/// key docs/config.md documents, then command-line flags over it. Parsing is strict: an unknown
+/// section or key, or a value out of range, is an error that names the file, the line's key and
+/// the reason, so a typo never silently falls back to a default on an unattended kiosk.
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "talkface/core/result.hpp"
+
+namespace talkface::app {
+
+enum class DisplayBackend { Kms, Headless };
+enum class ButtonAction { SayOrRepeat, Say, Repeat, Clear, None };
+enum class FitMode { Fit, Fill };
+
+struct AppConfig {
+  // [display]
+  DisplayBackend display = DisplayBackend::Kms;
+  bool headless_fallback = false;  ///< no KMS display: run headless instead of failing
+  std::string drm_device;          ///< empty: the first card with a connected connector
+  std::string mode;                ///< "WxH[@Hz]"; empty: the connector's preferred mode
+  FitMode fit = FitMode::Fit;
+  // [input]
+  bool input_hid = true;
+  bool input_gpio = true;
+  bool input_stdin = false;
+  std::string layout = "us";       ///< XKB layout name
+  std::string layout_variant;
+  int repeat_delay_ms = 500;
+  int repeat_rate_hz = 30;
+  // [gpio]
+  std::string gpio_chip = "gpiochip0";  ///< name, path or label
+  std::string gpio_line = "17";         ///< offset or line name
+  bool gpio_active_low = true;
+  int debounce_ms = 20;
+  int long_press_ms = 800;
+  ButtonAction short_press = ButtonAction::SayOrRepeat;
+  ButtonAction long_press = ButtonAction::Clear;
+  // [face]
+  std::string face_dir;  ///< empty: the default face
+  // [speech]
+  double wpm = 165;
+  int max_chars = 1000;
+  int queue = 4;  ///< utterances waiting while one is spoken
+  // [caption]
+  std::string font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+  int font_px = 36;
+  // [idle]
+  bool blink = true;
+  double blink_min_s = 2.0;
+  double blink_max_s = 6.0;
+};
+
+/// Parses config text over `base` (defaults, or an earlier file). `name` labels errors.
+/// Every error found is reported, one per line of the message.
+core::Result<AppConfig> parse_config(std::string_view text, std::string_view name, AppConfig base = {});
+
+/// Parses a comma-separated input list ("hid,gpio,stdin") into the config.
+core::Status parse_input_list(std::string_view list, AppConfig& config);
+
+/// The default config file's path.
+inline constexpr const char* kDefaultConfigPath = "/etc/talkface/talkface.conf";
+
+}  // namespace talkface::app

@@ -1,0 +1,187 @@
+#include "kiosk_state.hpp"
+
+#include <cmath>
+
+namespace talkface::app {
+namespace {
+
+constexpr double kNoticeSeconds = 3.0;
+constexpr double kBlinkClose = 0.06, kBlinkHold = 0.04, kBlinkOpen = 0.10;  // seconds
+
+void append_utf8(std::string& out, char32_t c) {
+  if (c < 0x80) {
+    out += char(c);
+  } else if (c < 0x800) {
+    out += char(0xC0 | (c >> 6));
+    out += char(0x80 | (c & 0x3F));
+  } else if (c < 0x10000) {
+    out += char(0xE0 | (c >> 12));
+    out += char(0x80 | ((c >> 6) & 0x3F));
+    out += char(0x80 | (c & 0x3F));
+  } else {
+    out += char(0xF0 | (c >> 18));
+    out += char(0x80 | ((c >> 12) & 0x3F));
+    out += char(0x80 | ((c >> 6) & 0x3F));
+    out += char(0x80 | (c & 0x3F));
+  }
+}
+
+bool blank(std::string_view s) {
+  for (char c : s)
+    if (c != ' ') return false;
+  return true;
+}
+
+}  // namespace
+
+KioskState::KioskState(KioskOptions options, Speaker speaker)
+    : opt_(std::move(options)), speaker_(std::move(speaker)), rng_(opt_.seed ? opt_.seed : 1) {}
+
+KioskMode KioskState::mode() const {
+  if (speaking_) return KioskMode::Speaking;
+  return typed_.empty() ? KioskMode::Idle : KioskMode::Typing;
+}
+
+void KioskState::sync_typed() {
+  typed_utf8_.clear();
+  for (char32_t c : typed_) append_utf8(typed_utf8_, c);
+}
+
+void KioskState::set_notice(std::string text, double now) {
+  notice_ = std::move(text);
+  notice_until_ = now + kNoticeSeconds;
+}
+
+void KioskState::start(std::string text, double now) {
+  track_ = speaker_(text);
+  speaking_text_ = std::move(text);
+  last_said_ = speaking_text_;
+  speaking_ = true;
+  speech_start_ = now;
+  blink_start_ = -1;
+  ++spoken_count_;
+}
+
+void KioskState::submit(std::string text, double now) {
+  if (blank(text)) return;
+  if (!speaking_) {
+    start(std::move(text), now);
+    return;
+  }
+  if (queue_.size() >= opt_.queue_capacity) {
+    ++dropped_;
+    set_notice("Busy: " + std::to_string(opt_.queue_capacity) + " waiting, that one was dropped", now);
+    return;
+  }
+  queue_.push_back(std::move(text));
+}
+
+void KioskState::handle(const platform::InputEvent& e, double now) {
+  using Kind = platform::InputEvent::Kind;
+  last_key_time_ = now;
+  switch (e.kind) {
+    case Kind::Text:
+      if (e.text < 0x20 || e.text == 0x7F) break;  // control characters are not text
+      if (typed_.size() >= opt_.max_chars) {
+        set_notice("Text limit of " + std::to_string(opt_.max_chars) + " characters reached", now);
+        break;
+      }
+      typed_ += e.text;
+      sync_typed();
+      break;
+    case Kind::Key:
+      switch (e.key) {
+        case platform::Key::Enter: {
+          std::string text = typed_utf8_;
+          typed_.clear();
+          sync_typed();
+          submit(std::move(text), now);
+          break;
+        }
+        case platform::Key::Backspace:
+          if (!typed_.empty()) typed_.pop_back();
+          sync_typed();
+          break;
+        case platform::Key::Escape:
+          typed_.clear();
+          sync_typed();
+          break;
+        default:
+          break;  // cursor movement is not offered: the caption edits at its end only
+      }
+      break;
+    case Kind::Button: {
+      const ButtonAction a = e.press == platform::Press::Long ? opt_.long_press : opt_.short_press;
+      const bool have_text = !blank(typed_utf8_);
+      if (a == ButtonAction::Clear) {
+        typed_.clear();
+        sync_typed();
+      } else if ((a == ButtonAction::Say || a == ButtonAction::SayOrRepeat) && have_text) {
+        std::string text = typed_utf8_;
+        typed_.clear();
+        sync_typed();
+        submit(std::move(text), now);
+      } else if ((a == ButtonAction::Repeat || a == ButtonAction::SayOrRepeat) && !last_said_.empty()) {
+        submit(last_said_, now);
+      }
+      break;
+    }
+    case Kind::DeviceAdded:
+    case Kind::DeviceRemoved:
+      break;  // the typed text is kept whatever the keyboards do
+  }
+}
+
+float KioskState::blink_weight(double now) {
+  if (!opt_.blink) return 0;
+  auto next_interval = [&] {
+    rng_ ^= rng_ << 13;
+    rng_ ^= rng_ >> 17;
+    rng_ ^= rng_ << 5;
+    const double u = double(rng_) / 4294967296.0;
+    return opt_.blink_min_s + u * (opt_.blink_max_s - opt_.blink_min_s);
+  };
+  if (next_blink_ < 0) next_blink_ = now + next_interval();
+  if (blink_start_ < 0 && now >= next_blink_) blink_start_ = now;
+  if (blink_start_ < 0) return 0;
+  const double t = now - blink_start_;
+  if (t >= kBlinkClose + kBlinkHold + kBlinkOpen) {
+    blink_start_ = -1;
+    next_blink_ = now + next_interval();
+    return 0;
+  }
+  if (t < kBlinkClose) return float(t / kBlinkClose);
+  if (t < kBlinkClose + kBlinkHold) return 1.f;
+  return float(1.0 - (t - kBlinkClose - kBlinkHold) / kBlinkOpen);
+}
+
+KioskFrame KioskState::frame(double now) {
+  // An utterance that has ended gives way to the next in the queue, which starts where the
+  // last one ended so that queued speech keeps its rhythm.
+  while (speaking_ && now - speech_start_ >= track_.duration()) {
+    const double ended = speech_start_ + track_.duration();
+    speaking_ = false;
+    if (!queue_.empty()) {
+      std::string next = std::move(queue_.front());
+      queue_.pop_front();
+      start(std::move(next), ended);
+    }
+  }
+  KioskFrame f;
+  f.mode = mode();
+  f.typed = typed_utf8_;
+  f.queued = queue_.size();
+  f.cursor_on = std::fmod(now - last_key_time_, 1.0) < 0.5;  // solid while typing, then blinks
+  if (speaking_) {
+    f.sample = track_.sample(now - speech_start_);
+    f.spoken = speaking_text_;
+    next_blink_ = -1;  // blink again some time after speech ends
+  } else {
+    f.sample = {core::Viseme::CM, core::Viseme::CM, 0.f};
+    f.blink = blink_weight(now);
+  }
+  if (now < notice_until_) f.notice = notice_;
+  return f;
+}
+
+}  // namespace talkface::app

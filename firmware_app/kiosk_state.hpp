@@ -1,0 +1,90 @@
+#pragma once
+/// \file kiosk_state.hpp
+/// The kiosk's state machine: idle → typing → speaking → idle. Pure: it sees InputEvents and
+/// times (seconds on the app's clock, which page flips drive on KMS and the frame index drives
+/// headless), and says what to draw. Typing during speech composes the next utterance; Enter
+/// queues it (bounded; a drop is said on screen). The idle face rests at CM and blinks when the
+/// face has a blink key.
+
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <string>
+#include <string_view>
+
+#include "app_config.hpp"
+#include "input/input_event.hpp"
+#include "talkface/core/track.hpp"
+
+namespace talkface::app {
+
+enum class KioskMode : std::uint8_t { Idle, Typing, Speaking };
+
+/// What to draw at one instant. The views stay valid until the next call into KioskState.
+struct KioskFrame {
+  KioskMode mode = KioskMode::Idle;
+  core::TrackSample sample;     ///< keys and blend of the speech track (CM at rest)
+  float blink = 0;              ///< 0..1: how far the eyes are closed (blink key weight)
+  std::string_view spoken;      ///< the utterance being said (Speaking)
+  std::string_view typed;       ///< the text being typed, shown with a cursor
+  bool cursor_on = false;       ///< the cursor's blink phase
+  std::string_view notice;      ///< a short message (dropped utterance, text limit), or empty
+  std::size_t queued = 0;       ///< utterances waiting
+};
+
+struct KioskOptions {
+  std::size_t queue_capacity = 4;
+  std::size_t max_chars = 1000;
+  ButtonAction short_press = ButtonAction::SayOrRepeat;
+  ButtonAction long_press = ButtonAction::Clear;
+  bool blink = true;  ///< only when the face has a blink key
+  double blink_min_s = 2.0;
+  double blink_max_s = 6.0;
+  std::uint32_t seed = 1;  ///< blink intervals are pseudo-random but reproducible
+};
+
+/// Turns text into a track (the speech pipeline, or a stand-in in tests).
+using Speaker = std::function<core::Track(std::string_view utf8)>;
+
+class KioskState {
+ public:
+  KioskState(KioskOptions options, Speaker speaker);
+
+  /// Applies one input event at time `now`.
+  void handle(const platform::InputEvent& event, double now);
+
+  /// Advances to time `now` (ends utterances, starts queued ones, schedules blinks) and says
+  /// what to draw. `now` must not go backwards.
+  KioskFrame frame(double now);
+
+  KioskMode mode() const;
+  const std::string& typed_utf8() const { return typed_utf8_; }
+  std::size_t dropped() const { return dropped_; }
+  /// Counts the utterances begun, for tests and logs.
+  std::size_t spoken_count() const { return spoken_count_; }
+
+ private:
+  void submit(std::string text, double now);  // say now, or queue
+  void start(std::string text, double now);
+  void set_notice(std::string text, double now);
+  void sync_typed();
+  float blink_weight(double now);
+
+  KioskOptions opt_;
+  Speaker speaker_;
+  std::u32string typed_;
+  std::string typed_utf8_;
+  std::deque<std::string> queue_;
+  std::string speaking_text_, last_said_;
+  core::Track track_;
+  bool speaking_ = false;
+  double speech_start_ = 0;
+  std::string notice_;
+  double notice_until_ = 0;
+  double last_key_time_ = 0;
+  double next_blink_ = -1, blink_start_ = -1;
+  std::uint32_t rng_;
+  std::size_t dropped_ = 0, spoken_count_ = 0;
+};
+
+}  // namespace talkface::app

@@ -1,0 +1,132 @@
+#include "app_config.hpp"
+
+#include <gtest/gtest.h>
+
+namespace talkface::app {
+namespace {
+
+TEST(AppConfigTest, EveryKeyParses) {
+  const char* text = R"(# a kiosk
+[display]
+backend = headless
+headless_fallback = yes
+device = /dev/dri/card1
+mode = 1280x720@60
+fit = fill
+[input]
+sources = hid, stdin
+layout = de
+variant = nodeadkeys
+repeat_delay_ms = 400
+repeat_rate_hz = 25
+[gpio]
+chip = pinctrl-bcm2711
+line = BUTTON
+active_low = false
+debounce_ms = 30
+long_press_ms = 1000
+short_press = say
+long_press = none
+[face]
+dir = /srv/faces/anna
+[speech]
+wpm = 150.5
+max_chars = 500
+queue = 2
+[caption]
+font = /usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf
+size_px = 48
+[idle]
+blink = off
+blink_min_s = 3
+blink_max_s = 8
+)";
+  auto r = parse_config(text, "kiosk.conf");
+  ASSERT_TRUE(r) << r.error().message;
+  const AppConfig& c = r.value();
+  EXPECT_EQ(c.display, DisplayBackend::Headless);
+  EXPECT_TRUE(c.headless_fallback);
+  EXPECT_EQ(c.drm_device, "/dev/dri/card1");
+  EXPECT_EQ(c.mode, "1280x720@60");
+  EXPECT_EQ(c.fit, FitMode::Fill);
+  EXPECT_TRUE(c.input_hid);
+  EXPECT_FALSE(c.input_gpio);
+  EXPECT_TRUE(c.input_stdin);
+  EXPECT_EQ(c.layout, "de");
+  EXPECT_EQ(c.layout_variant, "nodeadkeys");
+  EXPECT_EQ(c.repeat_delay_ms, 400);
+  EXPECT_EQ(c.repeat_rate_hz, 25);
+  EXPECT_EQ(c.gpio_chip, "pinctrl-bcm2711");
+  EXPECT_EQ(c.gpio_line, "BUTTON");
+  EXPECT_FALSE(c.gpio_active_low);
+  EXPECT_EQ(c.debounce_ms, 30);
+  EXPECT_EQ(c.long_press_ms, 1000);
+  EXPECT_EQ(c.short_press, ButtonAction::Say);
+  EXPECT_EQ(c.long_press, ButtonAction::None);
+  EXPECT_EQ(c.face_dir, "/srv/faces/anna");
+  EXPECT_DOUBLE_EQ(c.wpm, 150.5);
+  EXPECT_EQ(c.max_chars, 500);
+  EXPECT_EQ(c.queue, 2);
+  EXPECT_EQ(c.font_px, 48);
+  EXPECT_FALSE(c.blink);
+  EXPECT_DOUBLE_EQ(c.blink_max_s, 8);
+}
+
+TEST(AppConfigTest, EmptyTextKeepsDefaults) {
+  auto r = parse_config("", "empty.conf");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r.value().display, DisplayBackend::Kms);
+  EXPECT_EQ(r.value().queue, 4);
+  EXPECT_EQ(r.value().debounce_ms, 20);
+  EXPECT_EQ(r.value().long_press_ms, 800);
+}
+
+struct BadCase {
+  const char* text;
+  const char* expect;  // a part of the message
+};
+
+const BadCase kBad[] = {
+    {"[display]\nbackend = x11\n", "bad.conf: [display] backend = 'x11': must be kms or headless"},
+    {"[display]\nbrightness = 3\n", "bad.conf: [display] brightness = '3': unknown key"},
+    {"[sound]\nvolume = 3\n", "unknown section [sound]"},
+    {"[speech]\nwpm = fast\n", "[speech] wpm = 'fast': must be a number from 60 to 400"},
+    {"[speech]\nwpm = 1000\n", "must be a number from 60 to 400"},
+    {"[speech]\nqueue = -1\n", "[speech] queue = '-1': must be a whole number from 0 to 64"},
+    {"[speech]\nmax_chars = 12abc\n", "must be a whole number from 1 to 100000"},
+    {"[gpio]\nactive_low = maybe\n", "must be true or false"},
+    {"[gpio]\nshort_press = dance\n", "must be say-or-repeat, say, repeat, clear or none"},
+    {"[input]\nsources = hid,mouse\n", "unknown input 'mouse'"},
+    {"[idle]\nblink_min_s = 9\nblink_max_s = 3\n", "blink_min_s is above blink_max_s"},
+    {"[display\nbackend = kms\n", "bad.conf:1: not a section"},
+    {"just words\n", "bad.conf:1: not a section, key = value or comment"},
+};
+
+TEST(AppConfigTest, BadValuesNameFileKeyAndReason) {
+  for (const auto& c : kBad) {
+    auto r = parse_config(c.text, "bad.conf");
+    ASSERT_FALSE(r) << c.text;
+    EXPECT_NE(r.error().message.find(c.expect), std::string::npos) << c.text << "\n got: " << r.error().message;
+  }
+}
+
+TEST(AppConfigTest, EveryErrorIsReported) {
+  auto r = parse_config("[speech]\nwpm = 1\nqueue = 999\n[display]\nfit = stretch\n", "multi.conf");
+  ASSERT_FALSE(r);
+  const std::string& m = r.error().message;
+  EXPECT_NE(m.find("wpm"), std::string::npos);
+  EXPECT_NE(m.find("queue"), std::string::npos);
+  EXPECT_NE(m.find("fit"), std::string::npos);
+}
+
+TEST(AppConfigTest, LaterFilesOverrideEarlier) {
+  auto base = parse_config("[speech]\nwpm = 120\nqueue = 2\n", "a.conf");
+  ASSERT_TRUE(base);
+  auto over = parse_config("[speech]\nwpm = 200\n", "b.conf", base.value());
+  ASSERT_TRUE(over);
+  EXPECT_DOUBLE_EQ(over.value().wpm, 200);
+  EXPECT_EQ(over.value().queue, 2);
+}
+
+}  // namespace
+}  // namespace talkface::app
