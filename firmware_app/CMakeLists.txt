@@ -4,6 +4,7 @@ find_package(nlohmann_json REQUIRED)
 
 add_executable(talkface
   cmd_phonemes.cpp
+  cmd_render.cpp
   cmd_track.cpp
   data_paths.cpp
   main.cpp
@@ -18,6 +19,9 @@ talkface_warnings(talkface)
 install(TARGETS talkface RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # Run from the build tree, the binary finds its data in <build>/assets: make it first.
 add_dependencies(talkface talkface_lexicon talkface_lts_assets)
+# talkface render: headless GLES2 (or CPU) frames of a face to Y4M/PNG.
+target_link_libraries(talkface PRIVATE talkface::platform_render talkface::platform_video talkface::platform_face)
+add_dependencies(talkface talkface_default_face)
 
 # The kiosk's pure logic (config, state machine) as a library of its own, so that tests link it
 # without the devices.

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -20,6 +21,7 @@
 #include "exit_codes.hpp"
 #include "face/face_loader.hpp"
 #include "render/frame_source.hpp"
+#include "talkface/core/frame_sampler.hpp"
 #include "text_input.hpp"
 #include "video/contact_sheet.hpp"
 #include "video/png_writer.hpp"
@@ -116,8 +118,9 @@ int cmd_render(int argc, char** argv) {
     return kExitData;
   }
   const platform::render::RenderFace& rf = prepared.value();
+  std::array<int, core::kVisemeCount> key_of_viseme{};
   for (int v = 0; v < core::kVisemeCount; ++v)
-    if (platform::render::key_of(rf.face, core::Viseme(v)) < 0) {
+    if ((key_of_viseme[std::size_t(v)] = platform::render::key_of(rf.face, core::Viseme(v))) < 0) {
       std::fprintf(stderr, "talkface render: face %s has no key %s\n", face_dir.c_str(),
                    std::string(core::viseme_name(core::Viseme(v))).c_str());
       return kExitData;
@@ -167,13 +170,21 @@ int cmd_render(int argc, char** argv) {
 
   const bool progress = isatty(STDERR_FILENO) != 0;
   core::ImageRgba8 frame;
+  core::FrameSampler sampler(rf.bank);
+  core::FrameDescription desc;
   std::size_t next_tile = 0;
   for (int i = 0; i < frames; ++i) {
     const double t = double(i) / double(a.fps);
     const core::TrackSample s = track.sample(t);
-    const auto bf = platform::gl::two_key_frame(platform::render::key_of(rf.face, s.a),
-                                                platform::render::key_of(rf.face, s.b), s.c);
-    if (auto st = src.render(bf, frame); !st) {
+    const core::FrameState fs{std::uint16_t(key_of_viseme[std::size_t(s.a)]),
+                              std::uint16_t(key_of_viseme[std::size_t(s.b)]),
+                              std::uint16_t(std::lround(std::clamp(s.c, 0.0f, 1.0f) * float(core::kQ15One)))};
+    if (!sampler.describe(fs, desc)) {
+      std::fprintf(stderr, "%stalkface render: frame %d: the sampler refused keys %d, %d at c = %.3f\n",
+                   progress ? "\n" : "", i, int(fs.key_a), int(fs.key_b), double(s.c));
+      return kExitFailure;
+    }
+    if (auto st = src.render(desc, frame); !st) {
       std::fprintf(stderr, "%stalkface render: frame %d: %s\n", progress ? "\n" : "", i, st.error.message.c_str());
       return a.renderer == "cpu" ? kExitFailure : kExitDisplay;
     }

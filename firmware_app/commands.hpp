@@ -7,6 +7,8 @@ namespace talkface::app {
 
 int cmd_phonemes(int argc, char** argv);
 int cmd_track(int argc, char** argv);
+/// render --text TEXT --out FILE.y4m [...] (cmd_render.cpp): headless video of a face saying TEXT.
+int cmd_render(int argc, char** argv);
 /// check-face DIR [--contact-sheet FILE.png] [--points] (cmd_check_face.cpp).
 int cmd_check_face(int argc, char** argv);
 
