@@ -3,6 +3,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
 add_executable(talkface
+  cmd_check_face.cpp
   cmd_phonemes.cpp
   cmd_render.cpp
   cmd_track.cpp
