@@ -65,3 +65,27 @@ add_library(talkface_platform_render STATIC render/frame_source.cpp)
 add_library(talkface::platform_render ALIAS talkface_platform_render)
 target_include_directories(talkface_platform_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(talkface_platform_render PUBLIC talkface::core talkface::platform_gl)
+
+# Input: HID keyboards (hidapi, hidraw backend; layouts through libxkbcommon), the GPIO button
+# (libgpiod v1), standard input and scripts, behind InputHub and the one InputEvent type
+# (docs/input.md). Descriptor parsing, decoding, layouts, repeat and debounce are pure and
+# tested without devices.
+pkg_check_modules(TALKFACE_INPUT REQUIRED IMPORTED_TARGET hidapi-hidraw libgpiod xkbcommon)
+add_library(talkface_platform_input STATIC
+  input/button_debouncer.cpp
+  input/gpio_button_source.cpp
+  input/hid_key_decoder.cpp
+  input/hid_keyboard.cpp
+  input/hid_keyboard_source.cpp
+  input/hid_report_descriptor.cpp
+  input/hid_usage_table.cpp
+  input/input_hub.cpp
+  input/key_repeat.cpp
+  input/keyboard_layout.cpp
+  input/script_source.cpp
+  input/stdin_source.cpp
+)
+add_library(talkface::platform_input ALIAS talkface_platform_input)
+target_include_directories(talkface_platform_input PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(talkface_platform_input PUBLIC talkface::core PRIVATE PkgConfig::TALKFACE_INPUT)
+talkface_warnings(talkface_platform_input)

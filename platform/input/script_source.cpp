@@ -1,0 +1,125 @@
+#include "input/script_source.hpp"
+
+#include <charconv>
+#include <cstring>
+#include <limits>
+#include <string>
+
+#include "input/stdin_source.hpp"
+
+namespace talkface::platform::input {
+namespace {
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  return s;
+}
+
+std::string_view next_word(std::string_view& s) {
+  s = trim(s);
+  std::size_t n = 0;
+  while (n < s.size() && s[n] != ' ' && s[n] != '\t') ++n;
+  std::string_view w = s.substr(0, n);
+  s.remove_prefix(n);
+  return w;
+}
+
+bool parse_seconds(std::string_view w, double* out) {
+  const auto [p, ec] = std::from_chars(w.data(), w.data() + w.size(), *out);
+  return ec == std::errc() && p == w.data() + w.size() && *out >= 0 && *out < 1e7;
+}
+
+struct KeyName {
+  const char* name;
+  Key key;
+};
+constexpr KeyName kKeys[] = {
+    {"enter", Key::Enter}, {"backspace", Key::Backspace}, {"escape", Key::Escape},
+    {"delete", Key::Delete}, {"left", Key::Left}, {"right", Key::Right},
+    {"home", Key::Home}, {"end", Key::End}, {"tab", Key::Tab},
+};
+
+}  // namespace
+
+core::Result<std::vector<InputEvent>> parse_input_script(std::string_view text) {
+  std::vector<InputEvent> events;
+  double pace = 0.1, last = 0;
+  int line_no = 0;
+  while (!text.empty()) {
+    const std::size_t nl = text.find('\n');
+    std::string_view line = text.substr(0, nl);
+    text.remove_prefix(nl == std::string_view::npos ? text.size() : nl + 1);
+    ++line_no;
+    line = trim(line);
+    if (line.empty() || line.front() == '#') continue;
+    auto fail = [&](const std::string& why) {
+      return core::Error{"script line " + std::to_string(line_no) + ": " + why};
+    };
+    std::string_view rest = line;
+    const std::string_view first = next_word(rest);
+    if (first == "pace") {
+      if (!parse_seconds(trim(rest), &pace)) return fail("pace needs seconds, got '" + std::string(trim(rest)) + "'");
+      continue;
+    }
+    double t = 0;
+    if (!parse_seconds(first, &t)) return fail("expected a time in seconds, got '" + std::string(first) + "'");
+    if (t < last) return fail("time " + std::string(first) + " goes backwards");
+    const std::string_view action = next_word(rest);
+    const std::string_view arg = trim(rest);
+    if (action == "type") {
+      if (arg.empty()) return fail("type needs text");
+      EventQueue q(arg.size() + 1);  // at most one event per byte
+      Utf8KeyDecoder decoder;
+      decoder.feed(arg.data(), arg.size(), 0, q);
+      InputEvent e;
+      for (std::size_t k = 0; q.pop(&e); ++k) {
+        e.time = t + static_cast<double>(k) * pace;
+        last = e.time;
+        events.push_back(e);
+      }
+      continue;
+    }
+    InputEvent e;
+    e.time = t;
+    if (action == "key") {
+      bool found = false;
+      for (const KeyName& k : kKeys)
+        if (arg == k.name) {
+          e.kind = InputEvent::Kind::Key;
+          e.key = k.key;
+          found = true;
+        }
+      if (!found) return fail("unknown key '" + std::string(arg) + "'");
+    } else if (action == "button") {
+      e.kind = InputEvent::Kind::Button;
+      if (arg == "short") e.press = Press::Short;
+      else if (arg == "long") e.press = Press::Long;
+      else return fail("button needs short or long, got '" + std::string(arg) + "'");
+    } else {
+      return fail("unknown action '" + std::string(action) + "' (type, key, button)");
+    }
+    last = t;
+    events.push_back(e);
+  }
+  return events;
+}
+
+ScriptSource::ScriptSource(std::vector<InputEvent> events, double start)
+    : events_(std::move(events)), start_(start) {
+  for (InputEvent& e : events_) e.time += start_;
+}
+
+void ScriptSource::poll(double now, EventQueue& out) {
+  // A script waits for room rather than losing events: a full queue delays it.
+  while (next_ < events_.size() && events_[next_].time <= now && out.size() < out.capacity())
+    out.push(events_[next_++]);
+}
+
+double ScriptSource::next_wakeup(double) const {
+  return finished() ? std::numeric_limits<double>::infinity() : events_[next_].time;
+}
+
+double ScriptSource::end_time() const { return events_.empty() ? start_ : events_.back().time; }
+
+}  // namespace talkface::platform::input

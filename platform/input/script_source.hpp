@@ -1,0 +1,46 @@
+#pragma once
+/// \file script_source.hpp
+/// ScriptSource: a timed list of InputEvents released as the clock passes their times, so the
+/// whole app runs headless and in tests without devices. parse_input_script() reads the text
+/// form:
+///
+///     # seconds  action  argument           (blank lines and lines starting with # skipped)
+///     pace 0.1                              seconds between the characters of `type`
+///     0.5  type   hello world               one Text event per character, `pace` apart
+///     1.8  key    enter                     enter backspace escape delete left right home end tab
+///     2.0  button short                     short | long
+///
+/// Times are seconds from the start of the run and must not go backwards (a `type` line's
+/// last character counts as its time).
+
+#include <cstddef>
+#include <string_view>
+#include <vector>
+
+#include "input/input_source.hpp"
+#include "talkface/core/result.hpp"
+
+namespace talkface::platform::input {
+
+/// Parses a script; errors name the line number and what is wrong ("script line 3: unknown
+/// key 'entr'").
+core::Result<std::vector<InputEvent>> parse_input_script(std::string_view text);
+
+class ScriptSource final : public InputSource {
+ public:
+  /// `events` in time order; `start` is added to every time (the app's clock at the start).
+  explicit ScriptSource(std::vector<InputEvent> events, double start = 0);
+  void poll(double now, EventQueue& out) override;
+  double next_wakeup(double now) const override;
+  /// True once every event was delivered.
+  bool finished() const { return next_ == events_.size(); }
+  /// The time of the last event (start included); start when empty.
+  double end_time() const;
+
+ private:
+  std::vector<InputEvent> events_;
+  std::size_t next_ = 0;
+  double start_;
+};
+
+}  // namespace talkface::platform::input
