@@ -29,11 +29,21 @@ section() {
     awk -v want="[$1]" '/^\[/{on=($0==want); next} on && NF'
 }
 
+# The target list, plus the native list's architecture-specific libraries it lacks.
+mapfile -t targets < <(section target)
+while read -r p; do
+  case " ${targets[*]} " in *" $p "*) continue ;; esac
+  if apt-cache show --no-all-versions "$p" 2>/dev/null | grep -qx 'Multi-Arch: same'; then
+    echo "install-cross: $p (scripts/debian-packages.txt) is not in $(basename "$list"): installing it too"
+    targets+=("$p")
+  fi
+done < <(sed -e 's/#.*//' -e 's/[[:space:]]//g' "$here/debian-packages.txt" | grep '^lib')
+
 wanted=()
 for arch in "${archs[@]}"; do
   t=$(triplet "$arch")
   while read -r p; do wanted+=("${p//@/$t}"); done < <(section host)
-  while read -r p; do wanted+=("$p:$arch"); done < <(section target)
+  for p in "${targets[@]}"; do wanted+=("$p:$arch"); done
 done
 # Unique, keeping order.
 mapfile -t wanted < <(printf '%s\n' "${wanted[@]}" | awk '!seen[$0]++')
