@@ -89,3 +89,10 @@ add_library(talkface::platform_input ALIAS talkface_platform_input)
 target_include_directories(talkface_platform_input PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(talkface_platform_input PUBLIC talkface::core PRIVATE PkgConfig::TALKFACE_INPUT)
 talkface_warnings(talkface_platform_input)
+
+# Captions: word wrapping and the caption band (FreeType through video's TextPainter).
+add_library(talkface_platform_caption STATIC caption/caption_layout.cpp caption/caption_painter.cpp)
+add_library(talkface::platform_caption ALIAS talkface_platform_caption)
+target_include_directories(talkface_platform_caption PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(talkface_platform_caption PUBLIC talkface::core talkface::platform_video)
+talkface_warnings(talkface_platform_caption)

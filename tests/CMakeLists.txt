@@ -82,3 +82,15 @@ add_dependencies(gl_vs_cpu_gl_test talkface_default_face)
 talkface_test(app_config_test app/app_config_test.cpp LIBS talkface::app_logic)
 talkface_test(kiosk_state_test app/kiosk_state_test.cpp LIBS talkface::app_logic)
 talkface_test(input_script_test app/input_script_test.cpp LIBS talkface::app_logic)
+
+talkface_test(caption_test platform/caption_test.cpp LIBS talkface::platform_caption)
+# KMS display: mode requests and choice, the flip clock (pure); open's errors with no display.
+talkface_test(kms_mode_test platform/kms_mode_test.cpp platform/flip_clock_test.cpp LIBS talkface::platform_kms)
+talkface_test(kms_display_test platform/kms_display_test.cpp LIBS talkface::platform_kms)
+
+# Input (platform/input): descriptors and report streams, layouts, repeat and debounce tables
+# (pure); the device layer failing cleanly with no /dev/hidraw* or /dev/gpiochip*; InputHub.
+talkface_test(input_test platform/hid_report_descriptor_test.cpp platform/keyboard_layout_test.cpp
+  platform/key_repeat_test.cpp platform/button_debouncer_test.cpp platform/input_hub_test.cpp
+  LIBS talkface::platform_input)
+# end input tests

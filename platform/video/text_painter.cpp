@@ -3,6 +3,8 @@
 
 #include "video/text_painter.hpp"
 
+#include "talkface/core/utf8.hpp"
+
 #include <ft2build.h>
 #include FT_FREETYPE_H
 
@@ -23,9 +25,10 @@ struct TextPainter::Impl {
     if (library) FT_Done_FreeType(library);
   }
   // FT_Load_Char changes the face's glyph slot; the painter's methods are logically const.
-  FT_GlyphSlot load(char c) const {
-    const unsigned long code = static_cast<unsigned char>(c) < 0x80 ? static_cast<unsigned char>(c) : '?';
-    if (FT_Load_Char(face, code, FT_LOAD_RENDER) != 0) return nullptr;
+  FT_GlyphSlot load(char32_t c) const {
+    // A code point the font lacks draws as '?', not as the font's empty "missing" box.
+    const FT_UInt index = FT_Get_Char_Index(face, c);
+    if (FT_Load_Glyph(face, index != 0 ? index : FT_Get_Char_Index(face, '?'), FT_LOAD_RENDER) != 0) return nullptr;
     return face->glyph;
   }
 };
@@ -47,7 +50,7 @@ core::Result<TextPainter> TextPainter::open(const std::string& font_path, int pi
 
 int TextPainter::text_width(std::string_view text) const {
   long w = 0;
-  for (char c : text)
+  for (char32_t c : core::decode_utf8_lossy(text))
     if (FT_GlyphSlot g = impl_->load(c)) w += g->advance.x;
   return static_cast<int>(w >> 6);
 }
@@ -58,7 +61,7 @@ int TextPainter::line_height() const { return static_cast<int>(impl_->face->size
 void TextPainter::draw(core::ImageRgba8& image, int x, int baseline, std::string_view text, std::uint32_t rgb) const {
   const int cr = int(rgb >> 16) & 255, cg = int(rgb >> 8) & 255, cb = int(rgb) & 255;
   long pen = long(x) << 6;
-  for (char c : text) {
+  for (char32_t c : core::decode_utf8_lossy(text)) {
     FT_GlyphSlot g = impl_->load(c);
     if (!g) continue;
     const FT_Bitmap& bm = g->bitmap;

@@ -25,7 +25,8 @@ class TextPainter {
   TextPainter& operator=(TextPainter&&) noexcept;
   ~TextPainter();
 
-  /// Width in pixels of `text` (UTF-8; only code points < 0x80 are decoded, others draw as '?').
+  /// Width in pixels of `text` (UTF-8, repaired as core::decode_utf8_lossy does; code points the
+  /// font lacks draw as '?').
   int text_width(std::string_view text) const;
   /// Distance from the top of a line to its baseline, in pixels.
   int ascent() const;
