@@ -66,6 +66,22 @@ add_library(talkface::platform_render ALIAS talkface_platform_render)
 target_include_directories(talkface_platform_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(talkface_platform_render PUBLIC talkface::core talkface::platform_gl)
 
+# KMS display: DRM device and output selection, mode choice (pure, kms_mode), atomic
+# modesetting with the legacy API as fallback, GBM surface and EGL on GBM, page-flip clock
+# (docs/display.md). Public header kms_display.hpp includes no libdrm/GBM headers.
+pkg_check_modules(TALKFACE_KMS REQUIRED IMPORTED_TARGET libdrm gbm)
+add_library(talkface_platform_kms STATIC
+  display/drm_device.cpp
+  display/gbm_egl.cpp
+  display/kms_atomic.cpp
+  display/kms_display.cpp
+  display/kms_mode.cpp
+)
+add_library(talkface::platform_kms ALIAS talkface_platform_kms)
+target_include_directories(talkface_platform_kms PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(talkface_platform_kms PUBLIC talkface::core talkface::platform_gl PRIVATE PkgConfig::TALKFACE_KMS)
+talkface_warnings(talkface_platform_kms)
+
 # Input: HID keyboards (hidapi, hidraw backend; layouts through libxkbcommon), the GPIO button
 # (libgpiod v1), standard input and scripts, behind InputHub and the one InputEvent type
 # (docs/input.md). Descriptor parsing, decoding, layouts, repeat and debounce are pure and
