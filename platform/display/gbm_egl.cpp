@@ -128,6 +128,9 @@ core::Result<std::unique_ptr<GbmEgl>> GbmEgl::create(const GbmEglRequest& req) {
     std::string how;
     std::vector<std::uint64_t> mods;
     if (req.plane_id != 0 && req.fb_modifiers) mods = plane_modifiers(req.fd, req.plane_id, format);
+    // A plane that scans out linear buffers only (vkms, simple display controllers) gains
+    // nothing from an explicit list, and Mesa's software GBM refuses one with a warning.
+    if (mods.size() == 1 && mods[0] == DRM_FORMAT_MOD_LINEAR) mods.clear();
     if (!mods.empty()) {
       g->surface_ = gbm_surface_create_with_modifiers(g->device_, static_cast<std::uint32_t>(req.width),
                                                       static_cast<std::uint32_t>(req.height), format,
