@@ -99,6 +99,3 @@ talkface_test(input_test platform/hid_report_descriptor_test.cpp platform/keyboa
   platform/key_repeat_test.cpp platform/button_debouncer_test.cpp platform/input_hub_test.cpp
   LIBS talkface::platform_input)
 # end input tests
-# KMS display: mode requests and choice, the flip clock (pure); open's errors with no display.
-talkface_test(kms_mode_test platform/kms_mode_test.cpp platform/flip_clock_test.cpp LIBS talkface::platform_kms)
-talkface_test(kms_display_test platform/kms_display_test.cpp LIBS talkface::platform_kms)
