@@ -91,6 +91,13 @@ const std::vector<CorruptCase> kCorrupt{
        reseal(b);
      },
      "graphone 5 out of range"},
+    {"graphones out of letter order",  // the decoder relies on each letter chunk being one id range
+     [](auto& b) {
+       for (int i = 0; i < 4; ++i)
+         std::swap(b[lts_format::kHeaderSize + 4 * 2 + i], b[lts_format::kHeaderSize + 4 * 300 + i]);
+       reseal(b);
+     },
+     "graphones not sorted by their letters"},
     {"child range past the end",
      [](auto& b) {
        put32(b, b.size() - 8, 0xFFFFFFu);

@@ -12,7 +12,9 @@
 ///         28   u32      reserved, 0
 ///         32   G x u8[4] graphones: letter1, letter2, phone1, phone2
 ///                        (letters 1..26 = a..z, 27 = apostrophe, 0 = none;
-///                         phones 1..39 = Phoneme + 1, 0 = none)
+///                         phones 1..39 = Phoneme + 1, 0 = none);
+///                        real graphones sorted by (letter1, letter2), at most 64 sharing
+///                        the same letters (the decoder takes each letter chunk as one id range)
 ///              N x u16  token (graphone id) of each node
 ///              N x u16  cost of the node's n-gram, -log10 p(token | parent history) * scale
 ///              N x u16  backoff cost of the node as a history, -log10 bow * scale
