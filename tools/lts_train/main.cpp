@@ -28,6 +28,7 @@ struct Options {
   std::string dict, out, heldout_out;
   bool exclude_heldout = false;
   bool variants = true;  ///< train on every pronunciation, not only the first
+  bool reverse = false;  ///< model the graphone sequences right to left (for rescoring)
   AlignerOptions align;
   NgramOptions ngram;
 
@@ -38,7 +39,7 @@ struct Options {
                "talkface-lts-train: %s\n"
                "usage: talkface-lts-train --dict FILE --out FILE [--exclude-heldout --heldout-out FILE]\n"
                "       [--order N] [--min-count K:C,...] [--iterations N] [--threads N]\n"
-               "       [--penalty P] [--two-two] [--first-only]\n",
+               "       [--penalty P] [--two-two] [--first-only] [--reverse]\n",
                why);
   std::exit(2);
 }
@@ -60,6 +61,7 @@ Options parse(int argc, char** argv) {
     else if (a == "--heldout-out") o.heldout_out = next();
     else if (a == "--exclude-heldout") o.exclude_heldout = true;
     else if (a == "--first-only") o.variants = false;
+    else if (a == "--reverse") o.reverse = true;
     else if (a == "--two-two") o.align.allow_two_two = true;
     else if (a == "--order") o.ngram.order = std::stoi(next());
     else if (a == "--iterations") o.align.iterations = std::stoi(next());
@@ -143,7 +145,7 @@ int run(const Options& o) {
   auto usable = [&] {
     std::vector<std::vector<std::uint16_t>> u;
     for (const auto& s : seqs)
-      if (!s.empty()) u.push_back(s);
+      if (!s.empty()) u.push_back(o.reverse ? std::vector<std::uint16_t>(s.rbegin(), s.rend()) : s);
     return u;
   };
   const auto t1 = std::chrono::steady_clock::now();
