@@ -6,8 +6,10 @@ add_executable(talkface
   cmd_check_face.cpp
   cmd_phonemes.cpp
   cmd_render.cpp
+  cmd_run.cpp
   cmd_track.cpp
   data_paths.cpp
+  face_setup.cpp
   main.cpp
   speech_pipeline.cpp
   text_input.cpp
@@ -35,3 +37,5 @@ target_link_libraries(talkface_app_logic PUBLIC talkface::core PkgConfig::TALKFA
 target_include_directories(talkface_app_logic PUBLIC ${PROJECT_SOURCE_DIR}/platform)
 talkface_warnings(talkface_app_logic)
 target_link_libraries(talkface PRIVATE talkface::app_logic)
+# talkface run: the kiosk (KMS display, input hub, captions).
+target_link_libraries(talkface PRIVATE talkface::platform_kms talkface::platform_input talkface::platform_caption)

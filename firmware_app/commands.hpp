@@ -11,5 +11,7 @@ int cmd_track(int argc, char** argv);
 int cmd_render(int argc, char** argv);
 /// check-face DIR [--contact-sheet FILE.png] [--points] (cmd_check_face.cpp).
 int cmd_check_face(int argc, char** argv);
+/// run [--display kms|headless] [...] (cmd_run.cpp): the kiosk.
+int cmd_run(int argc, char** argv);
 
 }  // namespace talkface::app

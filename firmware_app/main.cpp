@@ -19,6 +19,7 @@ const Command kCommands[] = {
     {"phonemes", talkface::app::cmd_phonemes, "print the phonemes of each word of a text"},
     {"track", talkface::app::cmd_track, "print the timed viseme track of a text (JSON or TSV)"},
     {"render", talkface::app::cmd_render, "render a face saying a text to a Y4M video (headless)"},
+    {"run", talkface::app::cmd_run, "run the kiosk: full screen on KMS, or headless with a script"},
     {"check-face", talkface::app::cmd_check_face, "check a face folder and draw its contact sheet"},
 };
 

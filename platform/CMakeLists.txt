@@ -15,6 +15,7 @@ add_library(talkface_platform_gl STATIC
   gl/gl_handles.cpp
   gl/gles2_renderer.cpp
   gl/headless_context.cpp
+  gl/overlay_renderer.cpp
   gl/offscreen_target.cpp
 )
 add_library(talkface::platform_gl ALIAS talkface_platform_gl)
@@ -65,6 +66,7 @@ add_library(talkface_platform_render STATIC render/frame_source.cpp)
 add_library(talkface::platform_render ALIAS talkface_platform_render)
 target_include_directories(talkface_platform_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(talkface_platform_render PUBLIC talkface::core talkface::platform_gl)
+talkface_warnings(talkface_platform_render)
 
 # KMS display: DRM device and output selection, mode choice (pure, kms_mode), atomic
 # modesetting with the legacy API as fallback, GBM surface and EGL on GBM, page-flip clock

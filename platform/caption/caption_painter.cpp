@@ -110,4 +110,21 @@ bool CaptionPainter::paint(const CaptionContent& c) {
   return true;
 }
 
+void composite_caption(const CaptionPainter& caption, core::ImageRgba8& frame) {
+  if (caption.empty()) return;
+  const core::ImageRgba8& band = caption.image();
+  const int w = std::min(band.width, frame.width);
+  for (int y = 0; y < band.height; ++y) {
+    const int fy = caption.top() + y;
+    if (fy < 0 || fy >= frame.height) continue;
+    for (int x = 0; x < w; ++x) {
+      const std::uint8_t* s = band.at(x, y);
+      const unsigned a = s[3];
+      if (a == 0) continue;
+      std::uint8_t* d = frame.at(x, fy);
+      for (int k = 0; k < 3; ++k) d[k] = std::uint8_t((s[k] * a + d[k] * (255 - a) + 127) / 255);
+    }
+  }
+}
+
 }  // namespace talkface::platform::caption

@@ -49,4 +49,8 @@ class CaptionPainter {
   std::string last_key_;
 };
 
+/// Lays the caption band over a frame of the screen's size on the CPU ("over", straight
+/// alpha): the headless path's twin of gl::OverlayRenderer.
+void composite_caption(const CaptionPainter& caption, core::ImageRgba8& frame);
+
 }  // namespace talkface::platform::caption

@@ -1,0 +1,31 @@
+#pragma once
+/// \file face_setup.hpp
+/// Loads a face for playing: the folder (or the default face), the mesh and displacement bank,
+/// and the key of every viseme (and of `blink`, when the face has one). Shared by `render` and
+/// `run`, so both refuse the same faces with the same messages.
+
+#include <array>
+#include <string>
+
+#include "render/frame_source.hpp"
+#include "talkface/core/frame_sampler.hpp"
+#include "talkface/core/result.hpp"
+#include "talkface/core/track.hpp"
+
+namespace talkface::app {
+
+struct PlayableFace {
+  std::string dir;
+  platform::render::RenderFace face;
+  std::array<int, core::kVisemeCount> key_of_viseme{};
+  int blink_key = -1;  ///< -1: the face has no blink key
+
+  /// The frame state of a track sample, with a blink laid over rest: at rest (A = B = CM) a
+  /// blink weight w shows CM → blink at c = w.
+  core::FrameState state(const core::TrackSample& s, float blink) const;
+};
+
+/// Loads `dir` (empty: the default face). The error names the folder and every problem.
+core::Result<PlayableFace> load_playable_face(const std::string& dir);
+
+}  // namespace talkface::app
