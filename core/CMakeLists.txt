@@ -12,6 +12,7 @@ add_library(talkface_core STATIC
   src/frame_sampler.cpp
   src/letter_to_sound.cpp
   src/lexicon.cpp
+  src/mouth_layout.cpp
   src/number_words.cpp
   src/phoneme.cpp
   src/phonemizer.cpp

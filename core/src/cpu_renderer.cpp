@@ -71,7 +71,8 @@ bool CpuRenderer::render(const FaceModel& face, const FaceMesh& mesh,
                          std::span<const std::int16_t> rest, const FrameDescription& d,
                          const FrameGeometry& g, ImageRgba8& out) {
   if (out.width != width_ || out.height != height_ || face.width() != width_ ||
-      face.height() != height_ || rest.size() != std::size_t(2 * mesh.node_count()) ||
+      face.height() != height_ ||
+      rest.size() != std::size_t(2 * mesh.node_count()) * face.keys.size() ||
       g.node_count != mesh.node_count())
     return false;
   std::memset(acc_.data(), 0, acc_.size() * sizeof(std::uint32_t));
@@ -81,6 +82,8 @@ bool CpuRenderer::render(const FaceModel& face, const FaceMesh& mesh,
     const ImageRgba8& tex = face.keys[pass.key].image;
     const std::uint32_t bw = pass.blend_q15;
     const std::span<const std::int16_t> pos = g.positions[std::size_t(p)];
+    const std::span<const std::int16_t> rest_k =
+        rest.subspan(std::size_t(pass.key) * std::size_t(2 * mesh.node_count()), std::size_t(2 * mesh.node_count()));
     for (const auto& t : mesh.triangles) {
       const Pt a = pt(pos, t[0]), b = pt(pos, t[1]), c = pt(pos, t[2]);
       const std::int64_t area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
@@ -89,7 +92,7 @@ bool CpuRenderer::render(const FaceModel& face, const FaceMesh& mesh,
       // 1/256 texel relative to texel centres (Q4 rest * 16 - 128). Solved once per triangle
       // in double, then stepped in 16.16 fixed point; at rest the coefficients are exact
       // integers, so a pass at rest copies its texels exactly.
-      const Pt ta = pt(rest, t[0]), tb = pt(rest, t[1]), tc = pt(rest, t[2]);
+      const Pt ta = pt(rest_k, t[0]), tb = pt(rest_k, t[1]), tc = pt(rest_k, t[2]);
       const double inv = 1.0 / double(area);
       const double e1x = double(b.x - a.x), e1y = double(b.y - a.y);
       const double e2x = double(c.x - a.x), e2y = double(c.y - a.y);

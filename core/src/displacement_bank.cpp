@@ -26,11 +26,18 @@ Result<DisplacementBank> DisplacementBank::build(const FaceModel& face, const Fa
   bank.keys_ = k;
   bank.nodes_ = n;
   bank.data_.assign(bytes_for(k, n) / sizeof(std::int16_t), 0);
-  bank.rest_.resize(std::size_t(2 * n));
-  for (int i = 0; i < n; ++i)
-    if (!to_q4(mesh.nodes[i].x, bank.rest_[std::size_t(2 * i)]) ||
-        !to_q4(mesh.nodes[i].y, bank.rest_[std::size_t(2 * i + 1)]))
-      return Error{"displacement bank: node " + std::to_string(i) + " is outside the Q12.4 range"};
+  if (mesh.feature_aware() && mesh.key_nodes.size() != face.keys.size())
+    return Error{"displacement bank: mesh has layouts for " + std::to_string(mesh.key_nodes.size()) +
+                 " keys but face '" + face.name + "' has " + std::to_string(face.keys.size())};
+  bank.rest_.resize(std::size_t(2 * n) * std::size_t(k));
+  for (int key = 0; key < k; ++key) {
+    const auto rest = mesh.rest(key);
+    std::int16_t* out = bank.rest_.data() + std::size_t(2 * n) * std::size_t(key);
+    for (int i = 0; i < n; ++i)
+      if (!to_q4(rest[std::size_t(i)].x, out[2 * i]) || !to_q4(rest[std::size_t(i)].y, out[2 * i + 1]))
+        return Error{"displacement bank: node " + std::to_string(i) + " of key '" +
+                     face.keys[std::size_t(key)].name + "' is outside the Q12.4 range"};
+  }
   if (k < 2) return bank;
   const int w = face.width(), h = face.height();
   std::vector<Vec2> d(std::size_t(n), Vec2{});
@@ -52,25 +59,33 @@ Result<DisplacementBank> DisplacementBank::build(const FaceModel& face, const Fa
     }
     auto coeffs = basis.value().solve(targets);
     if (!coeffs) return coeffs.error();
-    const Eigen::MatrixXd disp = basis.value().design(mesh.nodes) * coeffs.value();
+    const auto rest = mesh.rest(a);
+    const Eigen::MatrixXd disp = basis.value().design(rest) * coeffs.value();
     for (int b = 0, col = 0; b < k; ++b) {
       if (b == a) continue;
       for (int i = 0; i < n; ++i)
         d[std::size_t(i)] = {static_cast<float>(disp(i, col)), static_cast<float>(disp(i, col + 1))};
       col += 2;
       apply_locks(mesh, d);
-      if (s.repair_folds && count_inverted_triangles(mesh, d) > 0)
-        repair_folds(mesh, d, s.repair_iterations);
+      if (s.repair_folds) repair_folds(mesh, rest, d, s.repair_iterations);  // counts first
       std::int16_t* out = bank.data_.data() + std::size_t(bank.pair_index(a, b)) * std::size_t(2 * n);
-      for (int i = 0; i < n; ++i) {
-        if (!to_q4(d[std::size_t(i)].x, out[2 * i]) || !to_q4(d[std::size_t(i)].y, out[2 * i + 1]))
-          return Error{"displacement bank: key '" + ka.name + "' -> '" +
-                       face.keys[std::size_t(b)].name + "': node " + std::to_string(i) +
-                       " moves outside the Q12.4 range (" + std::to_string(d[std::size_t(i)].x) +
-                       ", " + std::to_string(d[std::size_t(i)].y) + " px)"};
-        d[std::size_t(i)] = {from_q4(out[2 * i]), from_q4(out[2 * i + 1])};
+      // Rounding to 1/16 px can tip a thin triangle over: then repair the rounded map and round
+      // again (rare; a few rounds at most).
+      int folds = 0;
+      for (int round = 0; round < 4; ++round) {
+        for (int i = 0; i < n; ++i) {
+          if (!to_q4(d[std::size_t(i)].x, out[2 * i]) || !to_q4(d[std::size_t(i)].y, out[2 * i + 1]))
+            return Error{"displacement bank: key '" + ka.name + "' -> '" +
+                         face.keys[std::size_t(b)].name + "': node " + std::to_string(i) +
+                         " moves outside the Q12.4 range (" + std::to_string(d[std::size_t(i)].x) +
+                         ", " + std::to_string(d[std::size_t(i)].y) + " px)"};
+          d[std::size_t(i)] = {from_q4(out[2 * i]), from_q4(out[2 * i + 1])};
+        }
+        folds = count_inverted_triangles(mesh, rest, d);
+        if (!s.repair_folds || folds == 0) break;
+        repair_folds(mesh, rest, d, s.repair_iterations);
       }
-      bank.folds_ += count_inverted_triangles(mesh, d);
+      bank.folds_ += folds;
     }
   }
   return bank;

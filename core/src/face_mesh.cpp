@@ -5,20 +5,23 @@
 #include <map>
 #include <utility>
 
+#include "mouth_layout.hpp"
+
 namespace talkface::core {
 namespace {
 
 // The mouth region keeps this far inside the image so that the frame U \ R never collapses.
 constexpr float kMouthInset = 2.0f;
 
+// Q12.4 grid (1/16 px): rest positions are texture coordinates, exact in the fixed-point path too.
+Vec2 snap(Vec2 p) { return {std::round(p.x * 16.0f) / 16.0f, std::round(p.y * 16.0f) / 16.0f}; }
+
 struct Builder {
   FaceMesh& mesh;
   std::map<std::pair<int, int>, std::uint16_t> face_index;  // face grid (i, j) -> node
 
   std::uint16_t add(Vec2 p) {
-    // Snap to the Q12.4 grid (1/16 px) so that the rest positions, which are the texture
-    // coordinates, are exact in the fixed-point path too.
-    p = {std::round(p.x * 16.0f) / 16.0f, std::round(p.y * 16.0f) / 16.0f};
+    p = snap(p);
     mesh.nodes.push_back(p);
     std::uint8_t lock = kLockNone;
     if (p.x <= 0.0f || p.x >= static_cast<float>(mesh.width)) lock |= kLockX;
@@ -94,19 +97,29 @@ std::vector<std::pair<int, int>> region_border(const FaceMesh& m, MeshRegion r) 
 
 RectF mouth_region(const FaceModel& face, const GridSettings& grid) {
   RectF r{1e30f, 1e30f, -1e30f, -1e30f};
-  for (const FaceKey& k : face.keys)
-    for (int i = 0; i < kLipPointCount; ++i) {
-      r.x0 = std::min(r.x0, k.points[i].x);
-      r.y0 = std::min(r.y0, k.points[i].y);
-      r.x1 = std::max(r.x1, k.points[i].x);
-      r.y1 = std::max(r.y1, k.points[i].y);
-    }
+  auto grow = [&](Vec2 p) {
+    r.x0 = std::min(r.x0, p.x);
+    r.y0 = std::min(r.y0, p.y);
+    r.x1 = std::max(r.x1, p.x);
+    r.y1 = std::max(r.y1, p.y);
+  };
+  for (const FaceKey& k : face.keys) {
+    for (int i = 0; i < kLipPointCount; ++i) grow(k.points[i]);
+    // The jaw and the chin move with the lower lip: the fine grid must carry them too.
+    for (FeaturePoint f : {FeaturePoint::JawLeft, FeaturePoint::JawRight, FeaturePoint::Chin})
+      grow(k.points[static_cast<int>(f)]);
+  }
   const float w = static_cast<float>(face.width()), h = static_cast<float>(face.height());
   const float m = grid.mouth_margin * h;
-  r.x0 = std::clamp(r.x0 - m, kMouthInset, w - kMouthInset);
-  r.y0 = std::clamp(r.y0 - m, kMouthInset, h - kMouthInset);
-  r.x1 = std::clamp(r.x1 + m, kMouthInset, w - kMouthInset);
-  r.y1 = std::clamp(r.y1 + m, kMouthInset, h - kMouthInset);
+  r = {r.x0 - m, r.y0 - m, r.x1 + m, r.y1 + m};
+  // A side within one mouth cell of the image border goes onto it: a thinner strip of face
+  // cells there would be slivers that the jaw's motion folds.
+  const float cell = std::max((r.x1 - r.x0) / static_cast<float>(std::max(grid.mouth_cols, 1)),
+                              (r.y1 - r.y0) / static_cast<float>(std::max(grid.mouth_rows, 1)));
+  r.x0 = r.x0 < cell ? 0.0f : std::clamp(r.x0, kMouthInset, w - kMouthInset);
+  r.y0 = r.y0 < cell ? 0.0f : std::clamp(r.y0, kMouthInset, h - kMouthInset);
+  r.x1 = r.x1 > w - cell ? w : std::clamp(r.x1, kMouthInset, w - kMouthInset);
+  r.y1 = r.y1 > h - cell ? h : std::clamp(r.y1, kMouthInset, h - kMouthInset);
   return r;
 }
 
@@ -165,41 +178,104 @@ Result<FaceMesh> build_face_mesh(const FaceModel& face, const GridSettings& g) {
       b.tri(n00, n10, n11, MeshRegion::Face);
       b.tri(n00, n11, n01, MeshRegion::Face);
     }
-  // U's border nodes (some exist already from the cells around U).
+  // U's border nodes (some exist already from the cells around U), on the sides where R is
+  // not on the image border (there U's side and R's side coincide: no trapezoid).
+  const float fw = static_cast<float>(mesh.width), fh = static_cast<float>(mesh.height);
+  const bool open_top = R.y0 > 0, open_bottom = R.y1 < fh, open_left = R.x0 > 0, open_right = R.x1 < fw;
   std::vector<std::uint16_t> top, bottom, left, right;
-  for (int i = i0; i <= i1; ++i) top.push_back(face_node(i, j0));
-  for (int i = i0; i <= i1; ++i) bottom.push_back(face_node(i, j1));
-  for (int j = j0; j <= j1; ++j) left.push_back(face_node(i0, j));
-  for (int j = j0; j <= j1; ++j) right.push_back(face_node(i1, j));
+  if (open_top) for (int i = i0; i <= i1; ++i) top.push_back(face_node(i, j0));
+  if (open_bottom) for (int i = i0; i <= i1; ++i) bottom.push_back(face_node(i, j1));
+  if (open_left) for (int j = j0; j <= j1; ++j) left.push_back(face_node(i0, j));
+  if (open_right) for (int j = j0; j <= j1; ++j) right.push_back(face_node(i1, j));
 
   mesh.mouth_node_begin = mesh.node_count();
   const int mc = g.mouth_cols, mr = g.mouth_rows;
+  const auto plan = detail::plan_mouth_layout(face, R, mc, mr);
   auto mouth_id = [&](int i, int j) {
     return static_cast<std::uint16_t>(mesh.mouth_node_begin + j * (mc + 1) + i);
   };
   for (int j = 0; j <= mr; ++j)
     for (int i = 0; i <= mc; ++i) {
       // Exact ends, so that the ring sits on R whatever the rounding of the steps.
-      const float x = i == mc ? R.x1 : R.x0 + cw * static_cast<float>(i);
-      const float y = j == mr ? R.y1 : R.y0 + ch * static_cast<float>(j);
+      float x = i == mc ? R.x1 : R.x0 + cw * static_cast<float>(i);
+      float y = j == mr ? R.y1 : R.y0 + ch * static_cast<float>(j);
+      if (plan) {  // the ring (and this reference layout) follow the anchors' mean positions
+        x = plan->line_x[std::size_t(i)];
+        y = plan->line_y[std::size_t(j)];
+      }
       b.add({x, y});
     }
   mesh.mouth_node_end = mesh.node_count();
+
+  // Each key's own mouth layout (mouth_layout.hpp); the rest of the mesh is shared.
+  std::vector<std::vector<Vec2>> keys;
+  std::vector<std::vector<Vec2>> mouth_layouts;
+  if (plan && detail::layout_mouth(face, R, *plan, mouth_layouts)) {
+    keys.assign(face.keys.size(), mesh.nodes);
+    for (std::size_t k = 0; k < keys.size(); ++k)
+      for (int n = 0; n < (mc + 1) * (mr + 1); ++n) keys[k][std::size_t(mesh.mouth_node_begin + n)] = snap(mouth_layouts[k][std::size_t(n)]);
+  }
+  // Each cell is split along the diagonal that keeps the smaller triangle largest over the keys
+  // (a curvilinear cell near a mouth corner may be far from square).
+  auto worst_area = [&](std::uint16_t p, std::uint16_t q, std::uint16_t r) {
+    float mn = signed_area2(mesh.nodes[p], mesh.nodes[q], mesh.nodes[r]);
+    for (const auto& kn : keys) mn = std::min(mn, signed_area2(kn[p], kn[q], kn[r]));
+    return mn;
+  };
   for (int j = 0; j < mr; ++j)
     for (int i = 0; i < mc; ++i) {
-      b.tri(mouth_id(i, j), mouth_id(i + 1, j), mouth_id(i + 1, j + 1), MeshRegion::Mouth);
-      b.tri(mouth_id(i, j), mouth_id(i + 1, j + 1), mouth_id(i, j + 1), MeshRegion::Mouth);
+      const auto n00 = mouth_id(i, j), n10 = mouth_id(i + 1, j), n01 = mouth_id(i, j + 1), n11 = mouth_id(i + 1, j + 1);
+      const float da = std::min(worst_area(n00, n11, n10), worst_area(n00, n01, n11));
+      const float db = std::min(worst_area(n00, n01, n10), worst_area(n10, n01, n11));
+      // (y down: (n00, n01, n11) is counter-clockwise on screen, as b.tri orders them anyway.)
+      if (db > da) {
+        b.tri(n00, n10, n01, MeshRegion::Mouth);
+        b.tri(n10, n11, n01, MeshRegion::Mouth);
+      } else {
+        b.tri(n00, n10, n11, MeshRegion::Mouth);
+        b.tri(n00, n11, n01, MeshRegion::Mouth);
+      }
     }
   std::vector<std::uint16_t> rtop, rbottom, rleft, rright;
   for (int i = 0; i <= mc; ++i) rtop.push_back(mouth_id(i, 0));
   for (int i = 0; i <= mc; ++i) rbottom.push_back(mouth_id(i, mr));
   for (int j = 0; j <= mr; ++j) rleft.push_back(mouth_id(0, j));
   for (int j = 0; j <= mr; ++j) rright.push_back(mouth_id(mc, j));
-  zip(b, top, rtop, true);
-  zip(b, bottom, rbottom, true);
-  zip(b, left, rleft, false);
-  zip(b, right, rright, false);
+  if (open_top) zip(b, top, rtop, true);
+  if (open_bottom) zip(b, bottom, rbottom, true);
+  if (open_left) zip(b, left, rleft, false);
+  if (open_right) zip(b, right, rright, false);
+
+  // Keep the feature-aware layout only if every key's mesh is valid at rest (it is for faces
+  // whose points are in anatomical order); otherwise every key uses the regular grid.
+  bool valid = !keys.empty();
+  for (const auto& kn : keys)
+    for (const auto& t : mesh.triangles)
+      if (!(signed_area2(kn[t[0]], kn[t[1]], kn[t[2]]) > 0)) valid = false;
+  if (valid) {
+    mesh.key_nodes = std::move(keys);
+    const auto slots = detail::feature_slots(*plan);
+    for (int f = 0; f < kFeaturePointCount; ++f)
+      if (slots[std::size_t(f)][0] >= 0) mesh.feature_nodes[std::size_t(f)] = mouth_id(slots[std::size_t(f)][0], slots[std::size_t(f)][1]);
+  }
+  build_adjacency(mesh);
   return mesh;
+}
+
+void build_adjacency(FaceMesh& mesh) {
+  std::vector<std::vector<int>> nb(mesh.nodes.size());
+  for (const auto& t : mesh.triangles)
+    for (int e = 0; e < 3; ++e) {
+      const int a = t[std::size_t(e)], c = t[std::size_t((e + 1) % 3)];
+      if (std::find(nb[std::size_t(a)].begin(), nb[std::size_t(a)].end(), c) == nb[std::size_t(a)].end()) nb[std::size_t(a)].push_back(c);
+      if (std::find(nb[std::size_t(c)].begin(), nb[std::size_t(c)].end(), a) == nb[std::size_t(c)].end()) nb[std::size_t(c)].push_back(a);
+    }
+  mesh.neighbour_begin.assign(1, 0);
+  mesh.neighbours.clear();
+  for (const auto& v : nb) {
+    mesh.neighbours.insert(mesh.neighbours.end(), v.begin(), v.end());
+    mesh.neighbour_begin.push_back(static_cast<int>(mesh.neighbours.size()));
+  }
 }
 
 void apply_locks(const FaceMesh& mesh, std::span<Vec2> d) {
@@ -209,12 +285,12 @@ void apply_locks(const FaceMesh& mesh, std::span<Vec2> d) {
   }
 }
 
-MeshLocation locate(const FaceMesh& mesh, Vec2 p) {
+MeshLocation locate(const FaceMesh& mesh, std::span<const Vec2> rest, Vec2 p) {
   MeshLocation best;
   float best_min = -1e30f;
   for (int t = 0; t < mesh.triangle_count(); ++t) {
     const auto& tr = mesh.triangles[t];
-    const Vec2 a = mesh.nodes[tr[0]], b = mesh.nodes[tr[1]], c = mesh.nodes[tr[2]];
+    const Vec2 a = rest[tr[0]], b = rest[tr[1]], c = rest[tr[2]];
     const float area = signed_area2(a, b, c);
     const std::array<float, 3> w{signed_area2(p, b, c) / area, signed_area2(a, p, c) / area,
                                  signed_area2(a, b, p) / area};

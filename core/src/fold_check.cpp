@@ -4,71 +4,66 @@
 #include <cmath>
 
 namespace talkface::core {
-namespace {
 
-float cross(float ax, float ay, float bx, float by) { return ax * by - ay * bx; }
-
-// Neighbour lists from the triangles (each undirected edge once per side).
-std::vector<std::vector<int>> neighbours(const FaceMesh& mesh) {
-  std::vector<std::vector<int>> nb(mesh.nodes.size());
-  for (const auto& t : mesh.triangles)
-    for (int e = 0; e < 3; ++e) {
-      const int a = t[e], b = t[(e + 1) % 3];
-      if (std::find(nb[a].begin(), nb[a].end(), b) == nb[a].end()) nb[a].push_back(b);
-      if (std::find(nb[b].begin(), nb[b].end(), a) == nb[b].end()) nb[b].push_back(a);
-    }
-  return nb;
-}
-
-}  // namespace
-
-float min_area_ratio(Vec2 p0, Vec2 p1, Vec2 p2, Vec2 d0, Vec2 d1, Vec2 d2) {
-  const float e1x = p1.x - p0.x, e1y = p1.y - p0.y, e2x = p2.x - p0.x, e2y = p2.y - p0.y;
-  const float f1x = d1.x - d0.x, f1y = d1.y - d0.y, f2x = d2.x - d0.x, f2y = d2.y - d0.y;
-  const double a0 = cross(e1x, e1y, e2x, e2y);
-  const double a1 = double(cross(e1x, e1y, f2x, f2y)) + double(cross(f1x, f1y, e2x, e2y));
-  const double a2 = cross(f1x, f1y, f2x, f2y);
-  double mn = std::min(a0, a0 + a1 + a2);
-  if (a2 > 0) {
-    const double c = -a1 / (2 * a2);
-    if (c > 0 && c < 1) mn = std::min(mn, a0 + c * (a1 + c * a2));
-  }
-  return a0 > 0 ? static_cast<float>(mn / a0) : -1.0f;
-}
-
-int count_inverted_triangles(const FaceMesh& mesh, std::span<const Vec2> d) {
+int count_inverted_triangles(const FaceMesh& mesh, std::span<const Vec2> rest, std::span<const Vec2> d) {
   int folded = 0;
   for (const auto& t : mesh.triangles)
-    if (min_area_ratio(mesh.nodes[t[0]], mesh.nodes[t[1]], mesh.nodes[t[2]], d[t[0]], d[t[1]],
-                       d[t[2]]) <= 0.0f)
-      ++folded;
+    folded += min_area_ratio(rest[t[0]], rest[t[1]], rest[t[2]], d[t[0]], d[t[1]], d[t[2]]) <= 0.0f;
   return folded;
 }
 
-int repair_folds(const FaceMesh& mesh, std::span<Vec2> d, int iterations) {
-  const auto nb = neighbours(mesh);
+int repair_folds(const FaceMesh& mesh, std::span<const Vec2> rest, std::span<Vec2> d, int iterations) {
+  FaceMesh local;  // adjacency for meshes built by hand without it
+  const FaceMesh* adj = &mesh;
+  if (mesh.neighbour_begin.size() != mesh.nodes.size() + 1) {
+    local.nodes = mesh.nodes;
+    local.triangles = mesh.triangles;
+    build_adjacency(local);
+    adj = &local;
+  }
   std::vector<char> mark(mesh.nodes.size());
-  int left = count_inverted_triangles(mesh, d);
-  for (int it = 0; it < iterations && left > 0; ++it) {
+  int left = count_inverted_triangles(mesh, rest, d);
+  // Feature nodes are pinned for the first `iterations` sweeps; a warp that misses its own
+  // feature points badly (the paper's kernel in pixels) may need them to give way, and a fold
+  // is worse than a misalignment, so up to `iterations` more sweeps run with them free.
+  for (int it = 0; it < 2 * iterations && left > 0; ++it) {
+    const bool pin = it < iterations;
     std::fill(mark.begin(), mark.end(), 0);
     for (const auto& t : mesh.triangles)
-      if (min_area_ratio(mesh.nodes[t[0]], mesh.nodes[t[1]], mesh.nodes[t[2]], d[t[0]], d[t[1]],
-                         d[t[2]]) <= 0.05f)  // a little margin, so that repaired ones stay repaired
+      if (min_area_ratio(rest[t[0]], rest[t[1]], rest[t[2]], d[t[0]], d[t[1]], d[t[2]]) <=
+          0.05f)  // a little margin, so that repaired ones stay repaired
         mark[t[0]] = mark[t[1]] = mark[t[2]] = 1;
+    // A fold next to a pinned feature node may need its neighbourhood to give way as well:
+    // after a few sweeps the smoothed patch grows by one ring of nodes every few sweeps.
+    for (int grow = (pin ? it : it - iterations) / 8; grow > 0; --grow) {
+      std::vector<char> wider = mark;
+      for (std::size_t n = 0; n < mark.size(); ++n)
+        if (mark[n])
+          for (int k = adj->neighbour_begin[n]; k < adj->neighbour_begin[n + 1]; ++k)
+            wider[std::size_t(adj->neighbours[std::size_t(k)])] = 1;
+      mark.swap(wider);
+      if (grow > 3) break;
+    }
+    if (pin)
+      for (const int f : mesh.feature_nodes)
+        if (f >= 0) mark[std::size_t(f)] = 0;
     for (std::size_t n = 0; n < d.size(); ++n) {
-      if (!mark[n] || nb[n].empty()) continue;
+      const int b0 = adj->neighbour_begin[n], b1 = adj->neighbour_begin[n + 1];
+      if (!mark[n] || b1 == b0) continue;
       Vec2 mean;
-      for (int m : nb[n]) {
-        mean.x += d[m].x;
-        mean.y += d[m].y;
+      for (int k = b0; k < b1; ++k) {
+        mean.x += d[std::size_t(adj->neighbours[std::size_t(k)])].x;
+        mean.y += d[std::size_t(adj->neighbours[std::size_t(k)])].y;
       }
-      mean.x /= static_cast<float>(nb[n].size());
-      mean.y /= static_cast<float>(nb[n].size());
-      d[n].x = 0.5f * (d[n].x + mean.x);
-      d[n].y = 0.5f * (d[n].y + mean.y);
+      mean.x /= static_cast<float>(b1 - b0);
+      mean.y /= static_cast<float>(b1 - b0);
+      // Half way while pinned; all the way once the feature nodes are free (the last resort).
+      const float w = pin ? 0.5f : 1.0f;
+      d[n].x += w * (mean.x - d[n].x);
+      d[n].y += w * (mean.y - d[n].y);
     }
     apply_locks(mesh, d);
-    left = count_inverted_triangles(mesh, d);
+    left = count_inverted_triangles(mesh, rest, d);
   }
   return left;
 }
@@ -79,9 +74,10 @@ Result<std::vector<Vec2>> pair_displacements(const FaceModel& face, const FaceMe
   if (key_a == key_b) return d;  // identity: exactly nothing moves
   auto warp = RbfWarp::solve(face, key_a, key_b, s);
   if (!warp) return warp.error();
-  for (std::size_t n = 0; n < d.size(); ++n) d[n] = warp.value().displacement(mesh.nodes[n]);
+  const auto rest = mesh.rest(key_a);
+  for (std::size_t n = 0; n < d.size(); ++n) d[n] = warp.value().displacement(rest[n]);
   apply_locks(mesh, d);
-  if (s.repair_folds) repair_folds(mesh, d, s.repair_iterations);
+  if (s.repair_folds) repair_folds(mesh, rest, d, s.repair_iterations);
   return d;
 }
 
@@ -95,7 +91,7 @@ Result<int> count_fold_overs(const FaceModel& face, int key_a, int key_b, const 
   if (!mesh) return mesh.error();
   auto d = pair_displacements(face, mesh.value(), key_a, key_b, s);
   if (!d) return d.error();
-  return count_inverted_triangles(mesh.value(), d.value());
+  return count_inverted_triangles(mesh.value(), mesh.value().rest(key_a), d.value());
 }
 
 Result<FoldSummary> check_fold_overs(const FaceModel& face, const WarpSettings& s) {
@@ -109,7 +105,7 @@ Result<FoldSummary> check_fold_overs(const FaceModel& face, const WarpSettings& 
       if (a == b) continue;
       auto d = pair_displacements(face, mesh.value(), a, b, s);
       if (!d) return d.error();
-      const int n = count_inverted_triangles(mesh.value(), d.value());
+      const int n = count_inverted_triangles(mesh.value(), mesh.value().rest(a), d.value());
       ++out.pairs_checked;
       if (n > 0) {
         ++out.pairs_folded;

@@ -74,11 +74,11 @@ bool FrameSampler::describe(const BlendState& s, FrameDescription& out) const {
 
 void FrameSampler::positions(const FrameDescription& d, FrameGeometry& out) const {
   const int n = bank_->node_count();
-  const std::int16_t* rest = bank_->rest().data();
   const std::int16_t* all = bank_->all().data();
   const std::size_t block = std::size_t(2 * n);
   for (int p = 0; p < d.pass_count; ++p) {
     const PassDescription& pass = d.passes[p];
+    const std::int16_t* rest = bank_->rest().data() + std::size_t(pass.key) * block;  // its key's layout
     std::int16_t* pos = out.positions[std::size_t(p)].data();
     const std::int16_t* blocks[kMaxBlendKeys - 1] = {};
     std::int32_t weights[kMaxBlendKeys - 1] = {};

@@ -187,6 +187,11 @@ void Gles2Renderer::draw(const core::FrameDescription& d, int x, int y, int widt
       ++skipped_;
       continue;
     }
+    // Each key has its own rest layout (its texture coordinates, core::FaceMesh): block
+    // pass.key of the rest buffer.
+    glBindBuffer(GL_ARRAY_BUFFER, rest_.get());
+    glVertexAttribPointer(kRest, 2, GL_SHORT, GL_FALSE, 0,
+                          reinterpret_cast<const void*>(std::size_t(pass.key) * block_bytes));
     if (options_.path == VertexPath::Static) {
       float move[3] = {0, 0, 0};
       glBindBuffer(GL_ARRAY_BUFFER, maps_.get());

@@ -76,9 +76,9 @@ TEST(FoldCheckTest, RepairRemovesFoldsOfThePaperKernel) {
   for (const auto& [a, b] : test::ordered_pairs()) {
     auto d = pair_displacements(basic_face(), mesh, a, b, s);
     ASSERT_TRUE(d.ok());
-    before += count_inverted_triangles(mesh, d.value());
-    const int left = repair_folds(mesh, d.value(), 400);
-    EXPECT_EQ(left, count_inverted_triangles(mesh, d.value()));
+    before += count_inverted_triangles(mesh, mesh.rest(a), d.value());
+    const int left = repair_folds(mesh, mesh.rest(a), d.value(), 400);
+    EXPECT_EQ(left, count_inverted_triangles(mesh, mesh.rest(a), d.value()));
     after += left;
   }
   EXPECT_GT(before, 0);

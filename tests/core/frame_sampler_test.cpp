@@ -77,9 +77,11 @@ TEST(FrameSamplerTest, EndsOfATransitionAreTheKeysThemselves) {
     for (int p = 0; p < d.pass_count; ++p) total += d.passes[p].blend_q15;
     EXPECT_EQ(total, kQ15One);
     if (c.at_rest_pass >= 0) {
-      EXPECT_EQ(d.passes[0].key, c.c == 0 ? 0 : 1);
-      for (std::size_t i = 0; i < bank.rest().size(); ++i)
-        ASSERT_EQ(g.positions[0][i], bank.rest()[i]);
+      const int key = c.c == 0 ? 0 : 1;
+      EXPECT_EQ(d.passes[0].key, key);
+      // The pass at rest is its key's own layout, exactly.
+      for (std::size_t i = 0; i < bank.rest(key).size(); ++i)
+        ASSERT_EQ(g.positions[0][i], bank.rest(key)[i]);
     }
   }
 }
@@ -103,9 +105,9 @@ TEST(FrameSamplerTest, FixedPositionsAgreeWithFloatPath) {
       ASSERT_EQ(d.pass_count, 2);
       ASSERT_EQ(d.passes[0].key, a);
       for (int n = 0; n < mesh.node_count(); ++n) {
-        const Vec2 r = mesh.nodes[std::size_t(n)];
-        const float ax = r.x + c * dab[std::size_t(n)].x, ay = r.y + c * dab[std::size_t(n)].y;
-        const float bx = r.x + (1 - c) * dba[std::size_t(n)].x, by = r.y + (1 - c) * dba[std::size_t(n)].y;
+        const Vec2 ra = mesh.rest(a)[std::size_t(n)], rb = mesh.rest(b)[std::size_t(n)];
+        const float ax = ra.x + c * dab[std::size_t(n)].x, ay = ra.y + c * dab[std::size_t(n)].y;
+        const float bx = rb.x + (1 - c) * dba[std::size_t(n)].x, by = rb.y + (1 - c) * dba[std::size_t(n)].y;
         worst = std::max({worst, std::abs(from_q4(g.positions[0][std::size_t(2 * n)]) - ax),
                           std::abs(from_q4(g.positions[0][std::size_t(2 * n + 1)]) - ay),
                           std::abs(from_q4(g.positions[1][std::size_t(2 * n)]) - bx),

@@ -28,8 +28,8 @@ class CpuRenderer {
       : width_(width), height_(height), acc_(std::size_t(width) * std::size_t(height) * 4) {}
 
   /// Draws frame `d` with pass positions `g` into `out`, which must be width x height.
-  /// `rest` is the bank's Q12.4 rest positions (texture coordinates). False (nothing drawn)
-  /// when sizes disagree.
+  /// `rest` is the bank's Q12.4 rest positions of every key (DisplacementBank::rest(): texture
+  /// coordinates, one block per key). False (nothing drawn) when sizes disagree.
   bool render(const FaceModel& face, const FaceMesh& mesh, std::span<const std::int16_t> rest,
               const FrameDescription& d, const FrameGeometry& g, ImageRgba8& out);
 

@@ -10,7 +10,9 @@
 /// so a block is exactly a GL_SHORT vec2 vertex attribute array. Memory: K (K - 1) * nodes * 4
 /// bytes (27 keys, default meshes of about 240 nodes: about 0.66 MB).
 ///
-/// The rest positions of the nodes (= texture coordinates) are kept in the same Q12.4 format.
+/// The rest positions of the nodes (= texture coordinates) are kept in the same Q12.4 format, one
+/// block of 2 * nodes values per key (each key has its own feature-aware layout, face_mesh.hpp),
+/// key k's block at [k * 2 * nodes]: a GL_SHORT vec2 attribute array per key.
 /// Immutable after build; safe to read from any thread.
 
 #include <cstddef>
@@ -52,8 +54,13 @@ class DisplacementBank {
   }
   /// Every block, in pair_index order (for uploading as one vertex buffer).
   std::span<const std::int16_t> all() const { return data_; }
-  /// Rest positions (texture coordinates) of the nodes, Q12.4, x at [2n], y at [2n + 1].
+  /// Rest positions (texture coordinates) of the nodes of every key, Q12.4: key k's node n has
+  /// x at [k * 2 * node_count() + 2n], y at [... + 2n + 1]. (Bind key k's block per pass.)
   std::span<const std::int16_t> rest() const { return rest_; }
+  /// Key `key`'s block of rest().
+  std::span<const std::int16_t> rest(int key) const {
+    return {rest_.data() + std::size_t(key) * std::size_t(2 * nodes_), std::size_t(2 * nodes_)};
+  }
   /// Bytes held by the displacement blocks.
   std::size_t bytes() const { return data_.size() * sizeof(std::int16_t); }
   static std::size_t bytes_for(int keys, int nodes) {

@@ -3,23 +3,33 @@
 /// FaceMesh: the one triangle mesh every key is drawn with, the paper's coarse face grid and fine
 /// mouth grid stitched together so that they can neither crack nor overlap.
 ///
-/// Construction (all in image pixels, rest positions = texture coordinates):
+/// Construction (all in image pixels):
 ///  - the face grid: face_cols x face_rows cells over the whole image;
-///  - the mouth region R: the bounding box of the lip points of every key, grown by
-///    mouth_margin * height on each side, kept at least 2 px inside the image;
+///  - the mouth region R: the bounding box of the lip, jaw and chin points of every key (so the
+///    jaw drop is carried by the fine grid), grown by mouth_margin * height on each side; a
+///    side that would come within one mouth cell of the image border is put ON the border;
 ///  - the face cells that touch R (or pass within one mouth cell of it) form a block U of whole
 ///    cells; they are removed, and R is covered by the mouth grid (mouth_cols x mouth_rows cells,
 ///    two triangles each);
 ///  - the frame U \ R is cut along the four diagonals from U's corners to R's corners into four
-///    trapezoids, each triangulated by zipping the nodes of U's side to the ring nodes of R's side.
+///    trapezoids, each triangulated by zipping the nodes of U's side to the ring nodes of R's side
+///    (a side of R on the image border has no trapezoid).
 /// Every triangle shares whole edges with its neighbours (no T-junction), so any positions of the
 /// nodes give a crack-free, single-cover picture as long as no triangle inverts (fold_check.hpp).
+///
+/// Feature-aware layout (mouth grids of at least 8 x 8 cells): the topology is the same for every
+/// key, but each key has its own rest positions (= texture coordinates in its image): the mouth
+/// grid's interior rows and columns pass through that key's lip, jaw and chin points, so those 11
+/// feature points are mesh nodes of every key (feature_nodes) and a transition moves them exactly
+/// as the RBF does. Without this, a closed mouth's inner lips (3 px apart) share one cell and no
+/// piecewise-linear map can open them: the mid-transition frame shows a double lip (docs/warp.md).
+/// The face grid, the frame and the mouth grid's ring are the same in every key.
 ///
 /// Nodes on the image border may only slide along it: their displacement across the border is
 /// forced to 0 (so the warped mesh always covers the whole image and the corners never move).
 ///
-/// The topology is static: a GLES2 renderer uploads nodes (texture coordinates) and triangles
-/// once. Immutable after build; safe to share between threads.
+/// The topology is static: a GLES2 renderer uploads triangles once and one block of rest
+/// positions per key. Immutable after build; safe to share between threads.
 
 #include <array>
 #include <cstdint>
@@ -57,9 +67,31 @@ struct FaceMesh {
   std::vector<MeshRegion> regions;                ///< per triangle
   int mouth_node_begin = 0;                       ///< nodes [begin, end) are the mouth grid
   int mouth_node_end = 0;
+  /// Rest positions of every node in each key's image (pixels, snapped to 1/16 px), when the
+  /// layout is feature-aware; empty when every key uses `nodes` (then `nodes` is the layout).
+  /// `nodes` is always the regular reference layout (what the grids are before adaptation).
+  std::vector<std::vector<Vec2>> key_nodes;
+  /// The node that carries each feature point in every key's layout, or -1.
+  std::array<int, kFeaturePointCount> feature_nodes = filled(-1);
+  /// Node adjacency (CSR: the neighbours of n are neighbours[neighbour_begin[n] ..
+  /// neighbour_begin[n + 1]]), for smoothing passes such as fold repair.
+  std::vector<int> neighbour_begin;
+  std::vector<int> neighbours;
 
   int node_count() const { return static_cast<int>(nodes.size()); }
   int triangle_count() const { return static_cast<int>(triangles.size()); }
+  bool feature_aware() const { return !key_nodes.empty(); }
+  /// Rest positions of key `key`'s mesh (texture coordinates in its image).
+  std::span<const Vec2> rest(int key) const {
+    return key_nodes.empty() ? std::span<const Vec2>(nodes) : std::span<const Vec2>(key_nodes[std::size_t(key)]);
+  }
+
+ private:
+  static std::array<int, kFeaturePointCount> filled(int v) {
+    std::array<int, kFeaturePointCount> a{};
+    a.fill(v);
+    return a;
+  }
 };
 
 /// The mouth region R of a face with these settings (see above), in pixels.
@@ -85,8 +117,14 @@ struct MeshLocation {
   std::array<float, 3> weights{};
 };
 
-/// The triangle holding p (rest positions), or triangle = -1 when p is outside the image.
-MeshLocation locate(const FaceMesh& mesh, Vec2 p);
+/// The triangle holding p (rest positions `rest`: mesh.rest(key) for a key's mesh), or
+/// triangle = -1 when p is outside the image.
+MeshLocation locate(const FaceMesh& mesh, std::span<const Vec2> rest, Vec2 p);
+/// locate() in the reference layout mesh.nodes.
+inline MeshLocation locate(const FaceMesh& mesh, Vec2 p) { return locate(mesh, mesh.nodes, p); }
+
+/// Fills mesh.neighbour_begin / neighbours from the triangles (for meshes built by hand).
+void build_adjacency(FaceMesh& mesh);
 
 /// The piecewise-linear displacement of the mesh at a located point: what the renderer does to
 /// the pixel that sits there at rest.
