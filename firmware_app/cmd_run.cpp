@@ -25,7 +25,6 @@
 #include "gl/overlay_renderer.hpp"
 #include "input/input_hub.hpp"
 #include "input/script_source.hpp"
-#include "input_script.hpp"
 #include "io/file_io.hpp"
 #include "kiosk_state.hpp"
 #include "speech_pipeline.hpp"
@@ -374,7 +373,7 @@ int cmd_run(int argc, char** argv) {
       std::fprintf(stderr, "talkface run: script: %s\n", text.error().message.c_str());
       return kExitData;
     }
-    auto script = parse_input_script(text.value(), a.script);
+    auto script = platform::input::parse_input_script(text.value(), a.script);
     if (!script) {
       std::fprintf(stderr, "talkface run: %s\n", script.error().message.c_str());
       return kExitData;

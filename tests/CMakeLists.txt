@@ -81,7 +81,6 @@ talkface_test(gl_vs_cpu_gl_test platform/gl_vs_cpu_gl_test.cpp LIBS talkface::pl
 add_dependencies(gl_vs_cpu_gl_test talkface_default_face)
 talkface_test(app_config_test app/app_config_test.cpp LIBS talkface::app_logic)
 talkface_test(kiosk_state_test app/kiosk_state_test.cpp LIBS talkface::app_logic)
-talkface_test(input_script_test app/input_script_test.cpp LIBS talkface::app_logic)
 
 talkface_test(caption_test platform/caption_test.cpp LIBS talkface::platform_caption)
 # KMS display: mode requests and choice, the flip clock (pure); open's errors with no display.

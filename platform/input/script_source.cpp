@@ -42,8 +42,9 @@ constexpr KeyName kKeys[] = {
 
 }  // namespace
 
-core::Result<std::vector<InputEvent>> parse_input_script(std::string_view text) {
-  std::vector<InputEvent> events;
+core::Result<InputScript> parse_input_script(std::string_view text, std::string_view name) {
+  InputScript script;
+  std::vector<InputEvent>& events = script.events;
   double pace = 0.1, last = 0;
   int line_no = 0;
   while (!text.empty()) {
@@ -54,7 +55,7 @@ core::Result<std::vector<InputEvent>> parse_input_script(std::string_view text) 
     line = trim(line);
     if (line.empty() || line.front() == '#') continue;
     auto fail = [&](const std::string& why) {
-      return core::Error{"script line " + std::to_string(line_no) + ": " + why};
+      return core::Error{std::string(name) + " line " + std::to_string(line_no) + ": " + why};
     };
     std::string_view rest = line;
     const std::string_view first = next_word(rest);
@@ -74,6 +75,7 @@ core::Result<std::vector<InputEvent>> parse_input_script(std::string_view text) 
       decoder.feed(arg.data(), arg.size(), 0, q);
       InputEvent e;
       for (std::size_t k = 0; q.pop(&e); ++k) {
+        if (events.size() >= kMaxScriptEvents) return fail("more than " + std::to_string(kMaxScriptEvents) + " events");
         e.time = t + static_cast<double>(k) * pace;
         last = e.time;
         events.push_back(e);
@@ -96,13 +98,22 @@ core::Result<std::vector<InputEvent>> parse_input_script(std::string_view text) 
       if (arg == "short") e.press = Press::Short;
       else if (arg == "long") e.press = Press::Long;
       else return fail("button needs short or long, got '" + std::string(arg) + "'");
+    } else if (action == "unplug" || action == "plug") {
+      e.kind = action == "unplug" ? InputEvent::Kind::DeviceRemoved : InputEvent::Kind::DeviceAdded;
+      std::strncpy(e.device, "script keyboard", sizeof e.device - 1);
+    } else if (action == "end") {
+      script.end = t;
+      last = t;
+      continue;
     } else {
-      return fail("unknown action '" + std::string(action) + "' (type, key, button)");
+      return fail("unknown action '" + std::string(action) + "' (type, key, button, unplug, plug, end)");
     }
+    if (script.end) return fail("events after 'end'");
+    if (events.size() >= kMaxScriptEvents) return fail("more than " + std::to_string(kMaxScriptEvents) + " events");
     last = t;
     events.push_back(e);
   }
-  return events;
+  return script;
 }
 
 ScriptSource::ScriptSource(std::vector<InputEvent> events, double start)

@@ -9,11 +9,15 @@
 ///     0.5  type   hello world               one Text event per character, `pace` apart
 ///     1.8  key    enter                     enter backspace escape delete left right home end tab
 ///     2.0  button short                     short | long
+///     3.0  unplug                           a keyboard goes away (the typed text must survive)
+///     3.5  plug                             a keyboard comes back
+///     9.0  end                              the run stops here (else when idle after the last event)
 ///
 /// Times are seconds from the start of the run and must not go backwards (a `type` line's
 /// last character counts as its time).
 
 #include <cstddef>
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -22,9 +26,17 @@
 
 namespace talkface::platform::input {
 
-/// Parses a script; errors name the line number and what is wrong ("script line 3: unknown
-/// key 'entr'").
-core::Result<std::vector<InputEvent>> parse_input_script(std::string_view text);
+/// At most this many events a script, so that a runaway script cannot exhaust memory.
+inline constexpr std::size_t kMaxScriptEvents = 100000;
+
+struct InputScript {
+  std::vector<InputEvent> events;  ///< in time order
+  std::optional<double> end;       ///< the `end` line's time, if any
+};
+
+/// Parses a script; errors name the script (`name`, a file name), the line number and what is
+/// wrong ("hello.script line 3: unknown key 'entr'").
+core::Result<InputScript> parse_input_script(std::string_view text, std::string_view name = "script");
 
 class ScriptSource final : public InputSource {
  public:

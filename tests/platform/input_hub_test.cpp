@@ -157,10 +157,11 @@ TEST(ScriptSource, ParsesAndReleasesOnTime) {
       "2.0 button long\n"
       "2.0 type \xC3\xA4\n");
   ASSERT_TRUE(events.ok()) << events.error().message;
-  ASSERT_EQ(events.value().size(), 8u + 1 + 1 + 1);
-  EXPECT_NEAR(events.value()[7].time, 0.5 + 7 * 0.05, 1e-12);
+  ASSERT_EQ(events.value().events.size(), 8u + 1 + 1 + 1);
+  EXPECT_NEAR(events.value().events[7].time, 0.5 + 7 * 0.05, 1e-12);
+  EXPECT_FALSE(events.value().end);
 
-  ScriptSource src(std::move(events).value(), 10.0);
+  ScriptSource src(std::move(events.value().events), 10.0);
   EventQueue q(64);
   src.poll(10.6, q);
   EXPECT_EQ(test::drain(q), "hi ");  // 10.5, 10.55, 10.6
@@ -171,13 +172,31 @@ TEST(ScriptSource, ParsesAndReleasesOnTime) {
   EXPECT_TRUE(std::isinf(src.next_wakeup(12.0)));
 }
 
+TEST(ScriptSource, DevicesAndEnd) {
+  auto r = parse_input_script("0.5 type ok\n3 unplug\n3.5 plug\n9 end\n", "kiosk.script");
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  const auto& ev = r.value().events;
+  ASSERT_EQ(ev.size(), 4u);
+  EXPECT_EQ(ev[2].kind, InputEvent::Kind::DeviceRemoved);
+  EXPECT_EQ(ev[3].kind, InputEvent::Kind::DeviceAdded);
+  EXPECT_STREQ(ev[3].device, "script keyboard");
+  ASSERT_TRUE(r.value().end);
+  EXPECT_DOUBLE_EQ(*r.value().end, 9.0);
+  auto bad = parse_input_script("1 key space\n", "kiosk.script");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().message, "kiosk.script line 1: unknown key 'space'");
+  // Binary junk is an error, never a crash.
+  EXPECT_FALSE(parse_input_script(std::string_view("\x00\xff\xfe 1 type \x80\n", 13)).ok());
+}
+
 TEST(ScriptSource, ErrorsNameTheLine) {
   const std::pair<const char*, const char*> cases[] = {
       {"0.5 key entr", "script line 1: unknown key 'entr'"},
       {"# c\nx type a", "script line 2: expected a time in seconds, got 'x'"},
       {"1 key enter\n0.5 key enter", "script line 2: time 0.5 goes backwards"},
       {"1 button medium", "script line 1: button needs short or long, got 'medium'"},
-      {"1 jump", "script line 1: unknown action 'jump' (type, key, button)"},
+      {"1 jump", "script line 1: unknown action 'jump' (type, key, button, unplug, plug, end)"},
+      {"1 end\n2 key enter", "script line 2: events after 'end'"},
       {"1 type", "script line 1: type needs text"},
       {"pace fast", "script line 1: pace needs seconds, got 'fast'"},
   };
@@ -230,8 +249,8 @@ TEST(InputHub, EventsComeOutInTimeOrder) {
   auto later = parse_input_script("0.3 key enter\n");
   auto earlier = parse_input_script("0.1 type ab\n");
   ASSERT_TRUE(later.ok() && earlier.ok());
-  hub.value().add_source(std::make_unique<ScriptSource>(std::move(later).value()));
-  hub.value().add_source(std::make_unique<ScriptSource>(std::move(earlier).value()));
+  hub.value().add_source(std::make_unique<ScriptSource>(std::move(later.value().events)));
+  hub.value().add_source(std::make_unique<ScriptSource>(std::move(earlier.value().events)));
   EXPECT_EQ(hub.value().timeout_ms(0), 100);
   InputEvent ev[8];
   const std::size_t n = hub.value().poll(1.0, ev, 8);
