@@ -98,3 +98,8 @@ talkface_test(input_test platform/hid_report_descriptor_test.cpp platform/keyboa
   platform/key_repeat_test.cpp platform/button_debouncer_test.cpp platform/input_hub_test.cpp
   LIBS talkface::platform_input)
 # end input tests
+
+# `talkface run` headless end to end: a scripted kiosk session to Y4M, checked on pixels.
+talkface_test(run_cli_gl_test app/run_cli_gl_test.cpp LIBS talkface::platform_video)
+target_compile_definitions(run_cli_gl_test PRIVATE TALKFACE_BIN="$<TARGET_FILE:talkface>")
+add_dependencies(run_cli_gl_test talkface talkface_default_face)
