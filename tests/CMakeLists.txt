@@ -81,7 +81,12 @@ talkface_test(gl_vs_cpu_gl_test platform/gl_vs_cpu_gl_test.cpp LIBS talkface::pl
 add_dependencies(gl_vs_cpu_gl_test talkface_default_face)
 talkface_test(app_config_test app/app_config_test.cpp LIBS talkface::app_logic)
 talkface_test(kiosk_state_test app/kiosk_state_test.cpp LIBS talkface::app_logic)
-
+# `talkface render` end to end: a sentence to Y4M, parsed back; determinism; exit codes.
+find_package(nlohmann_json 3 REQUIRED)
+talkface_test(render_cli_gl_test platform/render_cli_gl_test.cpp
+  LIBS talkface::platform_render talkface::platform_face talkface::platform_video nlohmann_json::nlohmann_json)
+target_compile_definitions(render_cli_gl_test PRIVATE TALKFACE_BIN="$<TARGET_FILE:talkface>")
+add_dependencies(render_cli_gl_test talkface talkface_default_face)
 talkface_test(caption_test platform/caption_test.cpp LIBS talkface::platform_caption)
 # KMS display: mode requests and choice, the flip clock (pure); open's errors with no display.
 talkface_test(kms_mode_test platform/kms_mode_test.cpp platform/flip_clock_test.cpp LIBS talkface::platform_kms)
@@ -98,7 +103,6 @@ talkface_test(input_test platform/hid_report_descriptor_test.cpp platform/keyboa
   platform/key_repeat_test.cpp platform/button_debouncer_test.cpp platform/input_hub_test.cpp
   LIBS talkface::platform_input)
 # end input tests
-
 # `talkface run` headless end to end: a scripted kiosk session to Y4M, checked on pixels.
 talkface_test(run_cli_gl_test app/run_cli_gl_test.cpp LIBS talkface::platform_video)
 target_compile_definitions(run_cli_gl_test PRIVATE TALKFACE_BIN="$<TARGET_FILE:talkface>")

@@ -1,0 +1,197 @@
+// render_bench: frames per second of the GLES2 renderer on this machine's EGL (llvmpipe here),
+// held against a bare full-screen blend of two 512x512 textures, and of the CPU renderer.
+// Prints its figures; every GL frame ends with glFinish, so a frame is a whole frame's work.
+//
+//   render_bench [--seconds S] [--text TEXT]
+//
+// (a) bare blend: one full-screen quad, two textures, mix() - the fill-rate ceiling.
+// (b) talkface:   the frames of a sentence (track sampled at 30 fps, cycled), both passes of
+//                 the paper's equation, static GL_SHORT maps (the default) and streamed.
+// CPU time outside GL: track.sample + FrameSampler::describe (+ positions when streamed),
+// per frame, measured on the thread's CPU clock around exactly that code.
+#include <time.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "bare_blend.hpp"
+#include "face/face_loader.hpp"
+#include "gl/headless_context.hpp"
+#include "gl/offscreen_target.hpp"
+#include "render/frame_source.hpp"
+#include "speech_pipeline.hpp"
+#include "talkface/core/cpu_renderer.hpp"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+namespace core = talkface::core;
+namespace gl = talkface::platform::gl;
+namespace render = talkface::platform::render;
+
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
+struct Figure {
+  double fps = 0;
+  int frames = 0;
+};
+
+// Runs draw(i) until `seconds` have passed (at least 10 frames), after 3 warm-up frames that
+// leave out shader compilation and first-use texture layout work.
+template <class Draw>
+Figure measure(double seconds, bool finish, Draw&& draw) {
+  for (int i = 0; i < 3; ++i) {
+    draw(i);
+    if (finish) glFinish();
+  }
+  const auto start = Clock::now();
+  int n = 0;
+  double elapsed = 0;
+  while (n < 10 || elapsed < seconds) {
+    draw(n);
+    if (finish) glFinish();
+    ++n;
+    elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+  }
+  return {n / elapsed, n};
+}
+
+int fail(const std::string& what) {
+  std::fprintf(stderr, "render_bench: %s\n", what.c_str());
+  return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  double seconds = 2.0;
+  std::string text = "The quick brown fox jumps over the lazy dog, and then it rests.";
+  for (int i = 1; i + 1 < argc; ++i) {
+    if (std::strcmp(argv[i], "--seconds") == 0) seconds = std::atof(argv[++i]);
+    else if (std::strcmp(argv[i], "--text") == 0) text = argv[++i];
+  }
+
+  auto pipeline = talkface::app::SpeechPipeline::load(TALKFACE_BUILD_ASSETS_DIR);
+  if (!pipeline) return fail(pipeline.error().message);
+  const auto spoken = pipeline.value().speak(text, core::NormalizeOptions{}, core::TimingOptions{});
+  const core::Track& track = spoken.track;
+  talkface::platform::face::FaceLoadOptions lo;
+  lo.check_fold_overs = false;
+  auto face = talkface::platform::face::load_face(std::string(TALKFACE_BUILD_ASSETS_DIR) + "/faces/default", lo);
+  if (!face) return fail(face.error().message);
+  auto prepared = render::prepare_face(std::move(face.value()));
+  if (!prepared) return fail(prepared.error().message);
+  const render::RenderFace& rf = prepared.value();
+
+  // The sentence's frame states at 30 fps; the benchmark cycles through them.
+  std::vector<core::FrameState> states;
+  const int n_states = std::max(1, int(std::ceil(track.duration() * 30.0)));
+  for (int i = 0; i < n_states; ++i) {
+    const core::TrackSample s = track.sample(double(i) / 30.0);
+    states.push_back({std::uint16_t(render::key_of(rf.face, s.a)), std::uint16_t(render::key_of(rf.face, s.b)),
+                      std::uint16_t(std::lround(s.c * 32768.0f))});
+  }
+  std::printf("sentence: \"%s\" (%.2f s, %d frames at 30 fps); face %dx%d, %zu keys, mesh %d nodes / %d triangles, "
+              "bank %.2f MB\n",
+              text.c_str(), track.duration(), n_states, rf.face.width(), rf.face.height(), rf.face.keys.size(),
+              rf.mesh.node_count(), rf.mesh.triangle_count(), double(rf.bank.bytes()) / 1e6);
+
+  auto ctx = gl::HeadlessContext::create();
+  if (!ctx) return fail(ctx.error().message);
+  std::printf("%s\n\n", ctx.value().description().c_str());
+  auto blend = talkface::bench::BareBlend::create(512);
+  if (!blend) return fail(blend.error().message);
+  // Fill covers the whole target as the bare blend does (the like-for-like ratio); fit draws
+  // the face into a centred square and clears the bars, which costs less.
+  gl::RendererOptions static_opts, streamed_opts, fit_opts;
+  static_opts.fit = gl::FitMode::Fill;
+  streamed_opts.fit = gl::FitMode::Fill;
+  streamed_opts.path = gl::VertexPath::Streamed;
+  auto r_static = gl::Gles2Renderer::create(rf.face, rf.mesh, rf.bank, static_opts);
+  if (!r_static) return fail(r_static.error().message);
+  auto r_streamed = gl::Gles2Renderer::create(rf.face, rf.mesh, rf.bank, streamed_opts);
+  if (!r_streamed) return fail(r_streamed.error().message);
+  auto r_fit = gl::Gles2Renderer::create(rf.face, rf.mesh, rf.bank, fit_opts);
+  if (!r_fit) return fail(r_fit.error().message);
+  std::printf("static vertex data uploaded: %.2f MB (static path), %.3f MB (streamed path)\n\n",
+              double(r_static.value().vertex_bytes()) / 1e6, double(r_streamed.value().vertex_bytes()) / 1e6);
+
+  core::FrameSampler sampler(rf.bank);
+  core::FrameDescription desc;
+  core::FrameGeometry geometry(rf.bank.node_count());
+  const int sizes[][2] = {{1280, 720}, {1920, 1080}};
+  for (const auto& s : sizes) {
+    const int w = s[0], h = s[1];
+    auto target = gl::OffscreenTarget::create(w, h);
+    if (!target) return fail(target.error().message);
+    target.value().bind();
+    const Figure a = measure(seconds, true, [&](int i) { blend.value().draw(w, h, float(i % 30) / 30.0f); });
+    std::printf("%dx%d  (a) bare blend of two 512x512 textures   %7.1f fps  (%d frames)\n", w, h, a.fps, a.frames);
+    for (auto* r : {&r_static.value(), &r_streamed.value(), &r_fit.value()}) {
+      const bool streamed = r->options().path == gl::VertexPath::Streamed;
+      const char* name = streamed ? "streamed, fill" : r->options().fit == gl::FitMode::Fill ? "static, fill" : "static, fit";
+      double cpu = 0;
+      const Figure b = measure(seconds, true, [&](int i) {
+        // What the app does per frame outside GL: sample the track, describe the frame.
+        const double t0 = thread_cpu_seconds();
+        const std::size_t k = std::size_t(i) % states.size();
+        const core::TrackSample ts = track.sample(double(k) / 30.0);
+        (void)ts;
+        sampler.describe(states[k], desc);
+        cpu += thread_cpu_seconds() - t0;
+        r->draw(desc, w, h);
+      });
+      std::printf("%dx%d  (b) talkface frames, %-14s    %7.1f fps  (%d frames)  b/a = %.2f  CPU outside GL "
+                  "%.2f us/frame%s\n",
+                  w, h, name, b.fps, b.frames, b.fps / a.fps, 1e6 * cpu / (b.frames + 3),
+                  streamed ? " (+ positions inside draw)" : "");
+    }
+    // The offline path: draw, read back, as `talkface render` does before the Y4M conversion.
+    core::ImageRgba8 img;
+    const Figure rb = measure(seconds, false, [&](int i) {
+      sampler.describe(states[std::size_t(i) % states.size()], desc);
+      r_static.value().draw(desc, w, h);
+      target.value().read_rgba(img);
+    });
+    std::printf("%dx%d  (b') static, fill + glReadPixels (offline)   %7.1f fps\n", w, h, rb.fps);
+
+    // The CPU renderer: the frame at the face's size, then resampled into the output size.
+    render::SourceOptions so;
+    so.width = w;
+    so.height = h;
+    auto cpu_src = render::make_cpu_source(rf, so);
+    if (!cpu_src) return fail(cpu_src.error().message);
+    double cpu_time = 0;
+    const Figure c = measure(seconds, false, [&](int i) {
+      const double t0 = thread_cpu_seconds();
+      sampler.describe(states[std::size_t(i) % states.size()], desc);
+      (void)cpu_src.value()->render(desc, img);
+      cpu_time += thread_cpu_seconds() - t0;
+    });
+    std::printf("%dx%d  (c) --renderer cpu (512x512 + resample)     %7.1f fps  CPU %.2f ms/frame\n\n", w, h, c.fps,
+                1e3 * cpu_time / (c.frames + 3));
+  }
+  // The CPU reference alone at the face's size (no resampling).
+  core::CpuRenderer cpu(rf.face.width(), rf.face.height());
+  core::ImageRgba8 native(rf.face.width(), rf.face.height());
+  double cpu_time = 0;
+  const Figure n = measure(seconds, false, [&](int i) {
+    const double t0 = thread_cpu_seconds();
+    sampler.describe(states[std::size_t(i) % states.size()], desc);
+    sampler.positions(desc, geometry);
+    cpu.render(rf.face, rf.mesh, rf.bank.rest(), desc, geometry, native);
+    cpu_time += thread_cpu_seconds() - t0;
+  });
+  std::printf("%dx%d (c) CPU reference renderer alone            %7.1f fps  CPU %.2f ms/frame\n", rf.face.width(),
+              rf.face.height(), n.fps, 1e3 * cpu_time / (n.frames + 3));
+  return 0;
+}

@@ -1,0 +1,198 @@
+// `talkface render` end to end on headless EGL: a whole sentence to Y4M, parsed back. The frame
+// count is ceil(duration * fps) of the track, the header and every frame parse, the mouth
+// moves between frames while speaking and is still at the end, the output is byte-identical
+// when rendered twice (both renderers), and bad arguments give their exit codes.
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <ostream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "face/face_loader.hpp"
+#include "gl/gles2_renderer.hpp"
+#include "talkface/core/face_mesh.hpp"
+#include "video/png_writer.hpp"
+#include "video/y4m_writer.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace video = talkface::platform::video;
+
+const char* kSentence = "Hello there, how are you today?";
+
+std::string bin() {
+  const char* env = std::getenv("TALKFACE_TEST_BIN");
+  return env && *env ? env : TALKFACE_BIN;
+}
+std::string assets() { return TALKFACE_BUILD_ASSETS_DIR; }
+std::string face_dir() { return assets() + "/faces/default"; }
+
+fs::path scratch() {
+  const fs::path p = fs::temp_directory_path() / ("talkface_render_test_" + std::to_string(::getpid()));
+  fs::create_directories(p);
+  return p;
+}
+
+// Runs the binary with `args` (already quoted), stdout to `out_file`, stderr to
+// `out_file`.err (or nowhere); returns the exit code.
+int run(const std::string& args, const std::string& out_file = "/dev/null", const std::string& binary = bin()) {
+  const std::string err = out_file == "/dev/null" ? out_file : out_file + ".err";
+  const std::string cmd = "'" + binary + "' " + args + " > '" + out_file + "' 2> '" + err + "'";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string common(const std::string& extra) {
+  return "--data-dir '" + assets() + "' --face '" + face_dir() + "' --text \"" + kSentence + "\" " + extra;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// The track's duration as `talkface track` prints it (rounded to the millisecond).
+double track_duration() {
+  const fs::path out = scratch() / "track.json";
+  EXPECT_EQ(run("track --data-dir '" + assets() + "' \"" + kSentence + "\"", out.string(), TALKFACE_BIN), 0);
+  return nlohmann::json::parse(slurp(out))["metadata"]["duration"].get<double>();
+}
+
+// Mean absolute difference of the luma plane of two frames inside a rectangle.
+double luma_diff(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b, int w, int x0, int y0,
+                 int x1, int y1) {
+  double s = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) s += std::abs(int(a[std::size_t(y * w + x)]) - int(b[std::size_t(y * w + x)]));
+  return s / double((x1 - x0) * (y1 - y0));
+}
+
+struct SizeCase {
+  int w, h, fps;
+};
+
+void PrintTo(const SizeCase& c, std::ostream* os) { *os << c.w << "x" << c.h << "@" << c.fps; }
+
+class RenderSentence : public ::testing::TestWithParam<SizeCase> {};
+
+TEST_P(RenderSentence, FramesParseMouthMovesThenRests) {
+  const SizeCase c = GetParam();
+  const fs::path out = scratch() / ("s_" + std::to_string(c.w) + ".y4m");
+  const fs::path sheet = scratch() / ("s_" + std::to_string(c.w) + ".png");
+  ASSERT_EQ(run("render " + common("--out '" + out.string() + "' --size " + std::to_string(c.w) + "x" +
+                                   std::to_string(c.h) + " --fps " + std::to_string(c.fps) + " --contact-sheet '" +
+                                   sheet.string() + "'")),
+            0);
+  auto v = video::read_y4m(out.string());
+  ASSERT_TRUE(v.ok()) << v.error().message;
+  EXPECT_EQ(v.value().width, c.w);
+  EXPECT_EQ(v.value().height, c.h);
+  EXPECT_EQ(v.value().fps_num, c.fps);
+  EXPECT_EQ(v.value().fps_den, 1);
+  EXPECT_EQ(v.value().colorspace, "420jpeg");
+  // ceil(duration * fps); the printed duration is rounded to 1 ms, so either neighbour of it.
+  const double d = track_duration();
+  const int frames = int(v.value().frames.size());
+  const int fewest = int(std::ceil((d - 0.0005) * c.fps - 1e-9)), most = int(std::ceil((d + 0.0005) * c.fps - 1e-9));
+  EXPECT_TRUE(frames == fewest || frames == most) << frames << " frames for " << d << " s at " << c.fps << " fps";
+
+  // The mouth region of the default face, placed into the output as the renderer fits it.
+  talkface::platform::face::FaceLoadOptions lo;
+  lo.check_fold_overs = false;
+  auto face = talkface::platform::face::load_face(face_dir(), lo);
+  ASSERT_TRUE(face.ok()) << face.error().message;
+  auto mesh = talkface::core::build_face_mesh(face.value());
+  ASSERT_TRUE(mesh.ok());
+  const auto pl = talkface::platform::gl::place(talkface::platform::gl::FitMode::Fit, face.value().width(),
+                                                face.value().height(), c.w, c.h);
+  const auto& m = mesh.value().mouth;
+  const int rx0 = int(m.x0 * pl.scale + pl.offset_x), rx1 = int(m.x1 * pl.scale + pl.offset_x);
+  const int ry0 = int(m.y0 * pl.scale + pl.offset_y), ry1 = int(m.y1 * pl.scale + pl.offset_y);
+  ASSERT_LT(rx0, rx1);
+  ASSERT_LT(ry0, ry1);
+  // While speaking (the middle 60 % of the frames) the mouth moves between most frames.
+  int moving = 0, total = 0;
+  for (int i = frames / 5; i < frames * 4 / 5; ++i, ++total)
+    moving += luma_diff(v.value().frames[std::size_t(i)], v.value().frames[std::size_t(i + 1)], c.w, rx0, ry0, rx1, ry1) > 0.5 ? 1 : 0;
+  EXPECT_GT(moving, total * 2 / 3) << moving << " of " << total << " frame pairs moved";
+  // At the end the face is at rest: the last two frames are equal in the mouth region.
+  EXPECT_EQ(luma_diff(v.value().frames[std::size_t(frames - 2)], v.value().frames[std::size_t(frames - 1)], c.w, rx0,
+                      ry0, rx1, ry1),
+            0.0);
+  // The contact sheet exists and is a PNG of tiles.
+  auto s = video::read_png_rgba(sheet.string());
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  EXPECT_GT(s.value().width, 400);
+}
+
+INSTANTIATE_TEST_SUITE_P(Sizes, RenderSentence,
+                         ::testing::Values(SizeCase{320, 240, 25}, SizeCase{640, 360, 30}, SizeCase{256, 256, 60}));
+
+struct RendererCase {
+  const char* renderer;
+};
+
+class RenderDeterminism : public ::testing::TestWithParam<RendererCase> {};
+
+TEST_P(RenderDeterminism, SameInputGivesIdenticalBytes) {
+  const std::string r = GetParam().renderer;
+  const fs::path a = scratch() / ("det_a_" + r + ".y4m"), b = scratch() / ("det_b_" + r + ".y4m");
+  const fs::path pa = scratch() / ("png_a_" + r), pb = scratch() / ("png_b_" + r);
+  const std::string opts = " --size 320x180 --fps 24 --renderer " + r;
+  ASSERT_EQ(run("render " + common("--out '" + a.string() + "' --png-dir '" + pa.string() + "'" + opts)), 0);
+  ASSERT_EQ(run("render " + common("--out '" + b.string() + "' --png-dir '" + pb.string() + "'" + opts)), 0);
+  const std::string ya = slurp(a), yb = slurp(b);
+  ASSERT_GT(ya.size(), 1000u);
+  EXPECT_TRUE(ya == yb) << "Y4M differs between two runs";
+  int pngs = 0;
+  for (const auto& e : fs::directory_iterator(pa)) {
+    ++pngs;
+    EXPECT_TRUE(slurp(e.path()) == slurp(pb / e.path().filename())) << e.path();
+  }
+  auto v = video::read_y4m(a.string());
+  ASSERT_TRUE(v.ok());
+  EXPECT_EQ(pngs, int(v.value().frames.size()));
+}
+
+INSTANTIATE_TEST_SUITE_P(Renderers, RenderDeterminism, ::testing::Values(RendererCase{"gles2"}, RendererCase{"cpu"}),
+                         [](const auto& p) { return std::string(p.param.renderer); });
+
+struct BadCase {
+  const char* name;
+  const char* args;
+  int exit_code;
+};
+
+class RenderBadArguments : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(RenderBadArguments, GiveTheirExitCode) {
+  const BadCase& c = GetParam();
+  const fs::path out = scratch() / "bad.y4m";
+  std::string args = c.args;
+  for (auto [key, value] : {std::pair{std::string("@OUT"), out.string()}, std::pair{std::string("@ASSETS"), assets()},
+                            std::pair{std::string("@FACE"), face_dir()}})
+    for (std::size_t p; (p = args.find(key)) != std::string::npos;) args.replace(p, key.size(), value);
+  EXPECT_EQ(run("render " + args), c.exit_code) << args;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, RenderBadArguments,
+    ::testing::Values(BadCase{"no_out", "--data-dir @ASSETS --text hi", 2},
+                      BadCase{"bad_size", "--data-dir @ASSETS --face @FACE --text hi --out @OUT --size 0x5", 2},
+                      BadCase{"bad_renderer", "--data-dir @ASSETS --face @FACE --text hi --out @OUT --renderer vulkan", 2},
+                      BadCase{"no_face", "--data-dir @ASSETS --face /nonexistent --text hi --out @OUT", 3},
+                      BadCase{"unwritable", "--data-dir @ASSETS --face @FACE --text hi --out /nonexistent/x.y4m", 5}),
+    [](const auto& p) { return std::string(p.param.name); });
+
+}  // namespace
