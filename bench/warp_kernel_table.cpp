@@ -120,11 +120,11 @@ int main(int argc, char** argv) {
   }
   if (md) {
     std::printf("| candidate | folds | min area | err c=1 RBF | err c=1 mesh lips | err c=1 mesh all |"
-                " misalign c=0.5 RBF | misalign mesh lips | misalign mesh all | precompute 27 keys |\n"
-                "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+                " misalign c=0.5 RBF | misalign mesh lips | misalign mesh chin/jaw | misalign mesh all | precompute 27 keys |\n"
+                "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   } else {
-    std::printf("%-34s %6s %8s %8s %8s %8s %8s %8s %8s %9s\n", "candidate", "folds", "minarea",
-                "errRBF", "errMlip", "errMall", "misRBF", "misMlip", "misMall", "pre27ms");
+    std::printf("%-34s %6s %8s %8s %8s %8s %8s %8s %8s %8s %9s\n", "candidate", "folds", "minarea",
+                "errRBF", "errMlip", "errMall", "misRBF", "misMlip", "misMjaw", "misMall", "pre27ms");
   }
   for (const Row& r : rows) {
     if (!r.error.empty()) {
@@ -132,10 +132,10 @@ int main(int argc, char** argv) {
       continue;
     }
     const auto& m = r.m;
-    std::printf(md ? "| %s | %d | %.3f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f (%s) | %.2f ms |\n"
-                   : "%-34s %6d %8.3f %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %-8s %6.2f\n",
+    std::printf(md ? "| %s | %d | %.3f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f (%s) | %.2f ms |\n"
+                   : "%-34s %6d %8.3f %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %-8s %6.2f\n",
                 r.name.c_str(), m.folds, m.min_area_ratio, m.rbf_error, m.mesh_error_lips,
-                m.mesh_error_all, m.rbf_misalign, m.mesh_misalign_lips, m.mesh_misalign_all,
+                m.mesh_error_all, m.rbf_misalign, m.mesh_misalign_lips, m.mesh_misalign_jaw, m.mesh_misalign_all,
                 std::string(core::feature_point_label(static_cast<core::FeaturePoint>(m.worst_point))).c_str(),
                 r.precompute_ms);
   }

@@ -180,8 +180,10 @@ bool layout_mouth(const FaceModel& face, RectF /*region: the ring is in the plan
     solver.compute(a);
     if (solver.info() != Eigen::Success) return false;
   }
-  // A hair between the rows where they meet at a mouth corner, so no triangle is flat there.
-  const float eps = std::max(0.25f, 0.005f * static_cast<float>(face.height()));
+  // The rows converging at a mouth corner stay this far apart there (4 px at 512): closer,
+  // the thin triangles fold when a corner moves far (rounded W/UW <-> spread IY of the
+  // default face); the corner point itself is still a node.
+  const float eps = std::max(0.25f, 0.008f * static_cast<float>(face.height()));
   out.assign(face.keys.size(), std::vector<Vec2>(std::size_t(count)));
   for (std::size_t k = 0; k < face.keys.size(); ++k) {
     const FeaturePoints& p = face.keys[k].points;

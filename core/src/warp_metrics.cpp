@@ -28,6 +28,7 @@ void WarpMetrics::merge(const WarpMetrics& o) {
   mesh_error_all = std::max(mesh_error_all, o.mesh_error_all);
   rbf_misalign = std::max(rbf_misalign, o.rbf_misalign);
   mesh_misalign_lips = std::max(mesh_misalign_lips, o.mesh_misalign_lips);
+  mesh_misalign_jaw = std::max(mesh_misalign_jaw, o.mesh_misalign_jaw);
   if (o.mesh_misalign_all > mesh_misalign_all) {
     mesh_misalign_all = o.mesh_misalign_all;
     worst_point = o.worst_point;
@@ -67,6 +68,9 @@ Result<WarpMetrics> measure_transition(const FaceModel& face, const FaceMesh& me
       m.worst_point = i;
     }
     if (lip) m.mesh_misalign_lips = std::max(m.mesh_misalign_lips, mm);
+    const auto f = static_cast<FeaturePoint>(i);
+    if (f == FeaturePoint::Chin || f == FeaturePoint::JawLeft || f == FeaturePoint::JawRight)
+      m.mesh_misalign_jaw = std::max(m.mesh_misalign_jaw, mm);
   }
   return m;
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <span>
 
 #include "talkface/core/cpu_renderer.hpp"
 #include "talkface/core/fold_check.hpp"
@@ -47,16 +48,61 @@ TEST(FaceMeshTest, TilesTheImageForEveryGrid) {
         EXPECT_GE(k.points[i].y, m.mouth.y0);
         EXPECT_LE(k.points[i].y, m.mouth.y1);
       }
-    // Rasterised at rest, every pixel is covered exactly once.
-    std::vector<std::int16_t> q(std::size_t(2 * m.node_count()));
-    for (int n = 0; n < m.node_count(); ++n) {
-      ASSERT_TRUE(to_q4(m.nodes[n].x, q[std::size_t(2 * n)]));
-      ASSERT_TRUE(to_q4(m.nodes[n].y, q[std::size_t(2 * n + 1)]));
+    // Rasterised at rest, every pixel is covered exactly once: the reference layout and every
+    // key's own layout, whose triangles are all counter-clockwise too.
+    std::vector<std::span<const Vec2>> layouts{m.nodes};
+    for (int k = 0; k < static_cast<int>(face.keys.size()); ++k) layouts.push_back(m.rest(k));
+    for (const auto& rest : layouts) {
+      std::vector<std::int16_t> q(std::size_t(2 * m.node_count()));
+      for (int n = 0; n < m.node_count(); ++n) {
+        ASSERT_TRUE(to_q4(rest[n].x, q[std::size_t(2 * n)]));
+        ASSERT_TRUE(to_q4(rest[n].y, q[std::size_t(2 * n + 1)]));
+      }
+      for (const auto& t : m.triangles) EXPECT_GT(signed_area2(rest[t[0]], rest[t[1]], rest[t[2]]), 0.0f);
+      std::vector<std::uint8_t> counts(std::size_t(c.size) * std::size_t(c.size));
+      rasterize_coverage(m, q, c.size, c.size, counts);
+      for (std::uint8_t v : counts) ASSERT_EQ(v, 1);
     }
-    std::vector<std::uint8_t> counts(std::size_t(c.size) * std::size_t(c.size));
-    rasterize_coverage(m, q, c.size, c.size, counts);
-    for (std::uint8_t v : counts) ASSERT_EQ(v, 1);
   }
+}
+
+// With the paper's cell counts the layout is feature-aware: the lip, jaw and chin points are
+// nodes of every key's mesh (within the 1/32 px of the Q12.4 snap), and the ring of the mouth
+// grid and the face grid are the same in every key.
+TEST(FaceMeshTest, FeaturePointsAreNodesOfEveryKeysMesh) {
+  const FaceModel& face = basic_face();
+  const FaceMesh& m = test::basic_mesh();
+  ASSERT_TRUE(m.feature_aware());
+  const std::vector<FeaturePoint> carried{
+      FeaturePoint::MouthLeft,     FeaturePoint::MouthRight,     FeaturePoint::UpperLipTop,
+      FeaturePoint::UpperLipBottom, FeaturePoint::LowerLipTop,   FeaturePoint::LowerLipBottom,
+      FeaturePoint::LowerLipLeft,  FeaturePoint::LowerLipRight,  FeaturePoint::JawLeft,
+      FeaturePoint::JawRight,      FeaturePoint::Chin};
+  for (int k = 0; k < static_cast<int>(face.keys.size()); ++k)
+    for (FeaturePoint f : carried) {
+      const int n = m.feature_nodes[std::size_t(f)];
+      ASSERT_GE(n, 0) << feature_point_label(f);
+      const Vec2 p = face.keys[std::size_t(k)].points[std::size_t(f)], q = m.rest(k)[std::size_t(n)];
+      EXPECT_LE(std::abs(p.x - q.x), 1.0f / 32) << face.keys[std::size_t(k)].name << " " << feature_point_label(f);
+      EXPECT_LE(std::abs(p.y - q.y), 1.0f / 32) << face.keys[std::size_t(k)].name << " " << feature_point_label(f);
+    }
+  const int mc = face.grid.mouth_cols, mr = face.grid.mouth_rows;
+  for (int n = 0; n < m.node_count(); ++n) {
+    const int i = (n - m.mouth_node_begin) % (mc + 1), j = (n - m.mouth_node_begin) / (mc + 1);
+    const bool mouth_inside = n >= m.mouth_node_begin && n < m.mouth_node_end && i > 0 && i < mc && j > 0 && j < mr;
+    if (mouth_inside) continue;
+    for (int k = 0; k < static_cast<int>(face.keys.size()); ++k) {
+      EXPECT_EQ(m.rest(k)[std::size_t(n)].x, m.nodes[std::size_t(n)].x);
+      EXPECT_EQ(m.rest(k)[std::size_t(n)].y, m.nodes[std::size_t(n)].y);
+    }
+  }
+  // A grid too small for the anchors stays regular: one layout for every key.
+  GridSettings small = face.grid;
+  small.mouth_cols = 7;
+  small.mouth_rows = 5;
+  auto regular = build_face_mesh(face, small);
+  ASSERT_TRUE(regular.ok());
+  EXPECT_FALSE(regular.value().feature_aware());
 }
 
 TEST(FaceMeshTest, RefusesBadGrids) {

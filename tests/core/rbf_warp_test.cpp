@@ -88,6 +88,10 @@ TEST(RbfWarpTest, DefaultKernelMeetsTheTableBounds) {
       {"feature-point error at c=1", 1.0f, [](const WarpMetrics& m) { return m.rbf_error; }},
       {"misalignment at c=0.5", 1.5f, [](const WarpMetrics& m) { return m.rbf_misalign; }},
       {"fold-overs", 0.0f, [](const WarpMetrics& m) { return float(m.folds); }},
+      // What a viewer sees is the mesh: where A's and B's warped meshes put the same point.
+      {"lip error at c=1 through the mesh", 1.0f, [](const WarpMetrics& m) { return m.mesh_error_lips; }},
+      {"lip misalignment at c=0.5 through the mesh", 1.5f, [](const WarpMetrics& m) { return m.mesh_misalign_lips; }},
+      {"chin/jaw misalignment at c=0.5 through the mesh", 1.5f, [](const WarpMetrics& m) { return m.mesh_misalign_jaw; }},
   };
   const FaceModel& face = basic_face();
   for (int a = 0; a < 4; ++a)

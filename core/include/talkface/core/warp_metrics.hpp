@@ -25,6 +25,7 @@ struct WarpMetrics {
   /// passes put the same feature point (a double lip when large).
   float rbf_misalign = 0;
   float mesh_misalign_lips = 0;
+  float mesh_misalign_jaw = 0;   ///< through the mesh, the chin and the two jaw points
   float mesh_misalign_all = 0;
   int worst_point = 0;           ///< FeaturePoint of mesh_misalign_all
 
