@@ -49,7 +49,7 @@ Options parse(int argc, char** argv) {
   // Defaults chosen on the held-out split (docs/letter-to-sound.md): a 7-gram, unpruned,
   // trained on every pronunciation, with chunks of two letters or phones discouraged in EM.
   o.ngram.order = 7;
-  o.align.multi_penalty = 0.3;
+  o.align.multi_penalty = 0.4;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     auto next = [&]() -> std::string {
