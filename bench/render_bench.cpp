@@ -134,26 +134,59 @@ int main(int argc, char** argv) {
     auto target = gl::OffscreenTarget::create(w, h);
     if (!target) return fail(target.error().message);
     target.value().bind();
-    const Figure a = measure(seconds, true, [&](int i) { blend.value().draw(w, h, float(i % 30) / 30.0f); });
-    std::printf("%dx%d  (a) bare blend of two 512x512 textures   %7.1f fps  (%d frames)\n", w, h, a.fps, a.frames);
-    for (auto* r : {&r_static.value(), &r_streamed.value(), &r_fit.value()}) {
-      const bool streamed = r->options().path == gl::VertexPath::Streamed;
-      const char* name = streamed ? "streamed, fill" : r->options().fit == gl::FitMode::Fill ? "static, fill" : "static, fit";
-      double cpu = 0;
-      const Figure b = measure(seconds, true, [&](int i) {
-        // What the app does per frame outside GL: sample the track, describe the frame.
-        const double t0 = thread_cpu_seconds();
-        const std::size_t k = std::size_t(i) % states.size();
-        const core::TrackSample ts = track.sample(double(k) / 30.0);
-        (void)ts;
-        sampler.describe(states[k], desc);
-        cpu += thread_cpu_seconds() - t0;
-        r->draw(desc, w, h);
-      });
-      std::printf("%dx%d  (b) talkface frames, %-14s    %7.1f fps  (%d frames)  b/a = %.2f  CPU outside GL "
-                  "%.2f us/frame%s\n",
-                  w, h, name, b.fps, b.frames, b.fps / a.fps, 1e6 * cpu / (b.frames + 3),
-                  streamed ? " (+ positions inside draw)" : "");
+    // (a) and the (b) variants run interleaved in short slices, round after round, so that a
+    // load change on this shared machine hits all of them alike and the ratios stay fair.
+    struct Item {
+      const char* name;
+      gl::Gles2Renderer* r;
+      double time = 0, cpu = 0;
+      int frames = 0;
+    };
+    std::vector<Item> items = {{"(a) bare blend of two 512x512 textures", nullptr},
+                               {"(b) talkface frames, static, fill", &r_static.value()},
+                               {"(b) talkface frames, streamed, fill", &r_streamed.value()},
+                               {"(b) talkface frames, static, fit", &r_fit.value()}};
+    for (Item& it : items) {  // warm-up: shader compilation and first texture use
+      for (int i = 0; i < 3; ++i) {
+        if (it.r == nullptr) blend.value().draw(w, h, 0.5f);
+        else if (sampler.describe(states[std::size_t(i)], desc)) it.r->draw(desc, w, h);
+        glFinish();
+      }
+    }
+    const int rounds = 8;
+    for (int round = 0; round < rounds; ++round)
+      for (Item& it : items) {
+        const auto start = Clock::now();
+        double elapsed = 0;
+        while (elapsed < seconds / rounds) {
+          const int i = it.frames;
+          if (it.r == nullptr) {
+            blend.value().draw(w, h, float(i % 30) / 30.0f);
+          } else {
+            // What the app does per frame outside GL: sample the track, describe the frame.
+            const double t0 = thread_cpu_seconds();
+            const std::size_t k = std::size_t(i) % states.size();
+            const core::TrackSample ts = track.sample(double(k) / 30.0);
+            (void)ts;
+            sampler.describe(states[k], desc);
+            it.cpu += thread_cpu_seconds() - t0;
+            it.r->draw(desc, w, h);
+          }
+          glFinish();
+          ++it.frames;
+          elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+        }
+        it.time += elapsed;
+      }
+    const double fps_a = items[0].frames / items[0].time;
+    for (const Item& it : items) {
+      const double fps = it.frames / it.time;
+      if (it.r == nullptr) {
+        std::printf("%dx%d  %-40s %7.1f fps  (%d frames)\n", w, h, it.name, fps, it.frames);
+      } else {
+        std::printf("%dx%d  %-40s %7.1f fps  (%d frames)  b/a = %.2f  CPU outside GL %.2f us/frame\n", w, h,
+                    it.name, fps, it.frames, fps / fps_a, 1e6 * it.cpu / it.frames);
+      }
     }
     // The offline path: draw, read back, as `talkface render` does before the Y4M conversion.
     core::ImageRgba8 img;
@@ -162,7 +195,7 @@ int main(int argc, char** argv) {
       r_static.value().draw(desc, w, h);
       target.value().read_rgba(img);
     });
-    std::printf("%dx%d  (b') static, fill + glReadPixels (offline)   %7.1f fps\n", w, h, rb.fps);
+    std::printf("%dx%d  %-40s %7.1f fps\n", w, h, "(b') static, fill + glReadPixels", rb.fps);
 
     // The CPU renderer: the frame at the face's size, then resampled into the output size.
     render::SourceOptions so;
@@ -177,7 +210,7 @@ int main(int argc, char** argv) {
       (void)cpu_src.value()->render(desc, img);
       cpu_time += thread_cpu_seconds() - t0;
     });
-    std::printf("%dx%d  (c) --renderer cpu (512x512 + resample)     %7.1f fps  CPU %.2f ms/frame\n\n", w, h, c.fps,
+    std::printf("%dx%d  %-40s %7.1f fps  CPU %.2f ms/frame\n\n", w, h, "(c) --renderer cpu (512x512 + resample)", c.fps,
                 1e3 * cpu_time / (c.frames + 3));
   }
   // The CPU reference alone at the face's size (no resampling).
@@ -191,7 +224,7 @@ int main(int argc, char** argv) {
     cpu.render(rf.face, rf.mesh, rf.bank.rest(), desc, geometry, native);
     cpu_time += thread_cpu_seconds() - t0;
   });
-  std::printf("%dx%d (c) CPU reference renderer alone            %7.1f fps  CPU %.2f ms/frame\n", rf.face.width(),
-              rf.face.height(), n.fps, 1e3 * cpu_time / (n.frames + 3));
+  std::printf("%dx%d    %-40s %7.1f fps  CPU %.2f ms/frame\n", rf.face.width(),
+              rf.face.height(), "(c) CPU reference renderer alone", n.fps, 1e3 * cpu_time / (n.frames + 3));
   return 0;
 }
