@@ -5,9 +5,16 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 list=${1:-$here/debian-packages.txt}
 mapfile -t wanted < <(sed -e 's/#.*//' -e 's/[[:space:]]//g' "$list" | grep -v '^$')
+# With multiarch (the cross builds add :arm64 and :armhf packages) a name can match several
+# architectures, so ask for the native one first, then for an Architecture: all package.
+native=$(dpkg --print-architecture)
+installed() {
+  dpkg-query -W -f='${Status}\n' "$1:$native" 2>/dev/null | grep -qx 'install ok installed' ||
+    dpkg-query -W -f='${Status}\n' "$1" 2>/dev/null | grep -qx 'install ok installed'
+}
 missing=()
 for p in "${wanted[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q '^install ok installed$' || missing+=("$p")
+  installed "$p" || missing+=("$p")
 done
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#wanted[@]} packages of $(basename "$list") are installed"
