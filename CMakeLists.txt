@@ -12,6 +12,7 @@ endif()
 option(TALKFACE_BUILD_TESTS "Build the test suite" ${TALKFACE_TOP_LEVEL})
 option(TALKFACE_BUILD_BENCHMARKS "Build the benchmark programs" ${TALKFACE_TOP_LEVEL})
 option(TALKFACE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TALKFACE_FUZZ "Build the libFuzzer targets in fuzz/ (clang; instruments the whole build)" OFF)
 set(TALKFACE_CMUDICT "/usr/share/pocketsphinx/model/en-us/cmudict-en-us.dict"
     CACHE FILEPATH "CMUdict source file (Debian package pocketsphinx-en-us)")
 
@@ -29,6 +30,17 @@ include(TalkfaceWarnings)
 
 if(TALKFACE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Fuzzing (scripts/fuzz.sh): every library is built with libFuzzer's coverage hooks and ASan +
+# UBSan, so that the fuzz targets in fuzz/ see the real parsers instrumented.
+if(TALKFACE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "TALKFACE_FUZZ needs clang (libFuzzer): CXX=clang++ cmake ... (scripts/fuzz.sh)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -52,3 +64,9 @@ endif()
 if(TALKFACE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+if(TALKFACE_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
+# Debian package (CPack): binary, data, config, systemd unit, udev rules (packaging/).
+add_subdirectory(packaging)
