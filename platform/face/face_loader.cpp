@@ -49,13 +49,18 @@ class Loader {
   }
 
   std::optional<core::FaceModel> run(const fs::path& manifest) {
-    const std::string mfile = manifest.filename().string();
     auto text = read_text_file(manifest.string());
     if (!text) {
       error(FaceIssue::FileUnreadable, manifest.string(), "", "", "cannot read the manifest (" + text.error().message + ")");
       return std::nullopt;
     }
-    auto doc = detail::parse_json_strict(text.value(), mfile, "", report_.errors);
+    return run_text(text.value(), manifest.filename().string());
+  }
+
+  /// The manifest already read: `mfile` names it in messages; images and LabelMe files are
+  /// still read from the face folder.
+  std::optional<core::FaceModel> run_text(std::string_view text, const std::string& mfile) {
+    auto doc = detail::parse_json_strict(text, mfile, "", report_.errors);
     if (!doc) return std::nullopt;
     // A label given twice inline is a JSON field given twice; name it as the label problem.
     for (auto& e : report_.errors) {
@@ -403,6 +408,22 @@ FaceLoadReport load_face_report(const std::string& dir, const FaceLoadOptions& o
   report.manifest_path = manifest.string();
   Loader loader(manifest.parent_path().empty() ? fs::path(".") : manifest.parent_path(), report);
   auto face = loader.run(manifest);
+  if (!face || !report.errors.empty()) return report;
+  if (options.check_fold_overs) {
+    check_folds(*face, options, report);
+    if (!report.errors.empty()) return report;
+  }
+  report.face = std::move(*face);
+  return report;
+}
+
+FaceLoadReport load_face_report_from_text(std::string_view manifest_text, const std::string& dir,
+                                         const FaceLoadOptions& options) {
+  FaceLoadReport report;
+  const fs::path folder = dir.empty() ? fs::path(".") : fs::path(dir);
+  report.manifest_path = (folder / kManifestName).string();
+  Loader loader(folder, report);
+  auto face = loader.run_text(manifest_text, kManifestName);
   if (!face || !report.errors.empty()) return report;
   if (options.check_fold_overs) {
     check_folds(*face, options, report);

@@ -9,6 +9,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "face/face_error.hpp"
@@ -50,6 +51,12 @@ struct FaceLoadReport {
 /// out in viseme order (core::Viseme, CH first, CM 26th), then "blink" if present, so that key
 /// index i of the first 26 is viseme i.
 FaceLoadReport load_face_report(const std::string& dir, const FaceLoadOptions& options = {});
+
+/// load_face_report with the manifest given as text (for tests and the fuzzer): `dir` is the
+/// folder its image and LabelMe file names are relative to, and messages name the manifest
+/// face.json.
+FaceLoadReport load_face_report_from_text(std::string_view manifest_text, const std::string& dir,
+                                         const FaceLoadOptions& options = {});
 
 /// load_face_report as a Result: the face, or one Error whose message lists every problem, one
 /// per line ("error: face.json: key AA: keys.AA.image: ...").

@@ -1,0 +1,26 @@
+// Lexicon::from_bytes on any bytes (a corrupt or truncated lexicon.bin); when it accepts them,
+// every word can be looked up and every pronunciation read without leaving the buffer.
+#include <string>
+#include <vector>
+
+#include "fuzz_support.hpp"
+#include "talkface/core/lexicon.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using talkface::core::Lexicon;
+  auto r = Lexicon::from_bytes(std::vector<std::uint8_t>(data, data + size), "fuzz.bin");
+  if (!r) {
+    TALKFACE_FUZZ_CHECK(!r.error().message.empty());
+    return 0;
+  }
+  const Lexicon& lex = r.value();
+  // Words the seeds hold, and odd ones: lookups must stay inside the buffer whatever it says.
+  for (const char* w : {"", "a", "hello", "HELLO", "zebra", "don't", "\xff", "zzzzzzzzzzzz"}) {
+    for (const auto& p : lex.lookup(w)) {
+      for (auto ph : p) TALKFACE_FUZZ_CHECK(int(ph) < talkface::core::kPhonemeCount);
+    }
+    (void)lex.first(w);
+    (void)lex.contains(w);
+  }
+  return 0;
+}

@@ -1,0 +1,22 @@
+// LetterToSound::from_bytes on any bytes (a corrupt lts.bin); when it accepts them, pronounce()
+// runs on a few words, including long and odd ones, and gives valid phonemes.
+#include <string>
+#include <vector>
+
+#include "fuzz_support.hpp"
+#include "talkface/core/letter_to_sound.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using talkface::core::LetterToSound;
+  auto r = LetterToSound::from_bytes(std::vector<std::uint8_t>(data, data + size), "fuzz.bin");
+  if (!r) {
+    TALKFACE_FUZZ_CHECK(!r.error().message.empty());
+    return 0;
+  }
+  const std::string long_word(40, 'q');  // past the decoder's 32-letter fast path
+  for (std::string_view w : {std::string_view("cat"), std::string_view("hello"), std::string_view("x"),
+                             std::string_view("don't"), std::string_view(""), std::string_view(long_word)}) {
+    for (auto ph : r.value().pronounce(w)) TALKFACE_FUZZ_CHECK(int(ph) < talkface::core::kPhonemeCount);
+  }
+  return 0;
+}
