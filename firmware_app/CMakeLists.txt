@@ -9,6 +9,7 @@ add_executable(talkface
   cmd_run.cpp
   cmd_track.cpp
   data_paths.cpp
+  frame_dump.cpp
   face_setup.cpp
   main.cpp
   speech_pipeline.cpp

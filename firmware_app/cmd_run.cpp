@@ -4,6 +4,7 @@
 //   talkface run [--config FILE] [--display kms|headless] [--input hid,gpio,stdin] [--layout L]
 //                [--gpio-chip C] [--gpio-line L] [--face DIR] [--wpm N]
 //                [--script FILE] [--out FILE.y4m] [--size WxH] [--fps N] [--renderer gles2|cpu]
+//                [--dump-frames DIR] [--dump-every N] [--stats SECONDS]
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -13,6 +14,7 @@
 #include <string>
 #include <system_error>
 #include <time.h>
+#include <unistd.h>
 
 #include "app_config.hpp"
 #include "caption/caption_painter.hpp"
@@ -21,6 +23,8 @@
 #include "display/kms_display.hpp"
 #include "exit_codes.hpp"
 #include "face_setup.hpp"
+#include "frame_dump.hpp"
+#include "gl/gl_handles.hpp"
 #include "gl/gles2_renderer.hpp"
 #include "gl/overlay_renderer.hpp"
 #include "input/input_hub.hpp"
@@ -49,12 +53,37 @@ struct RunArgs {
   double sheet_every = 0.5;
   int fps = 30;
   double max_seconds = 600;
+  std::string dump_frames;  // KMS: PNGs of the frames drawn (tests/vboard)
+  int dump_every = 1;
+  double stats_every = 0;  // headless: seconds of the run between `stats:` lines (0: none)
 };
 
 double monotonic_s() {
   timespec ts{};
   clock_gettime(CLOCK_MONOTONIC, &ts);
   return double(ts.tv_sec) + double(ts.tv_nsec) * 1e-9;
+}
+
+// One `stats:` line (tests/soak): resident memory from /proc/self/statm and, when a GL context
+// is current (the gles2 renderer), glGetError and the census of live GL objects.
+void print_stats(long frame, double t, bool gl) {
+  long pages = 0, resident = 0;
+  if (std::FILE* f = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = -1;
+    std::fclose(f);
+  }
+  const long rss_kb = resident * (sysconf(_SC_PAGESIZE) / 1024);
+  if (!gl) {
+    std::fprintf(stderr, "stats: frame %ld t %.2f rss_kb %ld\n", frame, t, rss_kb);
+    return;
+  }
+  const std::string errors = platform::gl::take_gl_errors();
+  const auto c = platform::gl::count_gl_objects();
+  std::fprintf(stderr,
+               "stats: frame %ld t %.2f rss_kb %ld gl_errors %s gl_objects %d (textures %d buffers %d framebuffers %d "
+               "renderbuffers %d shaders %d programs %d)\n",
+               frame, t, rss_kb, errors.empty() ? "none" : errors.c_str(), c.total(), c.textures, c.buffers,
+               c.framebuffers, c.renderbuffers, c.shaders, c.programs);
 }
 
 core::Result<AppConfig> load_config(const RunArgs& a) {
@@ -179,6 +208,7 @@ int run_headless(Kiosk& k, const RunArgs& a) {
     sheet = std::make_unique<platform::video::ContactSheet>(*label_font, 6, 200);
   }
   const long sheet_step = std::max(1L, std::lround(a.sheet_every * a.fps));
+  const long stats_step = a.stats_every > 0 ? std::max(1L, std::lround(a.stats_every * a.fps)) : 0;
   core::FrameSampler sampler(k.face.face.bank);
   core::FrameDescription desc;
   core::ImageRgba8 frame;
@@ -214,6 +244,7 @@ int run_headless(Kiosk& k, const RunArgs& a) {
       std::fprintf(stderr, "talkface run: %s\n", st.error.message.c_str());
       return kExitOutput;
     }
+    if (stats_step > 0 && i % stats_step == 0) print_stats(i, t, a.renderer == "gles2");
     if (sheet && i % sheet_step == 0 && sheet->tile_count() < 120) {
       static constexpr const char* kModes[] = {"idle", "typing", "speaking"};
       char label[64];
@@ -233,12 +264,13 @@ int run_headless(Kiosk& k, const RunArgs& a) {
     std::fprintf(stderr, "talkface run: %s\n", st.error.message.c_str());
     return kExitOutput;
   }
+  if (stats_step > 0) print_stats(i, double(i) / double(a.fps), a.renderer == "gles2");
   std::fprintf(stderr, "run: %ld frames, %zu utterances said, %zu dropped -> %s\n", i, k.state->spoken_count(),
                k.state->dropped(), a.out.c_str());
   return kExitOk;
 }
 
-int run_kms(Kiosk& k) {
+int run_kms(Kiosk& k, const RunArgs& a) {
   platform::display::KmsOptions ko;
   ko.device = k.config.drm_device;
   if (!k.config.mode.empty()) {
@@ -272,6 +304,16 @@ int run_kms(Kiosk& k) {
     std::fprintf(stderr, "talkface run: %s\n", caption.error().message.c_str());
     return kExitData;
   }
+  std::optional<FrameDump> dump;
+  if (!a.dump_frames.empty()) {
+    auto d = FrameDump::open(a.dump_frames, a.dump_every);
+    if (!d) {
+      std::fprintf(stderr, "talkface run: %s\n", d.error().message.c_str());
+      return kExitOutput;
+    }
+    dump.emplace(std::move(d.value()));
+    std::fprintf(stderr, "run: dumping every %d. frame into %s\n", a.dump_every, a.dump_frames.c_str());
+  }
   core::FrameSampler sampler(k.face.face.bank);
   core::FrameDescription desc;
   std::uint64_t refused = 0;
@@ -289,12 +331,16 @@ int run_kms(Kiosk& k) {
     renderer.value().draw(desc, ft.width, ft.height);
     if (caption.value().paint(caption_of(f))) overlay.value().upload(caption.value().image());
     if (!caption.value().empty()) overlay.value().draw(0, caption.value().top(), ft.width, ft.height);
+    if (dump) dump->frame(ft.index, t, f, ft.width, ft.height);
     return true;
   });
   const auto stats = display.value().stats();
   std::fprintf(stderr, "run: %llu frames, %llu missed vblanks, %zu utterances said, %llu refused frames\n",
                static_cast<unsigned long long>(stats.frames), static_cast<unsigned long long>(stats.missed_vblanks),
                k.state->spoken_count(), static_cast<unsigned long long>(refused));
+  if (dump)
+    std::fprintf(stderr, "run: %llu frames dumped, %llu failed\n", static_cast<unsigned long long>(dump->written()),
+                 static_cast<unsigned long long>(dump->failed()));
   if (!st) {
     std::fprintf(stderr, "talkface run: %s\n", st.error.message.c_str());
     return kExitDisplay;
@@ -326,6 +372,10 @@ int cmd_run(int argc, char** argv) {
       ->check(CLI::Range(0.01, 60.0))->capture_default_str();
   app.add_option("--max-seconds", a.max_seconds, "Headless: stop after this long at the latest")
       ->check(CLI::Range(0.1, 1e7))->capture_default_str();
+  app.add_option("--dump-frames", a.dump_frames, "KMS: write the frames drawn as PNGs (and frames.tsv) into DIR");
+  app.add_option("--dump-every", a.dump_every, "KMS: dump every Nth frame")->check(CLI::Range(1, 100000))->capture_default_str();
+  app.add_option("--stats", a.stats_every, "Headless: print resident memory, GL errors and GL objects every SECONDS")
+      ->check(CLI::Range(0.0, 1e6));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -384,7 +434,7 @@ int cmd_run(int argc, char** argv) {
     k.hub->add_source(std::move(src));
   }
   if (k.config.display == DisplayBackend::Headless) return run_headless(k, a);
-  const int code = run_kms(k);
+  const int code = run_kms(k, a);
   if (code == kExitDisplay && k.config.headless_fallback && !a.out.empty()) {
     std::fprintf(stderr, "run: no KMS display; headless_fallback is on: rendering into %s\n", a.out.c_str());
     return run_headless(k, a);

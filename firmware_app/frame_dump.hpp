@@ -1,0 +1,43 @@
+#pragma once
+/// \file frame_dump.hpp
+/// FrameDump: `talkface run --display kms --dump-frames DIR` writes every Nth frame that goes to
+/// the screen as a PNG, read back from the back buffer just before the swap, plus one line a
+/// frame in DIR/frames.tsv. This is how the virtual board (tests/vboard) checks what was really
+/// drawn on KMS; a kiosk never turns it on (the read-back and PNG cost a frame or more).
+#include <cstdint>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "kiosk_state.hpp"
+#include "talkface/core/image.hpp"
+#include "talkface/core/result.hpp"
+
+namespace talkface::app {
+
+class FrameDump {
+ public:
+  /// Creates DIR (and its parents) and DIR/frames.tsv. `every` >= 1: frames 0, N, 2N, ... are kept.
+  static core::Result<FrameDump> open(const std::string& dir, int every);
+
+  /// Called with the frame's GL context current and the frame drawn into framebuffer 0, before
+  /// the swap. `t_s` is the frame's clock (CLOCK_MONOTONIC seconds, the predicted flip).
+  /// Failures are counted, not logged per frame.
+  void frame(std::uint64_t index, double t_s, const KioskFrame& f, int width, int height);
+
+  /// Frames written and frames that failed to be written.
+  std::uint64_t written() const { return written_; }
+  std::uint64_t failed() const { return failed_; }
+
+ private:
+  struct FileCloser {
+    void operator()(std::FILE* f) const { std::fclose(f); }
+  };
+  std::string dir_;
+  int every_ = 1;
+  std::unique_ptr<std::FILE, FileCloser> tsv_;  ///< owned; one line a kept frame, flushed each
+  core::ImageRgba8 image_;                       ///< reused read-back buffer
+  std::uint64_t written_ = 0, failed_ = 0;
+};
+
+}  // namespace talkface::app

@@ -1,0 +1,179 @@
+#!/bin/busybox sh
+# /init of the virtual board's initramfs (tests/vboard): brings up vkms, gpio-sim and uhid, runs
+# `talkface run --display kms` against them, drives a keyboard and the button, and writes what
+# happened (talkface's log, the frames it dumped, the event times) as a tar archive onto the
+# virtio disk /dev/vda for the host to check (tests/vboard/check_frames.py).
+# Lines starting with "vboard:" on the console are for the host script; the last is
+# "vboard: done rc=N".
+/bin/busybox --install -s /bin
+export PATH=/bin:/usr/bin
+mkdir -p /proc /sys /dev /tmp /run
+mount -t proc proc /proc
+mount -t sysfs sysfs /sys
+mount -t devtmpfs devtmpfs /dev
+mount -t tmpfs tmpfs /tmp
+mount -t tmpfs tmpfs /run
+
+out=/tmp/out
+: "${VBOARD_MODE:=640x480}" "${VBOARD_WPM:=120}" "${VBOARD_DUMP_EVERY:=1}"
+mkdir -p $out
+t0=$(cut -d' ' -f1 /proc/uptime)
+log() { echo "vboard: $*"; }
+# Event marks for the host, in CLOCK_MONOTONIC seconds (the frames' clock; no suspend here, so
+# /proc/uptime is the same clock).
+mark() { echo "$(cut -d' ' -f1 /proc/uptime) $*" >>$out/events.txt; log "mark $*"; }
+finish() {
+  echo "$1" >$out/rc
+  dmesg >$out/dmesg.txt
+  tar -cf /dev/vda -C $out . && sync
+  log "done rc=$1"
+  poweroff -f
+}
+fail() { log "FAIL: $*"; echo "$*" >>$out/failures.txt; finish 1; }
+
+log "kernel $(uname -r) up at ${t0} s"
+for m in configfs virtio_pci virtio_blk uhid hid_generic vkms gpio-sim; do
+  modprobe $m || fail "modprobe $m failed"
+done
+mount -t configfs none /sys/kernel/config || fail "configfs mount"
+mount -t debugfs none /sys/kernel/debug || true
+log "modules loaded: $(cut -d' ' -f1 /proc/modules | tr '\n' ' ')"
+
+# --- the button: a gpio-sim chip with 8 lines, line 5 named "button" -------------------------
+sim=/sys/kernel/config/gpio-sim/vboard
+mkdir $sim $sim/bank0 $sim/bank0/line5 || fail "gpio-sim configfs"
+echo 8 >$sim/bank0/num_lines
+echo vboard-gpio >$sim/bank0/label
+echo button >$sim/bank0/line5/name
+echo 1 >$sim/live || fail "gpio-sim: live"
+chip=$(cat $sim/bank0/chip_name)
+dev=$(cat $sim/dev_name)
+pull=/sys/devices/platform/$dev/$chip/sim_gpio5/pull
+[ -w "$pull" ] || fail "gpio-sim: no $pull"
+echo pull-up >$pull  # released (the button is active low)
+log "gpio-sim: $chip ($dev), line 5 \"button\", label vboard-gpio"
+press() {  # press SECONDS
+  mark "button-down $1"
+  echo pull-down >$pull
+  sleep $1
+  echo pull-up >$pull
+  mark "button-up"
+}
+
+# --- the keyboard: uhid-kbd reads its commands from a fifo -----------------------------------
+mkfifo /tmp/kbd
+/bin/uhid-kbd </tmp/kbd 2>>$out/uhid-kbd.log &
+kbd_pid=$!
+exec 3>/tmp/kbd
+kbd() { echo "$*" >&3; }
+kbd create
+for i in $(seq 50); do ls /dev/hidraw* >/dev/null 2>&1 && break; sleep 0.1; done
+ls /dev/hidraw* >/dev/null 2>&1 || fail "no /dev/hidraw* after UHID_CREATE2"
+log "keyboard: $(ls /dev/hidraw*)"
+
+[ -e /dev/dri/card0 ] || fail "no /dev/dri/card0 (vkms)"
+
+# --- the kiosk -------------------------------------------------------------------------------
+cat >/tmp/talkface.conf <<EOF
+[display]
+mode = $VBOARD_MODE
+[input]
+sources = hid,gpio
+[gpio]
+chip = vboard-gpio
+line = button
+[idle]
+blink = false
+EOF
+export TALKFACE_DATA_DIR=/talkface/data TALKFACE_FACE_DIR=/talkface/face
+export XKB_CONFIG_ROOT=/usr/share/X11/xkb
+mark "talkface-start"
+/bin/talkface run --config /tmp/talkface.conf --display kms --wpm "$VBOARD_WPM" \
+  --dump-frames $out/frames --dump-every "$VBOARD_DUMP_EVERY" >$out/talkface.log 2>&1 &
+tf=$!
+
+tsv=$out/frames/frames.tsv
+last_mode() { tail -n 1 $tsv 2>/dev/null | cut -f3; }
+frames() { [ -f $tsv ] && echo $(($(wc -l <$tsv) - 1)) || echo 0; }
+# wait_mode MODE SECONDS: until the newest dumped frame is in MODE (the kiosk's own frame log,
+# used only to pace the script; the checks are on the pixels).
+wait_mode() {
+  n=$(($2 * 10))
+  while [ $n -gt 0 ]; do
+    [ "$(last_mode)" = "$1" ] && return 0
+    kill -0 $tf 2>/dev/null || fail "talkface exited early: $(tail -n 3 $out/talkface.log)"
+    sleep 0.1
+    n=$((n - 1))
+  done
+  fail "no frame in mode $1 within $2 s (last: $(last_mode), $(frames) frames)"
+}
+wait_log() {  # wait_log TEXT SECONDS
+  n=$(($2 * 10))
+  while [ $n -gt 0 ]; do
+    grep -q "$1" $out/talkface.log && return 0
+    sleep 0.1
+    n=$((n - 1))
+  done
+  fail "talkface never logged \"$1\" within $2 s"
+}
+
+wait_log "hid: keyboard" 60
+wait_log "gpio: button" 60
+n=0
+while [ "$(frames)" -lt 4 ] && [ $n -lt 900 ]; do
+  kill -0 $tf 2>/dev/null || fail "talkface exited early: $(tail -n 3 $out/talkface.log)"
+  sleep 0.1
+  n=$((n + 1))
+done
+[ "$(frames)" -ge 4 ] || fail "fewer than 4 frames within 90 s"
+mark "rest-reference"
+sleep 1
+
+mark "type hello"
+kbd "type hello"
+kbd "enter"
+wait_mode speaking 60
+mark "speaking"
+wait_mode idle 90
+mark "idle-after-hello"
+sleep 2
+
+press 0.2
+wait_mode speaking 60
+mark "speaking-repeat"
+wait_mode idle 90
+mark "idle-after-repeat"
+press 1.5
+sleep 2
+
+mark "unplug"
+kbd destroy
+wait_log "removed" 30
+mark "replug"
+kbd create
+n=0
+while [ $n -lt 300 ]; do
+  [ "$(grep -c 'hid: keyboard' $out/talkface.log)" -ge 2 ] && break
+  sleep 0.1
+  n=$((n + 1))
+done
+[ "$(grep -c 'hid: keyboard' $out/talkface.log)" -ge 2 ] || fail "talkface did not find the keyboard again"
+mark "type again"
+kbd "type again"
+kbd "enter"
+wait_mode speaking 60
+mark "speaking-again"
+wait_mode idle 90
+mark "idle-after-again"
+sleep 2
+
+mark "sigterm"
+kill -TERM $tf
+wait $tf
+rc=$?
+mark "talkface-exit $rc"
+kbd quit
+exec 3>&-
+wait $kbd_pid
+[ $rc -eq 0 ] || fail "talkface exited with $rc: $(tail -n 3 $out/talkface.log)"
+finish 0
