@@ -42,9 +42,13 @@ const Setup& setup4() {
   return s;
 }
 
+// Arg 1: the default mesh; arg 0: without nodes for the points outside the mouth grid (the
+// mesh before they were added), for a before/after in one run.
 void BM_PrecomputeAllPairs27Keys(benchmark::State& state) {
   const core::FaceModel& f = face27();
-  const core::FaceMesh mesh = core::build_face_mesh(f).value();
+  core::GridSettings grid = f.grid;
+  grid.face_point_nodes = state.range(0) != 0;
+  const core::FaceMesh mesh = core::build_face_mesh(f, grid).value();
   std::size_t bytes = 0;
   for (auto _ : state) {
     auto bank = core::DisplacementBank::build(f, mesh, core::WarpSettings{});
@@ -55,7 +59,7 @@ void BM_PrecomputeAllPairs27Keys(benchmark::State& state) {
   state.counters["nodes"] = mesh.node_count();
   state.counters["bank_KiB"] = double(bytes) / 1024;
 }
-BENCHMARK(BM_PrecomputeAllPairs27Keys)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PrecomputeAllPairs27Keys)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_FrameSampler(benchmark::State& state) {
   const Setup& s = setup4();

@@ -8,6 +8,7 @@ add_library(talkface_core STATIC
   src/displacement_bank.cpp
   src/face_mesh.cpp
   src/face_model.cpp
+  src/face_point_nodes.cpp
   src/fold_check.cpp
   src/frame_sampler.cpp
   src/letter_to_sound.cpp

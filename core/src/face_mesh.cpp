@@ -5,6 +5,7 @@
 #include <map>
 #include <utility>
 
+#include "face_point_nodes.hpp"
 #include "mouth_layout.hpp"
 
 namespace talkface::core {
@@ -257,6 +258,8 @@ Result<FaceMesh> build_face_mesh(const FaceModel& face, const GridSettings& g) {
     const auto slots = detail::feature_slots(*plan);
     for (int f = 0; f < kFeaturePointCount; ++f)
       if (slots[std::size_t(f)][0] >= 0) mesh.feature_nodes[std::size_t(f)] = mouth_id(slots[std::size_t(f)][0], slots[std::size_t(f)][1]);
+    // The points outside the mouth grid (forehead, temples, cheeks, nose) get nodes too.
+    if (g.face_point_nodes) detail::insert_feature_point_nodes(face, mesh);
   }
   build_adjacency(mesh);
   return mesh;

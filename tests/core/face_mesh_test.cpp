@@ -25,7 +25,7 @@ struct GridCase {
 TEST(FaceMeshTest, TilesTheImageForEveryGrid) {
   const std::vector<GridCase> cases{
       {{3, 4, 14, 13, 0.06f}, 512}, {{3, 4, 14, 13, 0.06f}, 256}, {{1, 1, 4, 4, 0.06f}, 256},
-      {{6, 8, 20, 18, 0.03f}, 512}, {{3, 4, 14, 13, 0.25f}, 256}, {{2, 2, 7, 5, 0.0f}, 512},
+      {{6, 8, 20, 18, 0.03f}, 512}, {{3, 4, 14, 13, 0.25f}, 256}, {{2, 2, 7, 5, 0.0f}, 512}, {{3, 4, 14, 13, 0.06f, false}, 512},
   };
   for (const GridCase& c : cases) {
     const FaceModel face = test::make_test_face(c.size, test::basic_shapes(), false);
@@ -66,22 +66,22 @@ TEST(FaceMeshTest, TilesTheImageForEveryGrid) {
   }
 }
 
-// With the paper's cell counts the layout is feature-aware: the lip, jaw and chin points are
-// nodes of every key's mesh (within the 1/32 px of the Q12.4 snap), and the ring of the mouth
-// grid and the face grid are the same in every key.
+// With the paper's cell counts the layout is feature-aware: all 17 feature points are nodes of
+// every key's mesh (within the 1/32 px of the Q12.4 snap): the lip, jaw and chin points in the
+// mouth grid, the forehead, temples, cheeks and nose tip inserted into the face grid. Every
+// other node outside the mouth grid's interior (the face grid, the frame, the mouth grid's
+// ring) is the same in every key.
 TEST(FaceMeshTest, FeaturePointsAreNodesOfEveryKeysMesh) {
   const FaceModel& face = basic_face();
   const FaceMesh& m = test::basic_mesh();
   ASSERT_TRUE(m.feature_aware());
-  const std::vector<FeaturePoint> carried{
-      FeaturePoint::MouthLeft,     FeaturePoint::MouthRight,     FeaturePoint::UpperLipTop,
-      FeaturePoint::UpperLipBottom, FeaturePoint::LowerLipTop,   FeaturePoint::LowerLipBottom,
-      FeaturePoint::LowerLipLeft,  FeaturePoint::LowerLipRight,  FeaturePoint::JawLeft,
-      FeaturePoint::JawRight,      FeaturePoint::Chin};
+  std::vector<char> is_feature(std::size_t(m.node_count()), 0);
   for (int k = 0; k < static_cast<int>(face.keys.size()); ++k)
-    for (FeaturePoint f : carried) {
+    for (int fi = 0; fi < kFeaturePointCount; ++fi) {
+      const auto f = static_cast<FeaturePoint>(fi);
       const int n = m.feature_nodes[std::size_t(f)];
       ASSERT_GE(n, 0) << feature_point_label(f);
+      is_feature[std::size_t(n)] = 1;
       const Vec2 p = face.keys[std::size_t(k)].points[std::size_t(f)], q = m.rest(k)[std::size_t(n)];
       EXPECT_LE(std::abs(p.x - q.x), 1.0f / 32) << face.keys[std::size_t(k)].name << " " << feature_point_label(f);
       EXPECT_LE(std::abs(p.y - q.y), 1.0f / 32) << face.keys[std::size_t(k)].name << " " << feature_point_label(f);
@@ -90,12 +90,14 @@ TEST(FaceMeshTest, FeaturePointsAreNodesOfEveryKeysMesh) {
   for (int n = 0; n < m.node_count(); ++n) {
     const int i = (n - m.mouth_node_begin) % (mc + 1), j = (n - m.mouth_node_begin) / (mc + 1);
     const bool mouth_inside = n >= m.mouth_node_begin && n < m.mouth_node_end && i > 0 && i < mc && j > 0 && j < mr;
-    if (mouth_inside) continue;
+    if (mouth_inside || is_feature[std::size_t(n)]) continue;
     for (int k = 0; k < static_cast<int>(face.keys.size()); ++k) {
       EXPECT_EQ(m.rest(k)[std::size_t(n)].x, m.nodes[std::size_t(n)].x);
       EXPECT_EQ(m.rest(k)[std::size_t(n)].y, m.nodes[std::size_t(n)].y);
     }
   }
+  // The inserted nodes come after the two grids' nodes, one per point outside the mouth grid.
+  EXPECT_EQ(m.node_count() - m.mouth_node_end, 6);
   // A grid too small for the anchors stays regular: one layout for every key.
   GridSettings small = face.grid;
   small.mouth_cols = 7;
@@ -103,6 +105,15 @@ TEST(FaceMeshTest, FeaturePointsAreNodesOfEveryKeysMesh) {
   auto regular = build_face_mesh(face, small);
   ASSERT_TRUE(regular.ok());
   EXPECT_FALSE(regular.value().feature_aware());
+  // Asked not to, the face grid carries no feature point: only the 11 of the mouth grid.
+  GridSettings plain = face.grid;
+  plain.face_point_nodes = false;
+  auto coarse = build_face_mesh(face, plain);
+  ASSERT_TRUE(coarse.ok());
+  int carried = 0;
+  for (const int n : coarse.value().feature_nodes) carried += n >= 0;
+  EXPECT_EQ(carried, 11);
+  EXPECT_EQ(coarse.value().node_count(), coarse.value().mouth_node_end);
 }
 
 TEST(FaceMeshTest, RefusesBadGrids) {

@@ -92,6 +92,9 @@ TEST(RbfWarpTest, DefaultKernelMeetsTheTableBounds) {
       {"lip error at c=1 through the mesh", 1.0f, [](const WarpMetrics& m) { return m.mesh_error_lips; }},
       {"lip misalignment at c=0.5 through the mesh", 1.5f, [](const WarpMetrics& m) { return m.mesh_misalign_lips; }},
       {"chin/jaw misalignment at c=0.5 through the mesh", 1.5f, [](const WarpMetrics& m) { return m.mesh_misalign_jaw; }},
+      // All 17 points, the forehead, temples, cheeks and nose (head shifts) included.
+      {"every point's error at c=1 through the mesh", 1.0f, [](const WarpMetrics& m) { return m.mesh_error_all; }},
+      {"every point's misalignment at c=0.5 through the mesh", 1.5f, [](const WarpMetrics& m) { return m.mesh_misalign_all; }},
   };
   const FaceModel& face = basic_face();
   for (int a = 0; a < 4; ++a)

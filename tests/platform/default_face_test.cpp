@@ -8,6 +8,8 @@
 #include "face/face_loader.hpp"
 #include "face/image_io.hpp"
 #include "face_test_util.hpp"
+#include "talkface/core/face_mesh.hpp"
+#include "talkface/core/warp_metrics.hpp"
 
 namespace talkface {
 namespace {
@@ -165,6 +167,35 @@ TEST(DefaultFace, KeysDifferInHeadPoseByAFewPixels) {
   }
   EXPECT_GT(max_shift, 1.5);
   EXPECT_LT(max_shift, 12.0);
+}
+
+// Every one of the 17 feature points aligns through the mesh the viewer sees: at c = 0.5 of
+// every transition, A's pass and B's pass put each point within 1.5 px of each other (the
+// issue's bound; more shows as a double image), with no fold-over, on the default mesh.
+TEST(DefaultFace, EveryFeaturePointAlignsThroughTheMeshInEveryTransition) {
+  const core::FaceModel& f = face();
+  ASSERT_FALSE(f.keys.empty());
+  auto mesh = core::build_face_mesh(f);
+  ASSERT_TRUE(mesh.ok()) << mesh.error().message;
+  ASSERT_TRUE(mesh.value().feature_aware());
+  core::WarpMetrics all;
+  const int k = int(f.keys.size());
+  for (int a = 0; a < k; ++a)
+    for (int b = a + 1; b < k; ++b) {
+      auto m = core::measure_transition(f, mesh.value(), a, b, core::WarpSettings{});
+      ASSERT_TRUE(m.ok()) << m.error().message;
+      EXPECT_LE(m.value().mesh_misalign_all, 1.5f)
+          << f.keys[std::size_t(a)].name << "<->" << f.keys[std::size_t(b)].name << ": "
+          << core::feature_point_label(FP(m.value().worst_point));
+      EXPECT_EQ(m.value().folds, 0) << f.keys[std::size_t(a)].name << "<->" << f.keys[std::size_t(b)].name;
+      all.merge(m.value());
+    }
+  std::printf("default face, %d transitions, mesh %d nodes %d triangles: folds %d, min area %.3f, "
+              "misalign c=0.5 RBF %.2f, mesh lips %.2f, chin/jaw %.2f, all %.2f px (%s)\n",
+              k * (k - 1) / 2, mesh.value().node_count(), mesh.value().triangle_count(), all.folds,
+              double(all.min_area_ratio), double(all.rbf_misalign), double(all.mesh_misalign_lips),
+              double(all.mesh_misalign_jaw), double(all.mesh_misalign_all),
+              std::string(core::feature_point_label(FP(all.worst_point))).c_str());
 }
 
 }  // namespace

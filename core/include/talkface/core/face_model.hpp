@@ -65,6 +65,10 @@ struct GridSettings {
   /// Margin around the bounding box of the lip points (over all keys) that makes the mouth
   /// region, as a fraction of the image height.
   float mouth_margin = 0.06f;
+  /// The feature points outside the mouth grid (forehead, temples, cheeks, nose tip) become
+  /// nodes of the face grid, placed at each key's point (face_mesh.hpp); false keeps the
+  /// plain face grid (for comparisons: those points then misalign by several pixels).
+  bool face_point_nodes = true;
 };
 
 /// A face: K key images of one size with their feature points.
