@@ -6,4 +6,5 @@ cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 cmake --preset release >/dev/null
 cmake --build --preset release
-ctest --preset release --output-on-failure -j2
+# The virtual board (label vboard, tests/vboard) runs on its own: it boots qemu for minutes.
+ctest --preset release --output-on-failure -j2 -LE vboard

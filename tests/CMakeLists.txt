@@ -107,3 +107,5 @@ talkface_test(input_test platform/hid_report_descriptor_test.cpp platform/keyboa
 talkface_test(run_cli_gl_test app/run_cli_gl_test.cpp LIBS talkface::platform_video)
 target_compile_definitions(run_cli_gl_test PRIVATE TALKFACE_BIN="$<TARGET_FILE:talkface>")
 add_dependencies(run_cli_gl_test talkface talkface_default_face)
+# The virtual board under qemu (label vboard, not in the default run): tests/vboard.
+add_subdirectory(vboard)

@@ -15,7 +15,7 @@ mount -t tmpfs tmpfs /tmp
 mount -t tmpfs tmpfs /run
 
 out=/tmp/out
-: "${VBOARD_MODE:=640x480}" "${VBOARD_WPM:=120}" "${VBOARD_DUMP_EVERY:=1}"
+: "${VBOARD_MODE:=640x480}" "${VBOARD_WPM:=120}" "${VBOARD_DUMP_EVERY:=1}" "${VBOARD_KEY_MS:=600}"
 mkdir -p $out
 t0=$(cut -d' ' -f1 /proc/uptime)
 log() { echo "vboard: $*"; }
@@ -129,9 +129,16 @@ done
 mark "rest-reference"
 sleep 1
 
+# typeslow TEXT: one key at a time, slowly enough that frames show the caption while typing.
+typeslow() {
+  for c in $(echo "$1" | sed 's/./& /g'); do
+    kbd "type $c"
+    kbd "sleep $VBOARD_KEY_MS"
+  done
+  kbd "enter"
+}
 mark "type hello"
-kbd "type hello"
-kbd "enter"
+typeslow hello
 wait_mode speaking 60
 mark "speaking"
 wait_mode idle 90
@@ -143,6 +150,7 @@ wait_mode speaking 60
 mark "speaking-repeat"
 wait_mode idle 90
 mark "idle-after-repeat"
+sleep 2
 press 1.5
 sleep 2
 
@@ -159,8 +167,7 @@ while [ $n -lt 300 ]; do
 done
 [ "$(grep -c 'hid: keyboard' $out/talkface.log)" -ge 2 ] || fail "talkface did not find the keyboard again"
 mark "type again"
-kbd "type again"
-kbd "enter"
+typeslow again
 wait_mode speaking 60
 mark "speaking-again"
 wait_mode idle 90

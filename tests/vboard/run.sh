@@ -10,7 +10,8 @@
 # Anything missing (qemu, the kernel package, headers, a build output) is an error that names
 # what to install: this test never skips.
 # Environment: VBOARD_TIMEOUT (s, default 1200), VBOARD_MODE (640x480), VBOARD_WPM (120),
-# VBOARD_DUMP_EVERY (1), VBOARD_SMP (2), VBOARD_MEM (2048 MB).
+# VBOARD_DUMP_EVERY (1), VBOARD_KEY_MS (600), VBOARD_SMP (2), VBOARD_MEM (2048 MB), VBOARD_CPU
+# (Nehalem: no AVX, so llvmpipe's 128-bit code, which TCG runs about twice as fast as AVX2).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 arch=${1:?usage: run.sh x86_64 BUILD_DIR [WORK_DIR]}
@@ -23,7 +24,7 @@ step() { printf 'vboard: [%6.1f s] %s\n' "$(echo "$(date +%s.%N) - $start" | bc 
 case $arch in
   x86_64)
     debarch=amd64 triple=x86_64-linux-gnu kmake=x86 qemu=qemu-system-x86_64
-    qemu_args=(-M q35 -cpu max -accel tcg,thread=multi)
+    qemu_args=(-M q35 -cpu "${VBOARD_CPU:-Nehalem}" -accel tcg,thread=multi)
     console=ttyS0
     ;;
   *) fail "unknown board '$arch' (x86_64)" ;;
@@ -67,7 +68,7 @@ rm -rf "$work/results" "$work/results.img"
 mkdir -p "$work/results"
 truncate -s 768M "$work/results.img"
 append="console=$console panic=-1 loglevel=4 VBOARD_MODE=${VBOARD_MODE:-640x480} VBOARD_WPM=${VBOARD_WPM:-120}"
-append+=" VBOARD_DUMP_EVERY=${VBOARD_DUMP_EVERY:-1}"
+append+=" VBOARD_DUMP_EVERY=${VBOARD_DUMP_EVERY:-1} VBOARD_KEY_MS=${VBOARD_KEY_MS:-600}"
 step "booting qemu (TCG)"
 set +e
 timeout "${VBOARD_TIMEOUT:-1200}" $qemu "${qemu_args[@]}" -smp "${VBOARD_SMP:-2}" -m "${VBOARD_MEM:-2048}" \

@@ -1,0 +1,11 @@
+# The virtual board (docs/virtual-board.md): talkface run --display kms on vkms, with a uhid
+# keyboard and a gpio-sim button, in Debian's kernel under qemu-system (TCG). Labelled `vboard`
+# and left out of scripts/test.sh's run (-LE vboard): it takes minutes, not seconds. Run it with
+#   ctest --test-dir BUILD -L vboard --output-on-failure
+# It fails, never skips, when qemu, the kernel packages or a build output are missing
+# (tests/vboard/install.sh installs the packages).
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$" AND NOT CMAKE_CROSSCOMPILING)
+  add_test(NAME vboard_x86_64
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run.sh x86_64 ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/x86_64)
+  set_tests_properties(vboard_x86_64 PROPERTIES LABELS vboard TIMEOUT 1800 RUN_SERIAL TRUE)
+endif()
