@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <string>
 #include <utility>
 
 #include "video/contact_sheet.hpp"
@@ -62,6 +63,9 @@ Color point_color(int i) {
 core::Result<ImageRgba8> draw_face_sheet(const core::FaceModel& face, const core::FaceMesh& mesh,
                                          const video::TextPainter& painter, const FaceSheetOptions& options) {
   if (face.keys.empty() || face.width() <= 0) return core::Error{"face sheet: the face has no keys"};
+  if (mesh.feature_aware() && mesh.key_nodes.size() != face.keys.size())
+    return core::Error{"face sheet: the mesh has layouts for " + std::to_string(mesh.key_nodes.size()) +
+                       " keys but face '" + face.name + "' has " + std::to_string(face.keys.size())};
   const int cols = std::max(1, std::min(options.columns, int(face.keys.size())));
   const int rows = (int(face.keys.size()) + cols - 1) / cols;
   const int tw = options.tile_width;
@@ -93,10 +97,13 @@ core::Result<ImageRgba8> draw_face_sheet(const core::FaceModel& face, const core
     ImageRgba8 tile = video::resize_area(key.image, tw, th);
     auto to_tile = [&](Vec2 p) { return Vec2{p.x * sx, p.y * sy}; };
     if (options.draw_mesh) {
+      // The key's own layout (its texture coordinates: rows through its lips, nodes on its
+      // points), not the reference layout, so the sheet shows the mesh that key is drawn with.
+      const auto rest = mesh.rest(int(k));
       for (const auto& [a, b] : face_edges)
-        draw_line(tile, to_tile(mesh.nodes[std::size_t(a)]), to_tile(mesh.nodes[std::size_t(b)]), 1.f, {255, 210, 60, 0.55f});
+        draw_line(tile, to_tile(rest[std::size_t(a)]), to_tile(rest[std::size_t(b)]), 1.f, {255, 210, 60, 0.55f});
       for (const auto& [a, b] : mouth_edges)
-        draw_line(tile, to_tile(mesh.nodes[std::size_t(a)]), to_tile(mesh.nodes[std::size_t(b)]), 0.8f, {70, 220, 255, 0.45f});
+        draw_line(tile, to_tile(rest[std::size_t(a)]), to_tile(rest[std::size_t(b)]), 0.8f, {70, 220, 255, 0.45f});
     }
     if (options.draw_points)
       for (int i = 0; i < core::kFeaturePointCount; ++i)

@@ -19,8 +19,9 @@ struct FaceSheetOptions {
   bool draw_mesh = true;
 };
 
-/// Draws the sheet. `mesh` is the face's mesh (rest positions, in key pixels); `painter` draws
-/// the labels. Fails on an empty face.
+/// Draws the sheet. `mesh` is the face's mesh (each key's tile shows that key's own rest
+/// layout, mesh.rest(key), in key pixels); `painter` draws the labels. Fails on an empty face
+/// or a mesh built for another key count.
 core::Result<core::ImageRgba8> draw_face_sheet(const core::FaceModel& face, const core::FaceMesh& mesh,
                                                const video::TextPainter& painter,
                                                const FaceSheetOptions& options = {});
