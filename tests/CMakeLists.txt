@@ -37,6 +37,20 @@ talkface_test(default_face_test platform/default_face_test.cpp LIBS talkface::pl
 add_dependencies(face_loader_test talkface_default_face)
 add_dependencies(default_face_test talkface_default_face)
 
+# The talkface binary as tests start it (through a shell or execute_process). In a cross build
+# that is a wrapper running it through CMAKE_CROSSCOMPILING_EMULATOR (qemu-user), which CTest
+# adds only to commands that name a target; natively it is the binary itself.
+if(CMAKE_CROSSCOMPILING AND CMAKE_CROSSCOMPILING_EMULATOR)
+  string(REPLACE ";" " " _emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")
+  file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/talkface-emulated
+       CONTENT "#!/bin/sh\nexec ${_emulator} '$<TARGET_FILE:talkface>' \"$@\"\n"
+       FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE
+                        WORLD_READ WORLD_EXECUTE)
+  set(TALKFACE_TEST_BIN ${CMAKE_CURRENT_BINARY_DIR}/talkface-emulated)
+else()
+  set(TALKFACE_TEST_BIN $<TARGET_FILE:talkface>)
+endif()
+
 # Golden outputs of the command line: tests/cli/golden/NAME.out holds what the command prints.
 function(talkface_cli_golden name)
   cmake_parse_arguments(G "" "STDIN;EXIT;STDERR" "ARGS" ${ARGN})
@@ -52,7 +66,7 @@ function(talkface_cli_golden name)
   endif()
   string(REPLACE ";" "|" args "${G_ARGS}")  # lists cannot cross -D; run_golden splits at |
   add_test(NAME cli_${name}
-           COMMAND ${CMAKE_COMMAND} -DTALKFACE=$<TARGET_FILE:talkface> "-DARGS=${args}"
+           COMMAND ${CMAKE_COMMAND} -DTALKFACE=${TALKFACE_TEST_BIN} "-DARGS=${args}"
                    -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/cli/golden/${name}.out ${extra}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_golden.cmake)
 endfunction()
@@ -85,7 +99,7 @@ talkface_test(kiosk_state_test app/kiosk_state_test.cpp LIBS talkface::app_logic
 find_package(nlohmann_json 3 REQUIRED)
 talkface_test(render_cli_gl_test platform/render_cli_gl_test.cpp
   LIBS talkface::platform_render talkface::platform_face talkface::platform_video nlohmann_json::nlohmann_json)
-target_compile_definitions(render_cli_gl_test PRIVATE TALKFACE_BIN="$<TARGET_FILE:talkface>")
+target_compile_definitions(render_cli_gl_test PRIVATE TALKFACE_BIN="${TALKFACE_TEST_BIN}")
 add_dependencies(render_cli_gl_test talkface talkface_default_face)
 talkface_test(caption_test platform/caption_test.cpp LIBS talkface::platform_caption)
 # KMS display: mode requests and choice, the flip clock (pure); open's errors with no display.
@@ -105,7 +119,12 @@ talkface_test(input_test platform/hid_report_descriptor_test.cpp platform/keyboa
 # end input tests
 # `talkface run` headless end to end: a scripted kiosk session to Y4M, checked on pixels.
 talkface_test(run_cli_gl_test app/run_cli_gl_test.cpp LIBS talkface::platform_video)
-target_compile_definitions(run_cli_gl_test PRIVATE TALKFACE_BIN="$<TARGET_FILE:talkface>")
+target_compile_definitions(run_cli_gl_test PRIVATE TALKFACE_BIN="${TALKFACE_TEST_BIN}")
 add_dependencies(run_cli_gl_test talkface talkface_default_face)
+# Faults through the binary (docs/reliability.md): bad data exits 3, missing devices run on,
+# unplug keeps the text, SIGTERM exits 0 with the video closed, a key flood neither crashes nor stalls.
+talkface_test(faults_test app/faults_test.cpp LIBS talkface::platform_video)
+target_compile_definitions(faults_test PRIVATE TALKFACE_BIN="$<TARGET_FILE:talkface>")
+add_dependencies(faults_test talkface talkface_default_face talkface_lts_assets)
 # The virtual board under qemu (label vboard, not in the default run): tests/vboard.
 add_subdirectory(vboard)

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <ostream>
 #include <optional>
 #include <random>
@@ -184,7 +185,10 @@ TEST_F(Gles2RendererTest, ThousandFramesLeaveNoErrorAndNoObjects) {
     core::FrameSampler sampler(face_->bank);
     const gl::GlObjectCensus during = gl::count_gl_objects();
     int errors = 0;
-    for (int i = 0; i < 1000; ++i) {
+    // TALKFACE_TEST_REDUCED (set by the arm64/armhf test presets): llvmpipe under qemu-user is
+    // some 35 times slower, and 2 x 1000 frames outlast the test timeout there.
+    const int frames = std::getenv("TALKFACE_TEST_REDUCED") != nullptr ? 100 : 1000;
+    for (int i = 0; i < frames; ++i) {
       // Two-key frames mostly, some with three and four keys (co-articulation).
       core::FrameDescription f = two(k(rng), k(rng), cd(rng));
       if (i % 7 == 0) {
