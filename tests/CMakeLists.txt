@@ -124,7 +124,7 @@ add_dependencies(run_cli_gl_test talkface talkface_default_face)
 # Faults through the binary (docs/reliability.md): bad data exits 3, missing devices run on,
 # unplug keeps the text, SIGTERM exits 0 with the video closed, a key flood neither crashes nor stalls.
 talkface_test(faults_test app/faults_test.cpp LIBS talkface::platform_video)
-target_compile_definitions(faults_test PRIVATE TALKFACE_BIN="$<TARGET_FILE:talkface>")
+target_compile_definitions(faults_test PRIVATE TALKFACE_BIN="${TALKFACE_TEST_BIN}")
 add_dependencies(faults_test talkface talkface_default_face talkface_lts_assets)
 # The virtual board under qemu (label vboard, not in the default run): tests/vboard.
 add_subdirectory(vboard)
