@@ -46,11 +46,13 @@ endif()
 
 # Build-time tools (lexicon compiler, letter-to-sound trainer, face generator) run on the build
 # machine. When cross-compiling they come from a native build given by TALKFACE_HOST_TOOLS_DIR.
-set(TALKFACE_HOST_TOOLS_DIR "" CACHE PATH "Folder with native build tools when cross-compiling")
+# A native build may use it too: the debug-asan preset takes the release build's tools, since
+# training the letter-to-sound model at -O0 under ASan would take most of CI's time.
+set(TALKFACE_HOST_TOOLS_DIR "" CACHE PATH "Folder with native build tools (cross builds, sanitizer builds)")
 
 add_subdirectory(core)
 # A cross build does not build them for the target: talkface_host_tool() declares the native ones.
-if(NOT CMAKE_CROSSCOMPILING)
+if(NOT CMAKE_CROSSCOMPILING AND NOT TALKFACE_HOST_TOOLS_DIR)
   add_subdirectory(tools)
 endif()
 add_subdirectory(assets)

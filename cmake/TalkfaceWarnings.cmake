@@ -6,12 +6,12 @@ function(talkface_warnings target)
 endfunction()
 
 # talkface_host_tool(var name): the path of a build-time tool. Natively it is the target itself;
-# when cross-compiling, the same tool from a native build (TALKFACE_HOST_TOOLS_DIR), which tools/
-# then does not build for the target. The tool is also declared as an IMPORTED executable of the
+# when cross-compiling, or whenever TALKFACE_HOST_TOOLS_DIR is set (the sanitizer preset), the
+# same tool from a native build there, which tools/ then does not build. The tool is also declared as an IMPORTED executable of the
 # same name, so that an asset rule's `DEPENDS <name>` means "re-run when the tool changes" in
 # both builds, and never builds (or waits for) a target binary that the build machine cannot run.
 function(talkface_host_tool var name)
-  if(CMAKE_CROSSCOMPILING)
+  if(CMAKE_CROSSCOMPILING OR TALKFACE_HOST_TOOLS_DIR)
     if(NOT TALKFACE_HOST_TOOLS_DIR)
       message(FATAL_ERROR "cross-compiling needs TALKFACE_HOST_TOOLS_DIR (a native build's tools/ folder) for ${name}")
     endif()
@@ -20,7 +20,7 @@ function(talkface_host_tool var name)
     list(FILTER _found EXCLUDE REGEX "/CMakeFiles/")
     if(NOT _found)
       message(FATAL_ERROR "host tool ${name} not found under TALKFACE_HOST_TOOLS_DIR="
-                          "${TALKFACE_HOST_TOOLS_DIR}: build the native tools first (scripts/cross-build.sh)")
+                          "${TALKFACE_HOST_TOOLS_DIR}: build the native tools first (the release preset, or scripts/cross-build.sh)")
     endif()
     list(GET _found 0 _tool)
     if(NOT TARGET ${name})
