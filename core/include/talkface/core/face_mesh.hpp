@@ -23,7 +23,11 @@
 /// feature points are mesh nodes of every key (feature_nodes) and a transition moves them exactly
 /// as the RBF does. Without this, a closed mouth's inner lips (3 px apart) share one cell and no
 /// piecewise-linear map can open them: the mid-transition frame shows a double lip (docs/warp.md).
-/// The face grid, the frame and the mouth grid's ring are the same in every key.
+/// The other 6 points (forehead, temples, cheeks, nose tip) get nodes of their own inserted into
+/// the face grid or its frame (GridSettings::face_point_nodes; core/src/face_point_nodes.hpp),
+/// placed at each key's point, so all 17 are nodes and a head shift is carried exactly too.
+/// Apart from those inserted nodes, the face grid, the frame and the mouth grid's ring are the
+/// same in every key.
 ///
 /// Nodes on the image border may only slide along it: their displacement across the border is
 /// forced to 0 (so the warped mesh always covers the whole image and the corners never move).
@@ -71,7 +75,8 @@ struct FaceMesh {
   /// layout is feature-aware; empty when every key uses `nodes` (then `nodes` is the layout).
   /// `nodes` is always the regular reference layout (what the grids are before adaptation).
   std::vector<std::vector<Vec2>> key_nodes;
-  /// The node that carries each feature point in every key's layout, or -1.
+  /// The node that carries each feature point in every key's layout, or -1. The points outside
+  /// the mouth grid have nodes after the mouth grid's (from mouth_node_end on).
   std::array<int, kFeaturePointCount> feature_nodes = filled(-1);
   /// Node adjacency (CSR: the neighbours of n are neighbours[neighbour_begin[n] ..
   /// neighbour_begin[n + 1]]), for smoothing passes such as fold repair.
