@@ -7,7 +7,6 @@
 #include <system_error>
 
 #include "talkface/core/viseme.hpp"
-#include "video/png_writer.hpp"
 
 namespace talkface::app {
 
@@ -37,10 +36,23 @@ void FrameDump::frame(std::uint64_t index, double t_s, const KioskFrame& f, int 
     std::uint8_t* b = image_.pixels.data() + std::size_t(height - 1 - y) * row;
     std::swap_ranges(a, a + row, b);
   }
-  for (std::size_t i = 3; i < image_.pixels.size(); i += 4) image_.pixels[i] = 255;  // XRGB: no alpha
+  // Binary PPM, not PNG: no deflate on the frame path, which under qemu's TCG costs a large
+  // part of a frame; the host converts what it wants to look at.
   char name[32];
-  std::snprintf(name, sizeof name, "/frame-%06llu.png", static_cast<unsigned long long>(index));
-  if (!platform::video::write_png(dir_ + name, image_)) {
+  std::snprintf(name, sizeof name, "/frame-%06llu.ppm", static_cast<unsigned long long>(index));
+  std::unique_ptr<std::FILE, FileCloser> f_out(std::fopen((dir_ + name).c_str(), "wb"));
+  if (!f_out) {
+    ++failed_;
+    return;
+  }
+  std::fprintf(f_out.get(), "P6\n%d %d\n255\n", width, height);
+  rgb_.resize(std::size_t(width) * std::size_t(height) * 3);
+  for (std::size_t i = 0, j = 0; i < image_.pixels.size(); i += 4, j += 3) {
+    rgb_[j] = image_.pixels[i];
+    rgb_[j + 1] = image_.pixels[i + 1];
+    rgb_[j + 2] = image_.pixels[i + 2];
+  }
+  if (std::fwrite(rgb_.data(), 1, rgb_.size(), f_out.get()) != rgb_.size() || std::fclose(f_out.release()) != 0) {
     ++failed_;
     return;
   }

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "kiosk_state.hpp"
 #include "talkface/core/image.hpp"
@@ -37,6 +38,7 @@ class FrameDump {
   int every_ = 1;
   std::unique_ptr<std::FILE, FileCloser> tsv_;  ///< owned; one line a kept frame, flushed each
   core::ImageRgba8 image_;                       ///< reused read-back buffer
+  std::vector<std::uint8_t> rgb_;                ///< reused PPM row buffer
   std::uint64_t written_ = 0, failed_ = 0;
 };
 

@@ -15,7 +15,10 @@ mount -t tmpfs tmpfs /tmp
 mount -t tmpfs tmpfs /run
 
 out=/tmp/out
-: "${VBOARD_MODE:=640x480}" "${VBOARD_WPM:=120}" "${VBOARD_DUMP_EVERY:=1}" "${VBOARD_KEY_MS:=600}"
+: "${VBOARD_MODE:=640x480}" "${VBOARD_WPM:=120}" "${VBOARD_DUMP_EVERY:=1}" "${VBOARD_KEY_MS:=300}"
+# After the re-plug a longer text: under TCG the board draws about one frame a second, and
+# "hello" is said in about one second even at 60 wpm; four words give several frames mid-speech.
+VBOARD_AGAIN="how are you today"
 mkdir -p $out
 t0=$(cut -d' ' -f1 /proc/uptime)
 log() { echo "vboard: $*"; }
@@ -131,7 +134,10 @@ sleep 1
 
 # typeslow TEXT: one key at a time, slowly enough that frames show the caption while typing.
 typeslow() {
-  for c in $(echo "$1" | sed 's/./& /g'); do
+  rest=$1
+  while [ -n "$rest" ]; do
+    c=${rest%"${rest#?}"}
+    rest=${rest#?}
     kbd "type $c"
     kbd "sleep $VBOARD_KEY_MS"
   done
@@ -167,7 +173,7 @@ while [ $n -lt 300 ]; do
 done
 [ "$(grep -c 'hid: keyboard' $out/talkface.log)" -ge 2 ] || fail "talkface did not find the keyboard again"
 mark "type again"
-typeslow again
+typeslow "$VBOARD_AGAIN"
 wait_mode speaking 60
 mark "speaking-again"
 wait_mode idle 90
