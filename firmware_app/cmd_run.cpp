@@ -372,7 +372,7 @@ int cmd_run(int argc, char** argv) {
       ->check(CLI::Range(0.01, 60.0))->capture_default_str();
   app.add_option("--max-seconds", a.max_seconds, "Headless: stop after this long at the latest")
       ->check(CLI::Range(0.1, 1e7))->capture_default_str();
-  app.add_option("--dump-frames", a.dump_frames, "KMS: write the frames drawn as PNGs (and frames.tsv) into DIR");
+  app.add_option("--dump-frames", a.dump_frames, "KMS: write the frames drawn as PPMs (and frames.tsv) into DIR");
   app.add_option("--dump-every", a.dump_every, "KMS: dump every Nth frame")->check(CLI::Range(1, 100000))->capture_default_str();
   app.add_option("--stats", a.stats_every, "Headless: print resident memory, GL errors and GL objects every SECONDS")
       ->check(CLI::Range(0.0, 1e6));
