@@ -26,7 +26,7 @@ set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE ONLY)
 set(ENV{PKG_CONFIG_LIBDIR} /usr/lib/arm-linux-gnueabihf/pkgconfig:/usr/share/pkgconfig)
 set(ENV{PKG_CONFIG_PATH} "")
 
-# Tests (and gtest_discover_tests) run the target's binaries through qemu-user. Plain
-# qemu-arm finds the target's loader and libraries at their multiarch paths; do not add
-# `-L /usr/arm-linux-gnueabihf`: with it llvmpipe hangs inside eglCreateContext.
+# Tests (and gtest_discover_tests) run the target's binaries through qemu-user. Plain qemu-arm
+# finds the target's loader (/lib/ld-linux-armhf.so.3) and libraries at their multiarch paths,
+# and llvmpipe's EGL works under it; no `-L` (with it, qemu-aarch64 hangs in eglCreateContext).
 set(CMAKE_CROSSCOMPILING_EMULATOR qemu-arm)
