@@ -17,7 +17,7 @@ mount -t tmpfs tmpfs /run
 out=/tmp/out
 : "${VBOARD_MODE:=640x480}" "${VBOARD_WPM:=120}" "${VBOARD_DUMP_EVERY:=1}" "${VBOARD_KEY_MS:=300}"
 # After the re-plug a longer text: under TCG the board draws about one frame a second, and
-# "hello" is said in about one second even at 60 wpm; four words give several frames mid-speech.
+# "hello" is said in well under a second; four words give several frames mid-speech.
 VBOARD_AGAIN="how are you today"
 mkdir -p $out
 t0=$(cut -d' ' -f1 /proc/uptime)
