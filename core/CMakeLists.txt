@@ -33,6 +33,9 @@ target_link_libraries(talkface_core PUBLIC Eigen3::Eigen)
 # The core never throws: failures come back as Result<T>. Eigen is told not to use exceptions
 # either, and asserts stay off in release builds.
 target_compile_options(talkface_core PRIVATE -fno-exceptions)
+# No fused multiply-adds: GCC fuses them on aarch64 (not on baseline x86-64), which moved a few
+# precomputed displacements by 1/16 px and made CPU frames differ between the architectures.
+target_compile_options(talkface_core PRIVATE -ffp-contract=off)
 target_compile_definitions(talkface_core PUBLIC EIGEN_NO_EXCEPTIONS=1)
 set_target_properties(talkface_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 talkface_warnings(talkface_core)
