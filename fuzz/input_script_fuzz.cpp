@@ -19,6 +19,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     TALKFACE_FUZZ_CHECK(std::isfinite(e.time) && e.time >= 0);
     TALKFACE_FUZZ_CHECK(e.time >= last);
     last = e.time;
+    if (s.end) TALKFACE_FUZZ_CHECK(e.time <= *s.end);  // nothing happens after `end`
   }
   return 0;
 }

@@ -70,6 +70,7 @@ core::Result<InputScript> parse_input_script(std::string_view text, std::string_
     const std::string_view arg = trim(rest);
     if (action == "type") {
       if (arg.empty()) return fail("type needs text");
+      if (script.end) return fail("events after 'end'");  // as for every other action
       EventQueue q(arg.size() + 1);  // at most one event per byte
       Utf8KeyDecoder decoder;
       decoder.feed(arg.data(), arg.size(), 0, q);

@@ -197,6 +197,7 @@ TEST(ScriptSource, ErrorsNameTheLine) {
       {"1 button medium", "script line 1: button needs short or long, got 'medium'"},
       {"1 jump", "script line 1: unknown action 'jump' (type, key, button, unplug, plug, end)"},
       {"1 end\n2 key enter", "script line 2: events after 'end'"},
+      {"1 end\n2 type a", "script line 2: events after 'end'"},  // was taken, and typed past the end
       {"1 type", "script line 1: type needs text"},
       {"pace fast", "script line 1: pace needs seconds, got 'fast'"},
   };
