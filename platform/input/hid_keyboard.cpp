@@ -64,7 +64,11 @@ void HidKeyboard::tick(double now, EventQueue& out) {
 }
 
 void HidKeyboard::on_report(std::span<const std::uint8_t> report, double now, EventQueue& out) {
-  tick(now, out);
+  // No repeats are credited before a report: it waited in the kernel for an unknown part of
+  // the gap since the last read, so a release in it may have come long before `now`. Crediting
+  // the gap typed "helloooooooo" when a frame stalled between a key's press and its release
+  // (found on the virtual board). Repeats for keys still held come from tick() after the
+  // reports of a read are decoded.
   std::array<KeyTransition, kMaxTransitionsPerReport> t;
   const std::size_t n = decoder_.decode(report, t.data(), t.size());
   for (std::size_t k = 0; k < n; ++k) {

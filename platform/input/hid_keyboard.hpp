@@ -29,8 +29,9 @@ class HidKeyboard {
                                           const KeyboardLayout& layout, RepeatConfig repeat,
                                           std::string name);
 
-  /// One input report as read from hidraw, received at `now` (seconds): repeats due before
-  /// it, then the events of its key transitions, go into `out`, stamped with their times.
+  /// One input report as read from hidraw, received at `now` (seconds): the events of its key
+  /// transitions go into `out`, stamped `now`. It credits no repeats (when the report waited
+  /// is unknown); call tick(now) after the reports of a read.
   void on_report(std::span<const std::uint8_t> report, double now, EventQueue& out);
   /// Repeats due at `now` into `out`. Call it whenever time passes.
   void tick(double now, EventQueue& out);

@@ -122,6 +122,29 @@ TEST_P(KeyboardRepeatTest, Events) {
   for (std::size_t k = 1; k < times.size(); ++k) EXPECT_LE(times[k - 1], times[k]);
 }
 
+// A stalled app (a frame 2.5 s late, as llvmpipe under TCG does on the virtual board) reads a
+// key's release long after it happened: that gap must not be credited as repeats. A key still
+// held after the stall does repeat (capped, not a burst of the whole gap).
+TEST(KeyboardRepeat, AStallBetweenPressAndReleaseTypesOnce) {
+  auto layout = KeyboardLayout::create("us");
+  ASSERT_TRUE(layout.ok());
+  auto kb = HidKeyboard::create(test::kBootKeyboard, layout.value(), {0.5, 30}, "test");
+  ASSERT_TRUE(kb.ok());
+  EventQueue q(512);
+  kb.value().on_report(test::boot(0, {0x12}), 0.0, q);  // 'o' down, read at once
+  kb.value().tick(0.0, q);
+  kb.value().on_report(test::boot(0), 2.5, q);           // its release, read 2.5 s later
+  kb.value().tick(2.5, q);
+  EXPECT_EQ(test::drain(q), "o");
+
+  kb.value().on_report(test::boot(0, {0x12}), 3.0, q);   // held through a stall this time
+  kb.value().tick(3.0, q);
+  kb.value().tick(5.5, q);
+  const std::string held = test::drain(q);
+  EXPECT_GT(held.size(), 1u);
+  EXPECT_LE(held.size(), 9u) << "a stall gives at most 8 catch-up repeats";
+}
+
 INSTANTIATE_TEST_SUITE_P(Keyboard, KeyboardRepeatTest, ::testing::ValuesIn(kKeyboard),
                          [](const auto& p) { return std::string(p.param.name); });
 
