@@ -52,9 +52,11 @@ TEST(CpuRendererTest, MidFramesAreWholeAndInBetween) {
     EXPECT_LT(psnr(out, face.keys[std::size_t(a)].image), 45.0);
     EXPECT_LT(psnr(out, face.keys[std::size_t(b)].image), 45.0);
     if (a == 0 && b == 1) {
-      test::write_ppm("cpu_renderer_CM_AA_mid.ppm", out);
-      test::write_ppm("cpu_renderer_CM.ppm", face.keys[0].image);
-      test::write_ppm("cpu_renderer_AA.ppm", face.keys[1].image);
+      // For looking at; into the test temp folder, never the working tree.
+      const std::string dir = ::testing::TempDir();
+      test::write_ppm((dir + "cpu_renderer_CM_AA_mid.ppm").c_str(), out);
+      test::write_ppm((dir + "cpu_renderer_CM.ppm").c_str(), face.keys[0].image);
+      test::write_ppm((dir + "cpu_renderer_AA.ppm").c_str(), face.keys[1].image);
     }
   }
 }
