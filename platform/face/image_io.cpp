@@ -1,6 +1,7 @@
 #include "face/image_io.hpp"
 
 #include "io/file_io.hpp"
+#include "video/png_writer.hpp"
 
 #include <png.h>
 // jpeglib.h needs FILE and size_t declared before it.
@@ -142,18 +143,8 @@ Result<ImageRgba8> read_image(const std::string& path) {
   return decode_image(data.value(), path);
 }
 
-core::Status write_png(const std::string& path, const ImageRgba8& image) {
-  if (image.empty()) return Error{path + ": refusing to write an empty image"};
-  png_image img;
-  std::memset(&img, 0, sizeof img);
-  img.version = PNG_IMAGE_VERSION;
-  img.width = static_cast<png_uint_32>(image.width);
-  img.height = static_cast<png_uint_32>(image.height);
-  img.format = PNG_FORMAT_RGBA;
-  if (!png_image_write_to_file(&img, path.c_str(), 0, image.pixels.data(), 0, nullptr))
-    return Error{path + ": cannot write PNG: " + img.message};
-  return {};
-}
+// One PNG writer for the project: video's (png_image API, frees its state on every path).
+core::Status write_png(const std::string& path, const ImageRgba8& image) { return video::write_png(path, image); }
 
 namespace {
 
