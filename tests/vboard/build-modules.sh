@@ -2,15 +2,17 @@
 # Builds vkms.ko and gpio-sim.ko out of tree from linux-source-6.1 against the headers of the
 # installed Debian kernel (Debian's kernel does not build either).
 #
-#   build-modules.sh KVER OUTDIR [ARCH]
+#   build-modules.sh KVER OUTDIR [ARCH [HEADERS]]
 #
 # KVER is the kernel release (as /lib/modules/KVER, /usr/src/linux-headers-KVER); ARCH the
-# kernel's ARCH (x86 or arm64; arm64 cross-compiles with aarch64-linux-gnu-gcc). The modules land
-# in OUTDIR/{vkms.ko,gpio-sim.ko}. The extracted sources are cached in OUTDIR/src.
+# kernel's ARCH (x86 or arm64; arm64 cross-compiles with aarch64-linux-gnu-gcc); HEADERS the
+# kernel's header tree (default /usr/src/linux-headers-KVER; the arm64 board passes the one
+# unpacked by fetch-kernel.sh, whose build tools are the amd64 linux-kbuild-6.1). The modules
+# land in OUTDIR/{vkms.ko,gpio-sim.ko}. The extracted sources are cached in OUTDIR/src.
 set -euo pipefail
 kver=$1 out=$(mkdir -p "$2" && cd "$2" && pwd) arch=${3:-x86}
 fail() { echo "vboard: build-modules: $*" >&2; exit 1; }
-headers=/usr/src/linux-headers-$kver
+headers=${4:-/usr/src/linux-headers-$kver}
 [ -d "$headers" ] || fail "no kernel headers at $headers (install linux-headers-$kver)"
 tarball=$(ls /usr/src/linux-source-6.1.tar.xz 2>/dev/null) || fail "no /usr/src/linux-source-6.1.tar.xz (install linux-source-6.1)"
 mkdir -p "$out/src"
@@ -45,4 +47,9 @@ make "${makeargs[@]}" M="$gs" $jobs modules >"$out/gpio-sim-build.log" 2>&1 ||
   { tail -30 "$out/gpio-sim-build.log" >&2; fail "gpio-sim did not build (log: $out/gpio-sim-build.log)"; }
 
 cp "$vk/vkms.ko" "$gs/gpio-sim.ko" "$out/"
+# The modules must load into KVER: their vermagic starts with it.
+for ko in "$out/vkms.ko" "$out/gpio-sim.ko"; do
+  vm=$(modinfo -F vermagic "$ko")
+  [ "${vm%% *}" = "$kver" ] || fail "$(basename "$ko"): vermagic '$vm' is not for $kver"
+done
 echo "vboard: built vkms.ko and gpio-sim.ko for $kver"

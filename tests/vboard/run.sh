@@ -3,19 +3,26 @@
 # and uhid, runs `talkface run --display kms` inside (tests/vboard/init.sh) and checks the
 # frames it drew (tests/vboard/check_frames.py). docs/virtual-board.md explains it.
 #
-#   run.sh x86_64 BUILD_DIR [WORK_DIR]
+#   run.sh x86_64|aarch64 BUILD_DIR [WORK_DIR]
 #
+# x86_64 boots the installed linux-image-amd64 under qemu-system-x86_64 (-M q35); aarch64 boots
+# Debian's arm64 kernel under qemu-system-aarch64 (-M virt -cpu cortex-a57), unpacked from the
+# .debs tests/vboard/install.sh fetched (tests/vboard/guest-kernel.sh), with the modules
+# cross-built against its headers and Mesa's arm64 driver from the :arm64 packages.
 # BUILD_DIR: a talkface build tree of the guest's architecture (firmware_app/talkface, assets/).
 # WORK_DIR (default BUILD_DIR/vboard-ARCH): modules, initramfs, console log, results.
 # Anything missing (qemu, the kernel package, headers, a build output) is an error that names
 # what to install: this test never skips.
 # Environment: VBOARD_TIMEOUT (s, default 1200), VBOARD_MODE (640x480), VBOARD_WPM (120),
 # VBOARD_DUMP_EVERY (1), VBOARD_KEY_MS (600), VBOARD_SMP (2), VBOARD_MEM (2048 MB), VBOARD_CPU
-# (Nehalem: no AVX, so llvmpipe's 128-bit code, which TCG runs about twice as fast as AVX2).
+# (x86_64: Nehalem: no AVX, so llvmpipe's 128-bit code, which TCG runs about twice as fast as
+# AVX2; aarch64: cortex-a57), VBOARD_DEB_CACHE (aarch64: where install.sh put the .debs,
+# default /var/cache/talkface-vboard).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-arch=${1:?usage: run.sh x86_64 BUILD_DIR [WORK_DIR]}
-build=$(cd "${2:?usage: run.sh x86_64 BUILD_DIR [WORK_DIR]}" && pwd)
+usage="usage: run.sh x86_64|aarch64 BUILD_DIR [WORK_DIR]"
+arch=${1:?$usage}
+build=$(cd "${2:?$usage}" && pwd)
 work=${3:-$build/vboard-$arch}
 fail() { echo "vboard: FAIL: $*" >&2; exit 1; }
 start=$(date +%s.%N)
@@ -25,41 +32,61 @@ case $arch in
   x86_64)
     debarch=amd64 triple=x86_64-linux-gnu kmake=x86 qemu=qemu-system-x86_64
     qemu_args=(-M q35 -cpu "${VBOARD_CPU:-Nehalem}" -accel tcg,thread=multi)
-    console=ttyS0
+    console=ttyS0 cc=gcc qpkg=qemu-system-x86
+    disk=(-drive "if=virtio,format=raw,file=$work/results.img") display=(-vga none)
     ;;
-  *) fail "unknown board '$arch' (x86_64)" ;;
+  aarch64)
+    debarch=arm64 triple=aarch64-linux-gnu kmake=arm64 qemu=qemu-system-aarch64
+    qemu_args=(-M virt -cpu "${VBOARD_CPU:-cortex-a57}" -accel tcg,thread=multi)
+    console=ttyAMA0 cc=aarch64-linux-gnu-gcc qpkg=qemu-system-arm
+    # virtio over PCI, as on x86_64 (init.sh loads virtio_pci; the virt machine's PCIe host
+    # bridge driver is built into Debian's arm64 kernel). The virt machine has no display.
+    disk=(-drive "if=none,id=results,format=raw,file=$work/results.img" -device virtio-blk-pci,drive=results) display=()
+    ;;
+  *) fail "unknown board '$arch' (x86_64 or aarch64)" ;;
 esac
-command -v $qemu >/dev/null || fail "$qemu not found (install qemu-system-x86: tests/vboard/install.sh)"
-for t in readelf modinfo modprobe depmod cpio gcc make python3 tar; do
+command -v $qemu >/dev/null || fail "$qemu not found (install $qpkg: tests/vboard/install.sh)"
+for t in readelf modinfo modprobe depmod cpio gcc make python3 tar dpkg-deb; do
   command -v $t >/dev/null || fail "$t not found (tests/vboard/install.sh installs what the board needs)"
 done
+command -v $cc >/dev/null || fail "$cc not found (the $debarch cross compiler: scripts/install-cross.sh $debarch)"
 
-# The kernel: whatever linux-image-$debarch (the meta package) depends on now.
-dep=$(dpkg-query -W -f='${Depends}' "linux-image-$debarch" 2>/dev/null) ||
-  fail "linux-image-$debarch is not installed (tests/vboard/install.sh)"
-kver=$(sed -n 's/^linux-image-\([^ ,]*\).*/\1/p' <<<"$dep")
-[ -n "$kver" ] || fail "cannot read the kernel release from linux-image-$debarch's Depends: '$dep'"
-kernel=/boot/vmlinuz-$kver
+mkdir -p "$work"
+if [ "$arch" = x86_64 ]; then
+  # The kernel: whatever linux-image-$debarch (the meta package) depends on now.
+  dep=$(dpkg-query -W -f='${Depends}' "linux-image-$debarch" 2>/dev/null) ||
+    fail "linux-image-$debarch is not installed (tests/vboard/install.sh)"
+  kver=$(sed -n 's/^linux-image-\([^ ,]*\).*/\1/p' <<<"$dep")
+  [ -n "$kver" ] || fail "cannot read the kernel release from linux-image-$debarch's Depends: '$dep'"
+  kernel=/boot/vmlinuz-$kver modroot=/ headers=/usr/src/linux-headers-$kver
+else
+  # A foreign kernel, unpacked (not installed) from the .debs install.sh fetched.
+  kroot=$work/guest-kernel
+  kver=$(bash "$here/guest-kernel.sh" unpack "$debarch" "${VBOARD_DEB_CACHE:-/var/cache/talkface-vboard}" "$kroot") ||
+    fail "no $debarch guest kernel (see above)"
+  kernel=$kroot/boot/vmlinuz-$kver modroot=$kroot headers=$kroot/usr/src/linux-headers-$kver
+  export VBOARD_BUSYBOX=$kroot/busybox/bin/busybox
+  file -L "$VBOARD_BUSYBOX" | grep -q 'statically linked' || fail "$VBOARD_BUSYBOX is not a static busybox"
+fi
 [ -r "$kernel" ] || fail "no $kernel (package linux-image-$kver)"
-[ -d "/usr/src/linux-headers-$kver" ] || fail "no headers for $kver (install linux-headers-$kver)"
+[ -d "$headers" ] || fail "no headers for $kver at $headers (install linux-headers-$kver)"
 
 talkface=$build/firmware_app/talkface
 [ -x "$talkface" ] || fail "no $talkface (build the talkface target in $build)"
 face=$(dirname "$(find "$build/assets/faces" -name face.json -path '*default*' 2>/dev/null | head -n 1)")
 [ -d "$face" ] && [ "$face" != . ] || fail "no default face under $build/assets/faces (build talkface_default_face)"
 
-mkdir -p "$work"
 step "board $arch, kernel $kver, talkface from $build"
 
 # Modules: rebuilt when the kernel changed (the stamp names the release they were built for).
 if [ "$(cat "$work/modules/kver" 2>/dev/null)" != "$kver" ] || [ ! -f "$work/modules/vkms.ko" ]; then
   rm -f "$work/modules/kver"
-  bash "$here/build-modules.sh" "$kver" "$work/modules" "$kmake"
+  bash "$here/build-modules.sh" "$kver" "$work/modules" "$kmake" "$headers"
   echo "$kver" >"$work/modules/kver"
 fi
 step "modules ready"
-gcc -static -O2 -Wall -Wextra -Werror -o "$work/uhid-kbd" "$here/uhid-kbd.c" || fail "uhid-kbd did not build"
-bash "$here/make-initramfs.sh" "$work/initramfs.cpio" "$triple" / "$kver" "$work/modules" "$work/uhid-kbd" \
+$cc -static -O2 -Wall -Wextra -Werror -o "$work/uhid-kbd" "$here/uhid-kbd.c" || fail "uhid-kbd did not build"
+bash "$here/make-initramfs.sh" "$work/initramfs.cpio" "$triple" "$modroot" "$kver" "$work/modules" "$work/uhid-kbd" \
   "$talkface" "$build/assets" "$face"
 step "initramfs ready"
 
@@ -70,11 +97,20 @@ truncate -s 768M "$work/results.img"
 append="console=$console panic=-1 loglevel=4 VBOARD_MODE=${VBOARD_MODE:-640x480} VBOARD_WPM=${VBOARD_WPM:-120}"
 append+=" VBOARD_DUMP_EVERY=${VBOARD_DUMP_EVERY:-1} VBOARD_KEY_MS=${VBOARD_KEY_MS:-600}"
 step "booting qemu (TCG)"
-set +e
+rm -f "$work/console.log"
+boot0=$(date +%s.%N)
 timeout "${VBOARD_TIMEOUT:-1200}" $qemu "${qemu_args[@]}" -smp "${VBOARD_SMP:-2}" -m "${VBOARD_MEM:-2048}" \
-  -nographic -vga none -nic none -no-reboot -serial mon:stdio \
+  -nographic "${display[@]}" -nic none -no-reboot -serial mon:stdio \
   -kernel "$kernel" -initrd "$work/initramfs.cpio" -append "$append" \
-  -drive "file=$work/results.img,format=raw,if=virtio" </dev/null >"$work/console.log" 2>&1
+  "${disk[@]}" </dev/null >"$work/console.log" 2>&1 &
+qpid=$!
+# Boot to the test shell: host wall time from qemu's start to /init's first line.
+while kill -0 $qpid 2>/dev/null && ! grep -aq '^vboard: kernel' "$work/console.log" 2>/dev/null; do sleep 0.05; done
+if grep -aq '^vboard: kernel' "$work/console.log"; then
+  step "boot to the test shell (/init): $(awk -v a="$boot0" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }') s host wall time"
+fi
+set +e
+wait $qpid
 qrc=$?
 set -e
 grep -a '^vboard:' "$work/console.log" || true
