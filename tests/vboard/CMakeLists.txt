@@ -9,3 +9,11 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$" AND NOT CMAKE_CROSSCOMPILIN
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run.sh x86_64 ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/x86_64)
   set_tests_properties(vboard_x86_64 PROPERTIES LABELS vboard TIMEOUT 1800 RUN_SERIAL TRUE)
 endif()
+# The arm64 cross build boots its talkface on Debian's arm64 kernel under qemu-system-aarch64.
+# run.sh is a host script: it runs as it is, not through CMAKE_CROSSCOMPILING_EMULATOR (which
+# CTest adds only to commands naming an executable target).
+if(CMAKE_CROSSCOMPILING AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
+  add_test(NAME vboard_aarch64
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run.sh aarch64 ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/aarch64)
+  set_tests_properties(vboard_aarch64 PROPERTIES LABELS vboard TIMEOUT 2400 RUN_SERIAL TRUE)
+endif()

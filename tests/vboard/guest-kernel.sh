@@ -36,7 +36,12 @@ download() {
   kb=$(kbuild_version)
   [ "$kb" = "$ver" ] || fail "the host's linux-kbuild-6.1 is '$kb', the $debarch kernel $ver: they must match (apt-get install linux-kbuild-6.1=$ver, or upgrade linux-headers-amd64)"
   abi=${kver%-"$debarch"}
+  if [ "$(cat "$cache/$debarch.manifest" 2>/dev/null)" = "$kver $ver" ]; then
+    echo "vboard: guest-kernel: $kpkg:$debarch $ver is in $cache already"
+    return 0
+  fi
   mkdir -p "$cache"
+  rm -f "$cache/$debarch.manifest" "$cache"/*_"$debarch".deb "$cache"/linux-headers-*-common_*_all.deb
   # apt's download user (_apt) may not write into CACHE; as root apt then downloads unsandboxed
   # and says so: harmless.
   (cd "$cache" && apt-get download -q "$kpkg:$debarch=$ver" "linux-headers-$kver:$debarch=$ver" \

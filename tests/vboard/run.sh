@@ -73,6 +73,11 @@ fi
 
 talkface=$build/firmware_app/talkface
 [ -x "$talkface" ] || fail "no $talkface (build the talkface target in $build)"
+machine=$(readelf -h "$talkface" | sed -n 's/^ *Machine: *//p')
+case $arch/$machine in
+  x86_64/*X86-64*|aarch64/AArch64) ;;
+  *) fail "$talkface is built for '$machine', not for the $arch board (BUILD_DIR must be a $debarch build)" ;;
+esac
 face=$(dirname "$(find "$build/assets/faces" -name face.json -path '*default*' 2>/dev/null | head -n 1)")
 [ -d "$face" ] && [ "$face" != . ] || fail "no default face under $build/assets/faces (build talkface_default_face)"
 
