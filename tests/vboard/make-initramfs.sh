@@ -16,6 +16,13 @@ set -euo pipefail
 out=$1 triple=$2 modroot=$3 kver=$4 extra=$5 uhid=$6 talkface=$7 data=$8 face=$9
 here=$(cd "$(dirname "$0")" && pwd)
 fail() { echo "vboard: make-initramfs: $*" >&2; exit 1; }
+# The packages to name when a library is missing: the foreign architecture's, as NAME:ARCH.
+case $triple in
+  x86_64-linux-gnu) pkgarch= ;;
+  aarch64-linux-gnu) pkgarch=:arm64 ;;
+  arm-linux-gnueabihf) pkgarch=:armhf ;;
+  *) fail "unknown TRIPLE '$triple'" ;;
+esac
 root=$(mktemp -d "${out%.cpio}.root.XXXXXX")
 trap 'rm -rf "$root"' EXIT
 
@@ -47,7 +54,7 @@ add_elf() {  # add_elf FILE: the ELF's DT_NEEDED, recursively, into usr/lib/TRIP
   for n in $(readelf -d "$f" 2>/dev/null | sed -n 's/.*(NEEDED).*\[\(.*\)\]/\1/p'); do
     [ -n "${seen[$n]:-}" ] && continue
     seen[$n]=1
-    p=$(find_lib "$n") || fail "$(basename "$f") needs $n, which is not in ${libdirs[*]}"
+    p=$(find_lib "$n") || fail "$(basename "$f") needs $n, which is not in ${libdirs[*]} (install the package that has it${pkgarch:+, as NAME$pkgarch})"
     cp -L "$p" "$root/usr/lib/$triple/$n"
     add_elf "$p"
   done
@@ -60,12 +67,12 @@ add_elf "$talkface"
 # What Mesa and glvnd dlopen rather than link: the EGL vendor library and the DRI drivers.
 mkdir -p "$root/usr/lib/$triple/dri" "$root/usr/share/glvnd/egl_vendor.d"
 for n in libEGL_mesa.so.0; do
-  p=$(find_lib $n) || fail "no $n (install libegl-mesa0)"
+  p=$(find_lib $n) || fail "no $n (install libegl-mesa0$pkgarch)"
   cp -L "$p" "$root/usr/lib/$triple/$n"; seen[$n]=1; add_elf "$p"
 done
 cp /usr/share/glvnd/egl_vendor.d/50_mesa.json "$root/usr/share/glvnd/egl_vendor.d/"
 dri=/usr/lib/$triple/dri
-[ -e "$dri/kms_swrast_dri.so" ] || fail "no $dri/kms_swrast_dri.so (install libgl1-mesa-dri${triple/x86_64-linux-gnu/})"
+[ -e "$dri/kms_swrast_dri.so" ] || fail "no $dri/kms_swrast_dri.so (install libgl1-mesa-dri$pkgarch)"
 # Debian's Mesa ships one driver under many hard-linked names: keep one copy, link the two used.
 cp -L "$dri/kms_swrast_dri.so" "$root$dri/kms_swrast_dri.so"
 ln "$root$dri/kms_swrast_dri.so" "$root$dri/swrast_dri.so"

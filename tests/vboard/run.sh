@@ -110,9 +110,10 @@ timeout "${VBOARD_TIMEOUT:-1200}" $qemu "${qemu_args[@]}" -smp "${VBOARD_SMP:-2}
   "${disk[@]}" </dev/null >"$work/console.log" 2>&1 &
 qpid=$!
 # Boot to the test shell: host wall time from qemu's start to /init's first line.
-while kill -0 $qpid 2>/dev/null && ! grep -aq '^vboard: kernel' "$work/console.log" 2>/dev/null; do sleep 0.05; done
-if grep -aq '^vboard: kernel' "$work/console.log"; then
-  step "boot to the test shell (/init): $(awk -v a="$boot0" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }') s host wall time"
+while kill -0 $qpid 2>/dev/null && ! grep -aq 'vboard: kernel .* up at' "$work/console.log" 2>/dev/null; do sleep 0.05; done
+if grep -aq 'vboard: kernel .* up at' "$work/console.log"; then
+  boot=$(awk -v a="$boot0" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }')
+  step "boot to the test shell (/init): $boot s host wall time$(awk -v t="$boot" 'BEGIN { if (t > 10) print " (over the 10 s aimed at)" }')"
 fi
 set +e
 wait $qpid
