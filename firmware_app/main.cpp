@@ -4,6 +4,10 @@
 #include <cstring>
 #include <string_view>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include "commands.hpp"
 #include "exit_codes.hpp"
 
@@ -32,7 +36,20 @@ void usage(std::FILE* to) {
 
 }  // namespace
 
+// glibc raises its mmap threshold each time a large mmap'ed block is freed (up to 32 MiB), after
+// which such blocks come from the brk heap instead; the renderer's per-frame blocks of varying
+// size then fragment it and resident memory creeps up for ever (soak: +9 MB over 100,000 GLES2
+// frames with constant bytes in use, flat with the threshold pinned). Setting the threshold
+// fixes it at 128 KiB and turns the dynamic rule off, which a process meant to run for months
+// wants: large blocks go back to the kernel when freed.
+static void pin_malloc_policy() {
+#if defined(__GLIBC__)
+  mallopt(M_MMAP_THRESHOLD, 128 * 1024);
+#endif
+}
+
 int main(int argc, char** argv) {
+  pin_malloc_policy();
   if (argc < 2) {
     usage(stderr);
     return talkface::app::kExitUsage;
