@@ -265,8 +265,9 @@ int run_headless(Kiosk& k, const RunArgs& a) {
     return kExitOutput;
   }
   if (stats_step > 0) print_stats(i, double(i) / double(a.fps), a.renderer == "gles2");
-  std::fprintf(stderr, "run: %ld frames, %zu utterances said, %zu dropped -> %s\n", i, k.state->spoken_count(),
-               k.state->dropped(), a.out.c_str());
+  std::fprintf(stderr, "run: %ld frames, %zu utterances said, %zu dropped, %llu input events dropped -> %s\n", i,
+               k.state->spoken_count(), k.state->dropped(), static_cast<unsigned long long>(k.hub->dropped()),
+               a.out.c_str());
   return kExitOk;
 }
 
@@ -335,9 +336,12 @@ int run_kms(Kiosk& k, const RunArgs& a) {
     return true;
   });
   const auto stats = display.value().stats();
-  std::fprintf(stderr, "run: %llu frames, %llu missed vblanks, %zu utterances said, %llu refused frames\n",
+  std::fprintf(stderr,
+               "run: %llu frames, %llu missed vblanks, %zu utterances said, %llu refused frames, %llu input events "
+               "dropped\n",
                static_cast<unsigned long long>(stats.frames), static_cast<unsigned long long>(stats.missed_vblanks),
-               k.state->spoken_count(), static_cast<unsigned long long>(refused));
+               k.state->spoken_count(), static_cast<unsigned long long>(refused),
+               static_cast<unsigned long long>(k.hub->dropped()));
   if (dump)
     std::fprintf(stderr, "run: %llu frames dumped, %llu failed\n", static_cast<unsigned long long>(dump->written()),
                  static_cast<unsigned long long>(dump->failed()));
@@ -429,7 +433,7 @@ int cmd_run(int argc, char** argv) {
       return kExitData;
     }
     k.script_end = script.value().end;
-    auto src = std::make_unique<platform::input::ScriptSource>(std::move(script.value().events));
+    auto src = std::make_unique<platform::input::ScriptSource>(std::move(script.value()));
     k.script = src.get();
     k.hub->add_source(std::move(src));
   }

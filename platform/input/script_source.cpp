@@ -4,6 +4,7 @@
 #include <cstring>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include "input/stdin_source.hpp"
 
@@ -68,8 +69,9 @@ core::Result<InputScript> parse_input_script(std::string_view text, std::string_
     if (t < last) return fail("time " + std::string(first) + " goes backwards");
     const std::string_view action = next_word(rest);
     const std::string_view arg = trim(rest);
-    if (action == "type") {
-      if (arg.empty()) return fail("type needs text");
+    if (action == "type" || action == "burst") {
+      const bool burst = action == "burst";
+      if (arg.empty()) return fail(std::string(action) + " needs text");
       if (script.end) return fail("events after 'end'");  // as for every other action
       EventQueue q(arg.size() + 1);  // at most one event per byte
       Utf8KeyDecoder decoder;
@@ -77,9 +79,10 @@ core::Result<InputScript> parse_input_script(std::string_view text, std::string_
       InputEvent e;
       for (std::size_t k = 0; q.pop(&e); ++k) {
         if (events.size() >= kMaxScriptEvents) return fail("more than " + std::to_string(kMaxScriptEvents) + " events");
-        e.time = t + static_cast<double>(k) * pace;
+        e.time = burst ? t : t + static_cast<double>(k) * pace;
         last = e.time;
         events.push_back(e);
+        script.burst.push_back(burst);
       }
       continue;
     }
@@ -107,12 +110,13 @@ core::Result<InputScript> parse_input_script(std::string_view text, std::string_
       last = t;
       continue;
     } else {
-      return fail("unknown action '" + std::string(action) + "' (type, key, button, unplug, plug, end)");
+      return fail("unknown action '" + std::string(action) + "' (type, burst, key, button, unplug, plug, end)");
     }
     if (script.end) return fail("events after 'end'");
     if (events.size() >= kMaxScriptEvents) return fail("more than " + std::to_string(kMaxScriptEvents) + " events");
     last = t;
     events.push_back(e);
+    script.burst.push_back(false);
   }
   return script;
 }
@@ -122,10 +126,20 @@ ScriptSource::ScriptSource(std::vector<InputEvent> events, double start)
   for (InputEvent& e : events_) e.time += start_;
 }
 
+ScriptSource::ScriptSource(InputScript script, double start) : ScriptSource(std::move(script.events), start) {
+  burst_ = std::move(script.burst);
+  burst_.resize(events_.size(), false);
+}
+
 void ScriptSource::poll(double now, EventQueue& out) {
-  // A script waits for room rather than losing events: a full queue delays it.
-  while (next_ < events_.size() && events_[next_].time <= now && out.size() < out.capacity())
+  // A script waits for room rather than losing events: a full queue delays it. A burst does
+  // not wait, like a device whose read returned more reports than the queue holds: the queue
+  // drops and counts what does not fit.
+  while (next_ < events_.size() && events_[next_].time <= now) {
+    const bool burst = next_ < burst_.size() && burst_[next_];
+    if (!burst && out.size() >= out.capacity()) break;
     out.push(events_[next_++]);
+  }
 }
 
 double ScriptSource::next_wakeup(double) const {

@@ -7,6 +7,9 @@
 ///     # seconds  action  argument           (blank lines and lines starting with # skipped)
 ///     pace 0.1                              seconds between the characters of `type`
 ///     0.5  type   hello world               one Text event per character, `pace` apart
+///     0.9  burst  hello world               the same, all at that time and delivered as a
+///                                           device delivers them: no waiting for room in
+///                                           the queue (what does not fit is dropped)
 ///     1.8  key    enter                     enter backspace escape delete left right home end tab
 ///     2.0  button short                     short | long
 ///     3.0  unplug                           a keyboard goes away (the typed text must survive)
@@ -31,6 +34,9 @@ inline constexpr std::size_t kMaxScriptEvents = 100000;
 
 struct InputScript {
   std::vector<InputEvent> events;  ///< in time order
+  /// Parallel to events: true for a `burst` line's events, which are delivered like a device's
+  /// (pushed whether or not the queue has room) instead of waiting for room.
+  std::vector<bool> burst;
   std::optional<double> end;       ///< the `end` line's time, if any
 };
 
@@ -42,6 +48,8 @@ class ScriptSource final : public InputSource {
  public:
   /// `events` in time order; `start` is added to every time (the app's clock at the start).
   explicit ScriptSource(std::vector<InputEvent> events, double start = 0);
+  /// A parsed script, `burst` lines included.
+  explicit ScriptSource(InputScript script, double start = 0);
   void poll(double now, EventQueue& out) override;
   double next_wakeup(double now) const override;
   /// True once every event was delivered.
@@ -51,6 +59,7 @@ class ScriptSource final : public InputSource {
 
  private:
   std::vector<InputEvent> events_;
+  std::vector<bool> burst_;  // empty, or one flag an event
   std::size_t next_ = 0;
   double start_;
 };

@@ -48,7 +48,13 @@ int run(const std::string& args, const fs::path& err) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+// Appended piece by piece: GCC 12's -Wrestrict misfires on "'" + s + "'" here.
+std::string q(const fs::path& p) {
+  std::string s = "'";
+  s += p.string();
+  s += '\'';
+  return s;
+}
 
 // A headless scripted run with the build's data, no config file, 160x120 at 15 fps.
 std::string headless(const fs::path& dir, const std::string& script_text, const std::string& extra = "") {
@@ -220,6 +226,32 @@ TEST(FaultsTest, TenThousandKeyEventsInOneSecondNeitherCrashNorStall) {
   // A script waits for room in the hub's queue rather than losing events (ScriptSource), so the
   // hub's "queue full" line (said once, input_hub_test) must not appear here at all.
   EXPECT_EQ(count(log, "input: event queue full"), 0u) << log;
+}
+
+TEST(FaultsTest, TenThousandKeyEventsFromADeviceInOneSecondAreBoundedDroppedCountedAndSaidOnce) {
+  const fs::path dir = scratch("burst");
+  const fs::path err = dir / "err";
+  // 100 bursts of 100 characters, 10 ms apart: a keyboard whose reads return far more reports
+  // than the hub's queue (64 events) holds between two frames (15 fps). A burst is delivered as
+  // a device delivers it, without waiting for room, so the queue must drop what does not fit.
+  std::string script = "pace 0.01\n";
+  for (int b = 0; b < 100; ++b) {
+    script += std::to_string(0.5 + 0.01 * b) + " burst ";
+    for (int i = 0; i < 100; ++i) script += char('a' + (b + i) % 26);
+    script += "\n";
+  }
+  script += "2 key enter\n4 end\n";
+  EXPECT_EQ(run(headless(dir, script), err), 0) << slurp(err);
+  const std::string log = slurp(err);
+  EXPECT_EQ(count(log, "input: event queue full"), 1u) << log;  // said once, not per drop
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(log, m, std::regex("run: 60 frames, [01] utterances said, 0 dropped, (\\d+) input events dropped")))
+      << log;
+  const long dropped = std::stol(m[1].str());
+  // At most one queue's worth gets through each frame in the one second of the flood (16 frames,
+  // one more for rounding); at least the first queue's worth does.
+  EXPECT_GE(dropped, 10000 - 64 * 17) << log;
+  EXPECT_LE(dropped, 10000 - 64) << log;
 }
 
 }  // namespace

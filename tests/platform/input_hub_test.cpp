@@ -195,10 +195,11 @@ TEST(ScriptSource, ErrorsNameTheLine) {
       {"# c\nx type a", "script line 2: expected a time in seconds, got 'x'"},
       {"1 key enter\n0.5 key enter", "script line 2: time 0.5 goes backwards"},
       {"1 button medium", "script line 1: button needs short or long, got 'medium'"},
-      {"1 jump", "script line 1: unknown action 'jump' (type, key, button, unplug, plug, end)"},
+      {"1 jump", "script line 1: unknown action 'jump' (type, burst, key, button, unplug, plug, end)"},
       {"1 end\n2 key enter", "script line 2: events after 'end'"},
       {"1 end\n2 type a", "script line 2: events after 'end'"},  // was taken, and typed past the end
       {"1 type", "script line 1: type needs text"},
+      {"1 burst", "script line 1: burst needs text"},
       {"pace fast", "script line 1: pace needs seconds, got 'fast'"},
   };
   for (auto [text, message] : cases) {
@@ -240,6 +241,36 @@ TEST(InputHub, FullQueueDropsAreCountedAndSaidOnce) {
   EXPECT_EQ(hub.value().poll(1, ev, 8), 8u);   // 8 left + 20 new into 8 free slots: 12 more dropped
   EXPECT_EQ(hub.value().dropped(), 16u);
   EXPECT_EQ(log.count("input: event queue full (16 events)"), 1u);
+}
+
+// `type` waits for room in a full queue; `burst` is delivered like a device's read and drops.
+TEST(InputHub, ScriptTypeWaitsForRoomWhileABurstDrops) {
+  struct Case {
+    const char* script;
+    std::uint64_t dropped_after_first_poll;
+    const char* all_delivered;  // over two polls
+  };
+  const Case cases[] = {
+      {"pace 0\n0.1 type abcdef\n", 0, "abcdef"},
+      {"0.1 burst abcdef\n", 2, "abcd"},
+      {"0.1 burst ab\n0.1 type cdef\n", 0, "abcdef"},
+  };
+  for (const Case& c : cases) {
+    InputConfig config;
+    config.hid = false;
+    config.queue_capacity = 4;
+    auto hub = InputHub::create(config, [](const std::string&) {});
+    ASSERT_TRUE(hub.ok());
+    auto script = parse_input_script(c.script);
+    ASSERT_TRUE(script.ok()) << c.script;
+    hub.value().add_source(std::make_unique<ScriptSource>(std::move(script.value())));
+    InputEvent ev[8];
+    std::string got;
+    for (std::size_t n = hub.value().poll(1.0, ev, 8), i = 0; i < n; ++i) got += test::describe(ev[i]);
+    EXPECT_EQ(hub.value().dropped(), c.dropped_after_first_poll) << c.script;
+    for (std::size_t n = hub.value().poll(2.0, ev, 8), i = 0; i < n; ++i) got += test::describe(ev[i]);
+    EXPECT_EQ(got, c.all_delivered) << c.script;
+  }
 }
 
 TEST(InputHub, EventsComeOutInTimeOrder) {
