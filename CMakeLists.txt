@@ -31,6 +31,7 @@ include(TalkfaceWarnings)
 if(TALKFACE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(TALKFACE_SANITIZE_BUILD=1)  # platform/gl/driver_pin.cpp
 endif()
 
 # Fuzzing (scripts/fuzz.sh): every library is built with libFuzzer's coverage hooks and ASan +

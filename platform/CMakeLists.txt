@@ -12,6 +12,7 @@ talkface_warnings(talkface_platform_io)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TALKFACE_EGL REQUIRED IMPORTED_TARGET egl glesv2)
 add_library(talkface_platform_gl STATIC
+  gl/driver_pin.cpp
   gl/gl_handles.cpp
   gl/gles2_renderer.cpp
   gl/headless_context.cpp

@@ -14,6 +14,7 @@
 #include <string_view>
 
 #include "display/kms_atomic.hpp"
+#include "gl/driver_pin.hpp"
 #include "gl/headless_context.hpp"  // egl_error_name
 
 namespace talkface::platform::display::detail {
@@ -108,6 +109,7 @@ core::Result<std::unique_ptr<GbmEgl>> GbmEgl::create(const GbmEglRequest& req) {
     g->display_ = EGL_NO_DISPLAY;  // not initialised: nothing to terminate
     return core::Error{"kms: " + egl_failure("eglInitialize(GBM display)")};
   }
+  gl::pin_gl_driver_for_leak_checks();
   if (eglBindAPI(EGL_OPENGL_ES_API) != EGL_TRUE) return core::Error{"kms: " + egl_failure("eglBindAPI")};
 
   std::string tried;  // "XRGB8888: no EGL config; ARGB8888: gbm_surface_create: ..."

@@ -4,6 +4,8 @@
 
 #include "gl/headless_context.hpp"
 
+#include "gl/driver_pin.hpp"
+
 #include <EGL/eglext.h>
 #include <GLES2/gl2.h>
 
@@ -87,6 +89,7 @@ namespace {
 std::string setup_context(detail::EglState& st, EGLDisplay display) {
   EGLint major = 0, minor = 0;
   if (eglInitialize(display, &major, &minor) != EGL_TRUE) return egl_failure("eglInitialize");
+  pin_gl_driver_for_leak_checks();
   st.display = display;
   acquire_display(display);
   const char* ext = eglQueryString(display, EGL_EXTENSIONS);
