@@ -37,6 +37,14 @@ add_custom_command(
   COMMENT "Compressing the Debian changelog")
 add_custom_target(talkface_deb_changelog ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/changelog.gz)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/changelog.gz DESTINATION ${_docdir})
+# The manual page, compressed the same way.
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/talkface.1.gz
+  COMMAND ${TALKFACE_GZIP} -9n -c ${CMAKE_CURRENT_SOURCE_DIR}/talkface.1 > ${CMAKE_CURRENT_BINARY_DIR}/talkface.1.gz
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/talkface.1
+  COMMENT "Compressing the manual page")
+add_custom_target(talkface_man_page ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/talkface.1.gz)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/talkface.1.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 
 # --- CPack: one Debian package, the whole install.
 set(CPACK_GENERATOR DEB)
