@@ -20,8 +20,9 @@ bash scripts/cross-build.sh "$arch"
 step "build ($arch, host tools included)"
 
 # Tests run through CMAKE_CROSSCOMPILING_EMULATOR (qemu-aarch64 / qemu-arm), about 35 times
-# slower than native for the GL tests on llvmpipe.
-ctest --preset "$arch" -j2
+# slower than native for the GL tests on llvmpipe. The virtual board (label vboard) is a stage
+# of its own in scripts/test.sh.
+ctest --preset "$arch" -j2 -LE vboard
 step "tests under qemu"
 
 cpack --preset "$arch"

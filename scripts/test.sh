@@ -1,10 +1,87 @@
 #!/bin/bash
-# The whole test suite: installs what is missing, builds the release preset (tests included)
-# and runs every test through CTest.
-set -euo pipefail
+# The whole test suite, as CI runs it (.ci/run): installs what is missing, then runs each stage
+# and prints how long each took. A failed stage does not stop the others; the exit status is 1
+# when any failed, and the last lines list them.
+#
+#   bash scripts/test.sh               # every stage, in this order:
+#     native     release build (tests included), every CTest case but the virtual boards
+#     soak       100,000 frames of scripted typing and speech on GLES2: RSS growth <= 1 MB,
+#                no GL error, no leaked GL object (tests/soak/soak.py)
+#     sanitize   the debug-asan preset (ASan + UBSan, LeakSanitizer on), the same CTest cases
+#     fuzz       each libFuzzer target for TALKFACE_FUZZ_SECONDS (default 20) on its seeds
+#     arm64      cross build, every test under qemu-aarch64, the .deb and lintian
+#     vboard     the virtual boards: x86-64 (native build) and aarch64 (arm64 build) in qemu
+#   bash scripts/test.sh native soak   # just these stages (quick local runs)
+set -uo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/install-deps.sh
-cmake --preset release >/dev/null
-cmake --build --preset release
-# The virtual board (label vboard, tests/vboard) runs on its own: it boots qemu for minutes.
-ctest --preset release --output-on-failure -j2 -LE vboard
+all=(native soak sanitize fuzz arm64 vboard)
+stages=("$@")
+[ ${#stages[@]} -gt 0 ] || stages=("${all[@]}")
+for s in "${stages[@]}"; do
+  case " ${all[*]} " in *" $s "*) ;; *) echo "test.sh: unknown stage '$s' (${all[*]})" >&2; exit 2 ;; esac
+done
+has() { case " ${stages[*]} " in *" $1 "*) return 0 ;; esac; return 1; }
+
+start=$SECONDS
+summary=()
+failed=()
+run_stage() {
+  local name=$1 t0=$SECONDS rc
+  shift
+  echo "=== test.sh: stage $name"
+  ( set -e; "$@" )
+  rc=$?
+  local line
+  line=$(printf '%-9s %-5s %4d s' "$name" "$([ $rc -eq 0 ] && echo ok || echo FAIL)" $((SECONDS - t0)))
+  summary+=("$line")
+  [ $rc -eq 0 ] || failed+=("$name")
+  echo "=== test.sh: $line"
+}
+
+release() { cmake --preset release >/dev/null && cmake --build --preset release "$@"; }
+
+native() {
+  release
+  ctest --preset release --output-on-failure -j2 -LE vboard
+}
+soak() {
+  release --target talkface talkface_default_face talkface_lexicon talkface_lts_assets
+  python3 tests/soak/soak.py build/release/firmware_app/talkface build/release/assets --frames 100000
+}
+sanitize() {
+  # Build-time tools come from the release build (the preset's TALKFACE_HOST_TOOLS_DIR).
+  release --target tools/all
+  cmake --preset debug-asan >/dev/null
+  cmake --build --preset debug-asan
+  ctest --preset debug-asan --output-on-failure -j2 -LE vboard
+}
+fuzz() {
+  bash scripts/fuzz.sh "${TALKFACE_FUZZ_SECONDS:-20}"
+}
+arm64() {
+  release --target tools/all
+  TALKFACE_HOST_TOOLS_DIR=build/release/tools bash scripts/ci-cross.sh arm64
+}
+vboard() {
+  bash tests/vboard/install.sh aarch64
+  release
+  TALKFACE_HOST_TOOLS_DIR=build/release/tools bash scripts/cross-build.sh arm64
+  ctest --test-dir build/release -L vboard --output-on-failure
+  ctest --test-dir build/arm64 -L vboard --output-on-failure
+}
+
+# Packages first, all of them, so that no stage installs behind another's back.
+bash scripts/install-deps.sh || exit 1
+if has arm64 || has vboard; then bash scripts/install-cross.sh arm64 || exit 1; fi
+
+for s in "${all[@]}"; do
+  has "$s" && run_stage "$s" "$s"
+done
+
+echo "=== test.sh: summary ($((SECONDS - start)) s in all)"
+printf '  %s\n' "${summary[@]}"
+if [ ${#failed[@]} -gt 0 ]; then
+  echo "test.sh: FAILED: ${failed[*]}"
+  exit 1
+fi
+echo "test.sh: all stages passed"
