@@ -86,9 +86,10 @@ if(CMAKE_CROSSCOMPILING AND CMAKE_LIBRARY_ARCHITECTURE)
       /lib/${CMAKE_LIBRARY_ARCHITECTURE} /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE})
 endif()
 # What dpkg-shlibdeps cannot see: the maintainer scripts' adduser, Mesa's GL drivers (loaded by
-# libEGL at run time; V3D on a Raspberry Pi, llvmpipe anywhere), the font of the captions and the
-# keyboard layouts.
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "adduser, libgl1-mesa-dri, fonts-dejavu-core, xkb-data")
+# libEGL at run time; V3D on a Raspberry Pi, llvmpipe anywhere), the font of the captions, the
+# keyboard layouts, and udev, which applies the package's rules (the kiosk user's access to the
+# keyboards' hidraw nodes and the gpiochip).
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "adduser, libgl1-mesa-dri, fonts-dejavu-core, xkb-data, udev")
 
 set(CPACK_DEBIAN_PACKAGE_CONTROL_EXTRA
     ${CMAKE_CURRENT_SOURCE_DIR}/debian/postinst

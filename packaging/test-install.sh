@@ -227,17 +227,13 @@ in_root getent group talkface >/dev/null || die "no group talkface"
 say "user talkface: uid $uid, home $home, shell $shell"
 [ -f "$root$unit" ] || die "no $unit"
 member_of=" $(in_root id -nG talkface) "
-absent=()
+# Every group the unit names must exist and hold the user, whatever the order apt configured the
+# packages in (video: base-passwd; input, render: udev, a dependency, and the postinst; gpio: the
+# postinst).
 for g in $(sed -n 's/^SupplementaryGroups=//p' "$root$unit"); do
-  if in_root getent group "$g" >/dev/null; then
-    case $member_of in *" $g "*) say "  group $g: talkface is a member" ;;
-      *) die "group $g exists but talkface is not in it (the unit needs it)" ;; esac
-  else
-    # video comes with base-passwd, gpio with the package's postinst; input and render with
-    # udev's postinst, which a minbase root lacks.
-    case $g in input|render) absent+=("$g"); say "  group $g: absent (udev creates it; not installed here)" ;;
-      *) die "group $g, named by the unit, does not exist after the install" ;; esac
-  fi
+  in_root getent group "$g" >/dev/null || die "group $g, named by the unit, does not exist after the install"
+  case $member_of in *" $g "*) say "  group $g: talkface is a member" ;;
+    *) die "group $g exists but talkface is not in it (the unit needs it)" ;; esac
 done
 conf=/etc/talkface/talkface.conf
 in_root dpkg-query -W -f='${Conffiles}\n' talkface | grep -q "^ $conf " || die "$conf is not a conffile"
@@ -333,5 +329,4 @@ say "remove kept the edited conffile and the user; purge removed conffile, unit 
 end
 
 summary
-[ ${#absent[@]} -eq 0 ] || say "note: groups ${absent[*]} (from the unit) do not exist without udev: talkface is not in them"
 say "PASS: $(basename "$deb") on a clean Debian 12 $arch root ($(wc -l <"$logs/pulled.txt") packages pulled)"
