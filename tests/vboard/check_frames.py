@@ -8,7 +8,8 @@ RESULTS_DIR holds what the guest's /init wrote: frames/frame-NNNNNN.ppm and fram
 talkface.log, rc. The checks are on pixels against the first frames at rest: the caption band
 appears while typing, the mouth region changes while speaking and returns to the rest image,
 for "hello", for the button's repeat, and for "again" typed after the keyboard was unplugged and
-plugged in again. frames.tsv is used only to find frames by time. Prints one line per check;
+plugged in again; the last frame before the SIGTERM was speaking (the display's restore is
+check_kms_state.py's). frames.tsv is used only to find frames by time. Prints one line per check;
 exit status 0 when all pass. Writes RESULTS_DIR/look-*.png (the rest frame, the most open
 mouth of each utterance, a typing frame) for people to look at. Standard library only.
 """
@@ -162,7 +163,7 @@ def main():
     mouth_moved_and_rested(mark("button-down 0.2"), mark("idle-after-repeat"), mark("button-down 1.5"),
                            "button: short press repeats", 0)
     caption_seen(mark("type again"), mark("idle-after-again"), "again, after the re-plug")
-    mouth_moved_and_rested(mark("type again"), mark("idle-after-again"), mark("sigterm"), "again, after the re-plug", 2)
+    mouth_moved_and_rested(mark("type again"), mark("idle-after-again"), mark("end-again"), "again, after the re-plug", 2)
 
     # The text typed after the re-plug is not the first text: the caption bands differ.
     def caption_at_typing_end(t0, t1):
@@ -173,6 +174,13 @@ def main():
     b = caption_at_typing_end(mark("type again"), mark("idle-after-again"))
     d = mean_abs_diff(a, b) if a and b else 0
     check(d > 1.0, f"the caption of 'again' differs from that of 'hello' ({d:.1f})")
+
+    # The signal came mid-speech: the newest frame before it was speaking (the long text).
+    before_signal = [f for f in frames if mark("type long") <= f[0] <= mark("sigterm")]
+    last = before_signal[-1][2] if before_signal else "none"
+    speaking = sum(f[2] == "speaking" for f in before_signal)
+    check(last == "speaking", f"SIGTERM mid-speech: the last frame before the signal was '{last}' "
+          f"({speaking} speaking frames after the long text was typed)")
 
     print(f"vboard: {'PASS' if not fails else 'FAIL'} ({len(fails)} failed checks)")
     return 0 if not fails else 1

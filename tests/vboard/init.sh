@@ -1,8 +1,9 @@
 #!/bin/busybox sh
 # /init of the virtual board's initramfs (tests/vboard): brings up vkms, gpio-sim and uhid, runs
-# `talkface run --display kms` against them, drives a keyboard and the button, and writes what
-# happened (talkface's log, the frames it dumped, the event times) as a tar archive onto the
-# virtio disk /dev/vda for the host to check (tests/vboard/check_frames.py).
+# `talkface run --display kms` against them, drives a keyboard and the button, ends it with
+# SIGTERM mid-speech, and writes what happened (talkface's log, the frames it dumped, the event
+# times, vkms's KMS state before/during/after) as a tar archive onto the virtio disk /dev/vda for
+# the host to check (tests/vboard/check_frames.py, tests/vboard/check_kms_state.py).
 # Lines starting with "vboard:" on the console are for the host script; the last is
 # "vboard: done rc=N".
 /bin/busybox --install -s /bin
@@ -76,6 +77,20 @@ log "keyboard: $(ls /dev/hidraw*)"
 
 [ -e /dev/dri/card0 ] || fail "no /dev/dri/card0 (vkms)"
 
+# --- the display's KMS state, for "display restored" (tests/vboard/check_kms_state.py) -------
+# debugfs's atomic state of vkms: every plane's crtc and fb, every CRTC's enable/active/mode.
+# Before talkface it shows what vkms's fbdev emulation (fbcon) put on the screen.
+dri=
+for d in /sys/kernel/debug/dri/*; do
+  [ "$(cut -d' ' -f1 $d/name 2>/dev/null)" = vkms ] && dri=$d && break
+done
+[ -n "$dri" ] && [ -r "$dri/state" ] || fail "no vkms state in debugfs (/sys/kernel/debug/dri/*/state)"
+kms_state() {  # kms_state NAME: saved as kms-state-NAME.txt in the results
+  cat $dri/state >$out/kms-state-$1.txt || fail "cannot read $dri/state"
+  mark "kms-state $1"
+}
+kms_state before
+
 # --- the kiosk -------------------------------------------------------------------------------
 cat >/tmp/talkface.conf <<EOF
 [display]
@@ -129,6 +144,10 @@ while [ "$(frames)" -lt 4 ] && [ $n -lt 900 ]; do
   n=$((n + 1))
 done
 [ "$(frames)" -ge 4 ] || fail "fewer than 4 frames within 90 s"
+# Hold the card open from here on: when talkface's fd is the last one, closing it makes the
+# kernel put fbdev's configuration back itself (lastclose), which would hide a talkface that did
+# not restore the CRTC. talkface is DRM master by now (it has drawn), so this fd is not.
+exec 4<>/dev/dri/card0 || fail "cannot open /dev/dri/card0 to hold it"
 mark "rest-reference"
 sleep 1
 
@@ -180,13 +199,47 @@ wait_mode idle 90
 mark "idle-after-again"
 sleep 2
 
+mark "end-again"
+
+# --- SIGTERM mid-speech: talkface must leave its frame loop, restore the CRTC and exit 0 -----
+# About eight seconds of speech at 120 words a minute, typed at full speed (80 ms a key): the
+# text is not checked, only that the kiosk is speaking when the signal comes.
+mark "type long"
+kbd "type the quick brown fox jumps over the lazy dog while the kiosk keeps on talking to you"
+kbd "enter"
+wait_mode speaking 60
+mark "speaking-long"
+sleep 1
+[ "$(last_mode)" = speaking ] || fail "the long text was no longer being said 1 s after it began (last: $(last_mode))"
+kms_state during
 mark "sigterm"
 kill -TERM $tf
+# The shell reaps its children only in `wait`: an exited talkface is a zombie until then.
+alive() { s=$(cut -d' ' -f3 /proc/$tf/stat 2>/dev/null); [ -n "$s" ] && [ "$s" != Z ]; }
+: "${VBOARD_EXIT_S:=30}"
+n=$((VBOARD_EXIT_S * 10))
+while alive && [ $n -gt 0 ]; do
+  sleep 0.1
+  n=$((n - 1))
+done
+if alive; then
+  kill -KILL $tf
+  wait $tf
+  fail "talkface still running $VBOARD_EXIT_S s after SIGTERM mid-speech: $(tail -n 2 $out/talkface.log)"
+fi
 wait $tf
 rc=$?
 mark "talkface-exit $rc"
+kms_state after  # the card still held open (fd 4): this is what talkface put back
+exec 4<&-
+kms_state after-close  # the kernel's lastclose (fbdev restore) on top: for information
 kbd quit
 exec 3>&-
 wait $kbd_pid
-[ $rc -eq 0 ] || fail "talkface exited with $rc: $(tail -n 3 $out/talkface.log)"
+[ $rc -eq 0 ] || fail "talkface exited with $rc after SIGTERM mid-speech: $(tail -n 3 $out/talkface.log)"
+# The KMS path prints no line of its own for the signal: its run summary ("run: N frames, ...")
+# comes only after KmsDisplay::run returned without error, which with no frame limit is only on
+# SIGINT/SIGTERM; a failed restore logs "kms: could not restore".
+grep -q '^run: [0-9]* frames' $out/talkface.log || fail "talkface's log has no run summary after SIGTERM: $(tail -n 3 $out/talkface.log)"
+grep -q 'could not restore' $out/talkface.log && fail "talkface: $(grep 'could not restore' $out/talkface.log)"
 finish 0

@@ -1,7 +1,8 @@
 #!/bin/bash
 # The virtual board: boots Debian's kernel under qemu-system (TCG, no KVM) with vkms, gpio-sim
 # and uhid, runs `talkface run --display kms` inside (tests/vboard/init.sh) and checks the
-# frames it drew (tests/vboard/check_frames.py). docs/virtual-board.md explains it.
+# frames it drew (tests/vboard/check_frames.py) and that it put the display back on SIGTERM
+# (tests/vboard/check_kms_state.py). docs/virtual-board.md explains it.
 #
 #   run.sh x86_64|aarch64 BUILD_DIR [WORK_DIR]
 #
@@ -129,4 +130,5 @@ grep -aq '^vboard: done rc=' "$work/console.log" || {
 tar -xf "$work/results.img" -C "$work/results" || fail "no results archive on the virtio disk"
 echo "--- talkface.log (guest)"; cat "$work/results/talkface.log" || true
 python3 "$here/check_frames.py" "$work/results" || fail "frame checks failed (frames: $work/results/frames)"
+python3 "$here/check_kms_state.py" "$work/results" || fail "the display was not restored after SIGTERM (states: $work/results/kms-state-*.txt)"
 step "PASS"
