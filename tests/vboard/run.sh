@@ -129,6 +129,10 @@ grep -aq '^vboard: done rc=' "$work/console.log" || {
 }
 tar -xf "$work/results.img" -C "$work/results" || fail "no results archive on the virtio disk"
 echo "--- talkface.log (guest)"; cat "$work/results/talkface.log" || true
-python3 "$here/check_frames.py" "$work/results" || fail "frame checks failed (frames: $work/results/frames)"
-python3 "$here/check_kms_state.py" "$work/results" || fail "the display was not restored after SIGTERM (states: $work/results/kms-state-*.txt)"
+# Both checkers run, so a failed run shows all that went wrong.
+frames_rc=0 kms_rc=0
+python3 "$here/check_frames.py" "$work/results" || frames_rc=$?
+python3 "$here/check_kms_state.py" "$work/results" || kms_rc=$?
+[ $frames_rc -eq 0 ] || fail "frame checks failed (frames: $work/results/frames)"
+[ $kms_rc -eq 0 ] || fail "the display was not restored after SIGTERM (states: $work/results/kms-state-*.txt)"
 step "PASS"
