@@ -336,6 +336,9 @@ int run_kms(Kiosk& k, const RunArgs& a) {
     return true;
   });
   const auto stats = display.value().stats();
+  // The CRTC is put back when `display` goes out of scope, right after this.
+  if (platform::display::KmsDisplay::stop_requested())
+    std::fprintf(stderr, "run: stopped by a signal; restoring the display\n");
   std::fprintf(stderr,
                "run: %llu frames, %llu missed vblanks, %zu utterances said, %llu refused frames, %llu input events "
                "dropped\n",

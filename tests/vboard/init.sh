@@ -237,9 +237,9 @@ kbd quit
 exec 3>&-
 wait $kbd_pid
 [ $rc -eq 0 ] || fail "talkface exited with $rc after SIGTERM mid-speech: $(tail -n 3 $out/talkface.log)"
-# The KMS path prints no line of its own for the signal: its run summary ("run: N frames, ...")
-# comes only after KmsDisplay::run returned without error, which with no frame limit is only on
-# SIGINT/SIGTERM; a failed restore logs "kms: could not restore".
+# The KMS path says it stopped on the signal, then prints its run summary; a failed restore
+# logs "kms: could not restore".
+grep -q '^run: stopped by a signal; restoring the display' $out/talkface.log || fail "talkface's log does not say it stopped on SIGTERM: $(tail -n 3 $out/talkface.log)"
 grep -q '^run: [0-9]* frames' $out/talkface.log || fail "talkface's log has no run summary after SIGTERM: $(tail -n 3 $out/talkface.log)"
 grep -q 'could not restore' $out/talkface.log && fail "talkface: $(grep 'could not restore' $out/talkface.log)"
 finish 0
