@@ -18,6 +18,8 @@ import sys
 import zlib
 from pathlib import Path
 
+from checklist import Checklist
+
 
 def read_ppm(path):
     """Binary PPM (P6, maxval 255) -> (width, height, 3, rows as bytes)."""
@@ -63,12 +65,8 @@ def mean_abs_diff(a, b):
 
 def main():
     res = Path(sys.argv[1])
-    fails = []
-
-    def check(ok, what):
-        print(f"vboard check: {'ok  ' if ok else 'FAIL'} {what}")
-        if not ok:
-            fails.append(what)
+    check = Checklist()
+    fails = check.fails
 
     rc = (res / "rc").read_text().strip() if (res / "rc").exists() else "missing"
     check(rc == "0", f"the guest's test script finished (rc {rc})")

@@ -19,6 +19,8 @@ import re
 import sys
 from pathlib import Path
 
+from checklist import Checklist
+
 
 def parse_state(text):
     """debugfs 'state' -> {("plane"|"crtc"|"connector", id): {key: value}}.
@@ -60,12 +62,8 @@ def describe(objs, plane, crtc):
 
 def main():
     res = Path(sys.argv[1])
-    fails = []
-
-    def check(ok, what):
-        print(f"vboard check: {'ok  ' if ok else 'FAIL'} {what}")
-        if not ok:
-            fails.append(what)
+    check = Checklist()
+    fails = check.fails
 
     log = (res / "talkface.log").read_text(errors="replace") if (res / "talkface.log").exists() else ""
     m = re.search(r"kms: \S+ \(vkms\).*?CRTC (\d+), plane (\d+)", log)
