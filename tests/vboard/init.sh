@@ -33,7 +33,19 @@ finish() {
   log "done rc=$1"
   poweroff -f
 }
-fail() { log "FAIL: $*"; echo "$*" >>$out/failures.txt; finish 1; }
+# A talkface still running when a check fails may be stuck: where each of its threads waits
+# (kernel stack, wchan, syscall) goes into the results, so a hang names its place.
+where_stuck() {
+  [ -n "${tf:-}" ] && [ -d /proc/$tf ] || return 0
+  for t in /proc/$tf/task/*; do
+    echo "== thread ${t##*/} $(cat $t/comm 2>/dev/null) state $(sed -n 's/^State:\t//p' $t/status 2>/dev/null)"
+    echo "wchan $(cat $t/wchan 2>/dev/null); syscall $(cat $t/syscall 2>/dev/null)"
+    cat $t/stack 2>/dev/null
+  done >$out/talkface-threads.txt
+  log "talkface was still running: its threads' kernel stacks are in talkface-threads.txt"
+  grep -a -E '^(==|wchan)' $out/talkface-threads.txt | head -n 12
+}
+fail() { log "FAIL: $*"; echo "$*" >>$out/failures.txt; where_stuck; finish 1; }
 
 log "kernel $(uname -r) up at ${t0} s"
 for m in configfs virtio_pci virtio_blk uhid hid_generic vkms gpio-sim; do
