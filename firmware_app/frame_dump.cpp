@@ -1,11 +1,10 @@
 #include "frame_dump.hpp"
 
-#include <GLES2/gl2.h>
-
 #include <algorithm>
 #include <filesystem>
 #include <system_error>
 
+#include "gl/offscreen_target.hpp"
 #include "talkface/core/viseme.hpp"
 
 namespace talkface::app {
@@ -26,16 +25,7 @@ core::Result<FrameDump> FrameDump::open(const std::string& dir, int every) {
 
 void FrameDump::frame(std::uint64_t index, double t_s, const KioskFrame& f, int width, int height) {
   if (index % std::uint64_t(every_) != 0) return;
-  if (image_.width != width || image_.height != height) image_ = core::ImageRgba8(width, height);
-  glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image_.pixels.data());
-  // GL's rows run bottom-up; PNG's top-down.
-  const std::size_t row = std::size_t(width) * 4;
-  for (int y = 0; y < height / 2; ++y) {
-    std::uint8_t* a = image_.pixels.data() + std::size_t(y) * row;
-    std::uint8_t* b = image_.pixels.data() + std::size_t(height - 1 - y) * row;
-    std::swap_ranges(a, a + row, b);
-  }
+  platform::gl::read_bound_framebuffer(width, height, image_);  // the back buffer, top row first
   // Binary PPM, not PNG: no deflate on the frame path, which under qemu's TCG costs a large
   // part of a frame; the host converts what it wants to look at.
   char name[32];

@@ -52,14 +52,19 @@ void OffscreenTarget::bind() const {
 }
 
 void OffscreenTarget::read_rgba(core::ImageRgba8& out) const {
-  if (out.width != width_ || out.height != height_) out = core::ImageRgba8(width_, height_);
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_.get());
-  // Rows are tightly packed (4 bytes a pixel), so the default pack alignment of 4 is right.
-  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, out.pixels.data());
-  const std::size_t row = std::size_t(width_) * 4;
-  for (int y = 0; y < height_ / 2; ++y) {
+  read_bound_framebuffer(width_, height_, out);
+}
+
+void read_bound_framebuffer(int width, int height, core::ImageRgba8& out) {
+  if (out.width != width || out.height != height) out = core::ImageRgba8(width, height);
+  // Rows are tightly packed (4 bytes a pixel): a pack alignment of 4 is right.
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, out.pixels.data());
+  const std::size_t row = std::size_t(width) * 4;
+  for (int y = 0; y < height / 2; ++y) {
     std::uint8_t* a = out.pixels.data() + std::size_t(y) * row;
-    std::uint8_t* b = out.pixels.data() + std::size_t(height_ - 1 - y) * row;
+    std::uint8_t* b = out.pixels.data() + std::size_t(height - 1 - y) * row;
     std::swap_ranges(a, a + row, b);
   }
 }

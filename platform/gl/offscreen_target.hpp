@@ -37,4 +37,8 @@ class OffscreenTarget {
   Framebuffer fbo_;
 };
 
+/// Reads the bound framebuffer's width x height pixels into `out` (resized if needed), top row
+/// first: GL's bottom-up rows are flipped. The one readback for FBOs and the KMS back buffer.
+void read_bound_framebuffer(int width, int height, core::ImageRgba8& out);
+
 }  // namespace talkface::platform::gl
