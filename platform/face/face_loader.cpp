@@ -398,6 +398,17 @@ void check_folds(const core::FaceModel& face, const FaceLoadOptions& options, Fa
                                  std::to_string(f.pairs_checked) + ")"});
 }
 
+// What both entry points do with a parsed face: the fold check when asked, then the face is the
+// report's only if no error was found.
+void finish_report(std::optional<core::FaceModel> face, const FaceLoadOptions& options, FaceLoadReport& report) {
+  if (!face || !report.errors.empty()) return;
+  if (options.check_fold_overs) {
+    check_folds(*face, options, report);
+    if (!report.errors.empty()) return;
+  }
+  report.face = std::move(*face);
+}
+
 }  // namespace
 
 FaceLoadReport load_face_report(const std::string& dir, const FaceLoadOptions& options) {
@@ -408,12 +419,7 @@ FaceLoadReport load_face_report(const std::string& dir, const FaceLoadOptions& o
   report.manifest_path = manifest.string();
   Loader loader(manifest.parent_path().empty() ? fs::path(".") : manifest.parent_path(), report);
   auto face = loader.run(manifest);
-  if (!face || !report.errors.empty()) return report;
-  if (options.check_fold_overs) {
-    check_folds(*face, options, report);
-    if (!report.errors.empty()) return report;
-  }
-  report.face = std::move(*face);
+  finish_report(std::move(face), options, report);
   return report;
 }
 
@@ -424,12 +430,7 @@ FaceLoadReport load_face_report_from_text(std::string_view manifest_text, const 
   report.manifest_path = (folder / kManifestName).string();
   Loader loader(folder, report);
   auto face = loader.run_text(manifest_text, kManifestName);
-  if (!face || !report.errors.empty()) return report;
-  if (options.check_fold_overs) {
-    check_folds(*face, options, report);
-    if (!report.errors.empty()) return report;
-  }
-  report.face = std::move(*face);
+  finish_report(std::move(face), options, report);
   return report;
 }
 
