@@ -39,4 +39,5 @@ target_include_directories(talkface_app_logic PUBLIC ${PROJECT_SOURCE_DIR}/platf
 talkface_warnings(talkface_app_logic)
 target_link_libraries(talkface PRIVATE talkface::app_logic)
 # talkface run: the kiosk (KMS display, input hub, captions).
-target_link_libraries(talkface PRIVATE talkface::platform_kms talkface::platform_input talkface::platform_caption)
+target_link_libraries(talkface PRIVATE talkface::platform_kms talkface::platform_input talkface::platform_caption
+  talkface::platform_service)

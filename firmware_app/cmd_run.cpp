@@ -31,6 +31,7 @@
 #include "input/script_source.hpp"
 #include "io/file_io.hpp"
 #include "kiosk_state.hpp"
+#include "service/service_notifier.hpp"
 #include "speech_pipeline.hpp"
 #include "video/contact_sheet.hpp"
 #include "video/png_writer.hpp"
@@ -153,11 +154,25 @@ struct Kiosk {
   std::optional<platform::input::InputHub> hub;
   platform::input::ScriptSource* script = nullptr;  // owned by the hub
   std::optional<double> script_end;
+  // systemd's side (Type=notify, WatchdogSec): a frame made is the kiosk alive.
+  platform::service::ServiceNotifier service = platform::service::ServiceNotifier::from_environment(
+      [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); });
+  std::optional<KioskMode> said_mode;
 
   // Feeds the input that is due at `now` to the state machine.
   void pump(double now) {
     platform::InputEvent ev[64];
     for (std::size_t n = hub->poll(now, ev, 64), i = 0; i < n; ++i) state->handle(ev[i], now);
+  }
+
+  // After each frame: the watchdog is fed from the frame loop, so a hang anywhere in it (input,
+  // drawing, a flip that never comes) stops the pings; the status follows the mode.
+  void frame_made(double now, KioskMode mode) {
+    service.alive(now);
+    if (said_mode == mode) return;
+    said_mode = mode;
+    static constexpr const char* kModes[] = {"idle", "typing", "speaking"};
+    service.status(std::string(kModes[int(mode)]) + ", " + std::to_string(state->spoken_count()) + " said");
   }
 };
 
@@ -218,6 +233,7 @@ int run_headless(Kiosk& k, const RunArgs& a) {
     // Frame i shows time i / fps: a simulated clock, so the same script gives the same video.
     const double t = double(i) / double(a.fps);
     if (g_stop) {
+      k.service.stopping();
       std::fprintf(stderr, "run: stopped by a signal at %.2f s\n", t);
       break;
     }
@@ -244,6 +260,8 @@ int run_headless(Kiosk& k, const RunArgs& a) {
       std::fprintf(stderr, "talkface run: %s\n", st.error.message.c_str());
       return kExitOutput;
     }
+    k.frame_made(monotonic_s(), f.mode);
+    if (i == 0) k.service.ready("rendering headless into " + a.out);
     if (stats_step > 0 && i % stats_step == 0) print_stats(i, t, a.renderer == "gles2");
     if (sheet && i % sheet_step == 0 && sheet->tile_count() < 120) {
       static constexpr const char* kModes[] = {"idle", "typing", "speaking"};
@@ -333,12 +351,17 @@ int run_kms(Kiosk& k, const RunArgs& a) {
     if (caption.value().paint(caption_of(f))) overlay.value().upload(caption.value().image());
     if (!caption.value().empty()) overlay.value().draw(0, caption.value().top(), ft.width, ft.height);
     if (dump) dump->frame(ft.index, t, f, ft.width, ft.height);
+    k.frame_made(monotonic_s(), f.mode);
+    // The callback of frame 1 runs after frame 0's flip: the face is on the screen.
+    if (ft.index == 1) k.service.ready("showing the face at " + std::to_string(w) + "x" + std::to_string(h));
     return true;
   });
   const auto stats = display.value().stats();
   // The CRTC is put back when `display` goes out of scope, right after this.
-  if (platform::display::KmsDisplay::stop_requested())
+  if (platform::display::KmsDisplay::stop_requested()) {
+    k.service.stopping();
     std::fprintf(stderr, "run: stopped by a signal; restoring the display\n");
+  }
   std::fprintf(stderr,
                "run: %llu frames, %llu missed vblanks, %zu utterances said, %llu refused frames, %llu input events "
                "dropped\n",

@@ -115,3 +115,12 @@ add_library(talkface::platform_caption ALIAS talkface_platform_caption)
 target_include_directories(talkface_platform_caption PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(talkface_platform_caption PUBLIC talkface::core talkface::platform_video)
 talkface_warnings(talkface_platform_caption)
+
+# Service manager: readiness, status and the watchdog through sd_notify (libsystemd), for the
+# Type=notify unit in packaging/. Does nothing when not started by systemd.
+pkg_check_modules(TALKFACE_SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
+add_library(talkface_platform_service STATIC service/service_notifier.cpp)
+add_library(talkface::platform_service ALIAS talkface_platform_service)
+target_include_directories(talkface_platform_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(talkface_platform_service PRIVATE PkgConfig::TALKFACE_SYSTEMD)
+talkface_warnings(talkface_platform_service)

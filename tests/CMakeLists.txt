@@ -10,6 +10,7 @@ function(talkface_test name)
   target_compile_definitions(${name} PRIVATE
     TALKFACE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     TALKFACE_BUILD_ASSETS_DIR="${PROJECT_BINARY_DIR}/assets")
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   talkface_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
@@ -117,6 +118,8 @@ talkface_test(input_test platform/hid_report_descriptor_test.cpp platform/keyboa
   platform/key_repeat_test.cpp platform/button_debouncer_test.cpp platform/input_hub_test.cpp
   LIBS talkface::platform_input)
 # end input tests
+# The service manager's side: sd_notify messages to a socket standing in for systemd's.
+talkface_test(service_notifier_test platform/service_notifier_test.cpp LIBS talkface::platform_service)
 # `talkface run` headless end to end: a scripted kiosk session to Y4M, checked on pixels.
 talkface_test(run_cli_gl_test app/run_cli_gl_test.cpp LIBS talkface::platform_video)
 target_compile_definitions(run_cli_gl_test PRIVATE TALKFACE_BIN="${TALKFACE_TEST_BIN}")

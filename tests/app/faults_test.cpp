@@ -17,6 +17,7 @@
 #include <string>
 #include <thread>
 
+#include "fake_service_manager.hpp"
 #include "video/y4m_writer.hpp"
 
 namespace {
@@ -46,6 +47,16 @@ int run(const std::string& args, const fs::path& err) {
   const std::string cmd = std::string("'") + TALKFACE_BIN + "' " + args + " > /dev/null 2> '" + err.string() + "'";
   const int status = std::system(cmd.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Starts `sh -c cmd` and returns at once: the child's pid, or -1.
+pid_t spawn(const std::string& cmd) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  return pid;
 }
 
 // Appended piece by piece: GCC 12's -Wrestrict misfires on "'" + s + "'" here.
@@ -178,18 +189,15 @@ TEST(FaultsTest, KeyboardPulledOutMidTypingKeepsTheText) {
 TEST(FaultsTest, SigtermMidSpeechExits0WithTheVideoClosed) {
   const fs::path dir = scratch("sigterm");
   const fs::path err = dir / "err";
-  const std::string cmd = std::string("exec '") + TALKFACE_BIN + "' " +
+  talkface::testing::FakeServiceManager manager("sigterm");  // as systemd would stop it
+  const std::string cmd = "NOTIFY_SOCKET=" + q(manager.path()) + " exec '" + TALKFACE_BIN + "' " +
                           headless(dir,
                                    "pace 0.001\n0.1 type the quick brown fox jumps over the lazy dog and keeps on "
                                    "running through the whole long afternoon without a pause\n0.3 key enter\n100 end\n",
                                    "--stats 0.5") +
                           " > /dev/null 2> " + q(err);
-  const pid_t pid = ::fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
+  const pid_t pid = spawn(cmd);
+  ASSERT_GT(pid, 0);
   // Wait for a stats line past 1.5 s of the run's clock: the sentence (about 8 s) is being said.
   const std::regex past(R"(stats: frame \d+ t (1\.[5-9]|[2-9]\.))");
   bool speaking = false;
@@ -205,11 +213,56 @@ TEST(FaultsTest, SigtermMidSpeechExits0WithTheVideoClosed) {
   ASSERT_TRUE(WIFEXITED(status)) << log;
   EXPECT_EQ(WEXITSTATUS(status), 0) << log;
   EXPECT_NE(log.find("run: stopped by a signal"), std::string::npos) << log;
+  const auto told = manager.received();
+  ASSERT_FALSE(told.empty()) << log;
+  EXPECT_EQ(told.back(), "STOPPING=1") << log;
   auto v = talkface::platform::video::read_y4m((dir / "out.y4m").string());
   ASSERT_TRUE(v.ok()) << v.error().message;
   EXPECT_EQ(v.value().width, 160);
   EXPECT_GE(v.value().frames.size(), std::size_t(1.5 * 15));
   EXPECT_LT(v.value().frames.size(), std::size_t(100 * 15));
+}
+
+// A hang anywhere in the frame loop is systemd's to end (packaging/talkface.service: Type=notify,
+// WatchdogSec): the kiosk says READY=1 after its first frame and feeds the watchdog from the
+// loop, so the pings stop when the loop does. Here under a fake manager, with a 150 ms watchdog
+// (a ping at most every 50 ms), and a stopped process sends none.
+TEST(FaultsTest, UnderSystemdTheFrameLoopSaysReadyAndFeedsTheWatchdog) {
+  const fs::path dir = scratch("watchdog");
+  const fs::path err = dir / "err";
+  talkface::testing::FakeServiceManager manager("watchdog");
+  const std::string env = "NOTIFY_SOCKET=" + q(manager.path()) + " WATCHDOG_USEC=150000 ";
+  const std::string cmd = env + "exec '" + TALKFACE_BIN + "' " +
+                          headless(dir, "pace 0.05\n0.1 type hello\n0.6 key enter\n4 end\n", "--stats 0.5") +
+                          " > /dev/null 2> " + q(err);
+  const pid_t pid = spawn(cmd);
+  ASSERT_GT(pid, 0);
+  // Once it is drawing, stop it for 0.5 s (SIGSTOP: a hang as systemd sees one): no ping meanwhile.
+  for (int i = 0; i < 1200 && slurp(err).find("stats: frame") == std::string::npos; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_EQ(::kill(pid, SIGSTOP), 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  const auto before_stop = manager.received();
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  EXPECT_TRUE(manager.received().empty()) << "a stopped kiosk fed the watchdog";
+  ASSERT_EQ(::kill(pid, SIGCONT), 0);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  const std::string log = slurp(err);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << log;
+
+  std::vector<std::string> told = before_stop;
+  for (auto& m : manager.received()) told.push_back(m);
+  ASSERT_FALSE(told.empty()) << log;
+  std::size_t ready = 0, pings = 0, speaking = 0;
+  for (const auto& m : told) {
+    ready += m.rfind("READY=1\nSTATUS=rendering headless into ", 0) == 0;
+    pings += m == "WATCHDOG=1";
+    speaking += m.rfind("STATUS=speaking", 0) == 0;
+  }
+  EXPECT_EQ(ready, 1u) << log;
+  EXPECT_EQ(speaking, 1u) << log;  // a status line when the mode changes, not every frame
+  EXPECT_GE(pings, 2u) << log;
 }
 
 TEST(FaultsTest, TenThousandKeyEventsInOneSecondNeitherCrashNorStall) {

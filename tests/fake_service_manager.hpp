@@ -1,0 +1,56 @@
+#pragma once
+// A stand-in for systemd's notification socket: a bound AF_UNIX datagram socket in a scratch
+// folder, and every message sent to it (sd_notify's protocol: one datagram a message).
+#include <gtest/gtest.h>
+#include <sys/socket.h>
+#include <sys/un.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace talkface::testing {
+
+class FakeServiceManager {
+ public:
+  explicit FakeServiceManager(const std::string& tag) {
+    dir_ = std::filesystem::temp_directory_path() / ("talkface_notify_" + tag + "_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir_);
+    path_ = (dir_ / "notify").string();
+    std::filesystem::remove(path_);
+    fd_ = ::socket(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC | SOCK_NONBLOCK, 0);
+    sockaddr_un a{};
+    a.sun_family = AF_UNIX;
+    path_.copy(a.sun_path, sizeof a.sun_path - 1);
+    EXPECT_EQ(::bind(fd_, reinterpret_cast<sockaddr*>(&a), sizeof a), 0) << path_;
+  }
+  ~FakeServiceManager() {
+    ::close(fd_);
+    std::filesystem::remove_all(dir_);
+  }
+  FakeServiceManager(const FakeServiceManager&) = delete;
+  FakeServiceManager& operator=(const FakeServiceManager&) = delete;
+
+  /// The socket's path, for NOTIFY_SOCKET.
+  const std::string& path() const { return path_; }
+
+  /// Every message waiting now, oldest first.
+  std::vector<std::string> received() {
+    std::vector<std::string> out;
+    char buf[4096];
+    for (;;) {
+      const ssize_t n = ::recv(fd_, buf, sizeof buf, 0);
+      if (n < 0) break;
+      out.emplace_back(buf, std::size_t(n));
+    }
+    return out;
+  }
+
+ private:
+  std::filesystem::path dir_;
+  std::string path_;
+  int fd_ = -1;
+};
+
+}  // namespace talkface::testing
