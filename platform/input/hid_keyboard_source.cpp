@@ -1,7 +1,9 @@
 #include "input/hid_keyboard_source.hpp"
 
+#include <dirent.h>
 #include <fcntl.h>
 #include <hidapi/hidapi.h>
+#include <sys/stat.h>
 #include <linux/hidraw.h>
 #include <sys/ioctl.h>
 #include <unistd.h>
@@ -12,7 +14,6 @@
 #include <fstream>
 #include <iterator>
 #include <map>
-#include <set>
 
 #include "input/hid_keyboard.hpp"
 
@@ -54,6 +55,7 @@ using HidDevicePtr = std::unique_ptr<hid_device, HidDeviceCloser>;
 
 struct OpenKeyboard {
   std::string path;
+  NodeStamp stamp;  // of the node it was opened from: another stamp is another device
   HidDevicePtr device;
   HidKeyboard keyboard;
 };
@@ -71,7 +73,7 @@ struct HidState {
   LogFn log;
   KeyboardLayout layout;
   std::vector<OpenKeyboard> keyboards;
-  std::set<std::string> skipped;  // paths that are no keyboard or failed to open, until they go
+  std::map<std::string, NodeStamp> skipped;  // no keyboard or failed to open: until that node goes
   double next_scan = -std::numeric_limits<double>::infinity();
   bool first_scan = true;
   bool initialised = false;
@@ -84,6 +86,22 @@ struct HidState {
   }
 };
 }  // namespace detail
+
+std::map<std::string, NodeStamp> list_hidraw_nodes(const std::string& dir) {
+  std::map<std::string, NodeStamp> nodes;
+  DIR* d = ::opendir(dir.c_str());
+  if (d == nullptr) return nodes;
+  while (const dirent* e = ::readdir(d)) {
+    if (std::strncmp(e->d_name, "hidraw", 6) != 0) continue;
+    const std::string path = dir + "/" + e->d_name;
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0) continue;  // gone between readdir and stat
+    nodes.emplace(path, NodeStamp{std::uint64_t(st.st_ino),
+                                  std::int64_t(st.st_ctim.tv_sec) * 1000000000LL + st.st_ctim.tv_nsec});
+  }
+  ::closedir(d);
+  return nodes;
+}
 
 core::Result<std::vector<std::uint8_t>> read_report_descriptor(const std::string& path) {
   // sysfs first: it needs no access to the node itself.
@@ -131,10 +149,14 @@ HidKeyboardSource::HidKeyboardSource(std::unique_ptr<detail::HidState> s) : s_(s
 HidKeyboardSource::~HidKeyboardSource() = default;
 
 core::Status HidKeyboardSource::open_path(const std::string& path, double now, EventQueue& out) {
-  return open_named(path, std::string(), now, out);
+  struct stat st {};
+  NodeStamp stamp;
+  if (::stat(path.c_str(), &st) == 0)
+    stamp = {std::uint64_t(st.st_ino), std::int64_t(st.st_ctim.tv_sec) * 1000000000LL + st.st_ctim.tv_nsec};
+  return open_named(path, stamp, std::string(), now, out);
 }
 
-core::Status HidKeyboardSource::open_named(const std::string& path, const std::string& product,
+core::Status HidKeyboardSource::open_named(const std::string& path, NodeStamp stamp, const std::string& product,
                                            double now, EventQueue& out) {
   for (const auto& k : s_->keyboards)
     if (k.path == path) return {};
@@ -152,7 +174,7 @@ core::Status HidKeyboardSource::open_named(const std::string& path, const std::s
     return core::Error{"hid: " + path + " (" + name + "): cannot open: " + why};
   }
   hid_set_nonblocking(dev.get(), 1);
-  s_->keyboards.push_back({path, std::move(dev), std::move(keyboard).value()});
+  s_->keyboards.push_back({path, stamp, std::move(dev), std::move(keyboard).value()});
   const HidKeyboard& kb = s_->keyboards.back().keyboard;
   s_->log("hid: keyboard \"" + name + "\" (" + path + "): " + kb.format_summary() + (s_->first_scan ? "" : ", added"));
   InputEvent e;
@@ -164,35 +186,47 @@ core::Status HidKeyboardSource::open_named(const std::string& path, const std::s
 }
 
 void HidKeyboardSource::rescan(double now, EventQueue& out) {
-  std::map<std::string, std::string> present;  // path -> product; a device lists once per collection
-  hid_device_info* list = hid_enumerate(0, 0);
-  for (hid_device_info* d = list; d != nullptr; d = d->next) {
-    if (d->path == nullptr) continue;
-    std::string product = utf8_of(d->product_string);
-    if (product.empty()) {
-      char id[16];
-      std::snprintf(id, sizeof id, "%04x:%04x", d->vendor_id, d->product_id);
-      product = id;
-    }
-    present.emplace(d->path, product);
-  }
-  hid_free_enumeration(list);
-
-
+  // The scan reads /dev only: which hidraw nodes exist, and their inode and ctime, which the
+  // kernel makes anew for each device. Keyboards whose node went or was replaced are dropped;
+  // hidapi's enumeration (a walk through sysfs for the product names) runs only when a node is
+  // new, never once a second, and so never in the middle of the kernel tearing a device down.
+  const std::map<std::string, NodeStamp> nodes = list_hidraw_nodes(s_->config.dev_dir);
+  auto same = [&](const std::string& path, NodeStamp stamp) {
+    const auto it = nodes.find(path);
+    return it != nodes.end() && it->second == stamp;
+  };
   for (std::size_t i = s_->keyboards.size(); i-- > 0;)
-    if (!present.count(s_->keyboards[i].path)) drop(i, now, out);
+    if (!same(s_->keyboards[i].path, s_->keyboards[i].stamp)) drop(i, now, out);
   for (auto it = s_->skipped.begin(); it != s_->skipped.end();)
-    it = present.count(*it) ? std::next(it) : s_->skipped.erase(it);  // retry when replugged
+    it = same(it->first, it->second) ? std::next(it) : s_->skipped.erase(it);  // retry when replugged
 
-  for (const auto& [path, product] : present) {
-    if (s_->skipped.count(path)) continue;
-    bool open = false;
-    for (const auto& k : s_->keyboards) open = open || k.path == path;
-    if (open) continue;
-    core::Status st = open_named(path, product, now, out);
-    if (!st) {
-      s_->log(st.error.message + ", skipped");
-      s_->skipped.insert(path);
+  std::vector<std::pair<std::string, NodeStamp>> fresh;
+  for (const auto& [path, stamp] : nodes) {
+    bool known = s_->skipped.count(path) > 0;
+    for (const auto& k : s_->keyboards) known = known || k.path == path;
+    if (!known) fresh.emplace_back(path, stamp);
+  }
+  if (!fresh.empty()) {
+    std::map<std::string, std::string> product;  // path -> product; a device lists once per collection
+    hid_device_info* list = hid_enumerate(0, 0);
+    for (hid_device_info* d = list; d != nullptr; d = d->next) {
+      if (d->path == nullptr) continue;
+      std::string name = utf8_of(d->product_string);
+      if (name.empty()) {
+        char id[16];
+        std::snprintf(id, sizeof id, "%04x:%04x", d->vendor_id, d->product_id);
+        name = id;
+      }
+      product.emplace(d->path, name);
+    }
+    hid_free_enumeration(list);
+    for (const auto& [path, stamp] : fresh) {
+      const auto p = product.find(path);
+      core::Status st = open_named(path, stamp, p == product.end() ? std::string() : p->second, now, out);
+      if (!st) {
+        s_->log(st.error.message + ", skipped");
+        s_->skipped.emplace(path, stamp);
+      }
     }
   }
   if (s_->first_scan && s_->keyboards.empty())

@@ -7,9 +7,12 @@
 /// keyboards are passed over. Several keyboards work at once, each with its own modifier
 /// state.
 ///
-/// Hot-plug: the device list is rescanned every `rescan_interval` seconds (default 1 s, so a
-/// new keyboard types within 2 s); a keyboard whose read fails or that left the list is
-/// dropped with one line "hid: NAME (PATH) removed" and a DeviceRemoved event. Reads are
+/// Hot-plug: /dev is looked at every `rescan_interval` seconds (default 1 s, so a new keyboard
+/// types within 2 s): which hidraw nodes exist and their inode and ctime, which tell a
+/// replugged device from the one before it. A keyboard whose read fails or whose node went or
+/// was replaced is dropped with one line "hid: NAME (PATH) removed" and a DeviceRemoved event;
+/// a node that is no keyboard (or failed to open) is said once and passed over until it goes
+/// or is replaced. hidapi's enumeration (sysfs, for product names) runs only when a node is new. Reads are
 /// non-blocking; hidapi keeps the hidraw fds to itself, so fd() is -1 and next_wakeup() asks
 /// to be polled every 8 ms (a USB keyboard's report interval) while a keyboard is open.
 ///
@@ -17,6 +20,7 @@
 /// No hidapi type leaves hid_keyboard_source.cpp.
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -32,7 +36,18 @@ struct HidConfig {
   std::string layout = "us";    ///< XKB layout, see KeyboardLayout::create
   RepeatConfig repeat;
   double rescan_interval = 1.0; ///< seconds between hot-plug scans
+  std::string dev_dir = "/dev"; ///< where the hidraw* nodes are (tests point it elsewhere)
 };
+
+/// What tells one device node from another made later at the same path.
+struct NodeStamp {
+  std::uint64_t inode = 0;
+  std::int64_t ctime_ns = 0;
+  bool operator==(const NodeStamp&) const = default;
+};
+
+/// The hidraw* entries of `dir` ("/dev/hidraw0" -> its stamp); none when `dir` cannot be read.
+std::map<std::string, NodeStamp> list_hidraw_nodes(const std::string& dir);
 
 /// The report descriptor of a hidraw node ("/dev/hidraw0"): from
 /// /sys/class/hidraw/hidraw0/device/report_descriptor, else by HIDIOCGRDESC on the node.
@@ -69,7 +84,8 @@ class HidKeyboardSource final : public InputSource {
   explicit HidKeyboardSource(std::unique_ptr<detail::HidState> s);
   void rescan(double now, EventQueue& out);
   void drop(std::size_t index, double now, EventQueue& out);
-  core::Status open_named(const std::string& path, const std::string& product, double now, EventQueue& out);
+  core::Status open_named(const std::string& path, NodeStamp stamp, const std::string& product, double now,
+                          EventQueue& out);
   std::unique_ptr<detail::HidState> s_;
 };
 

@@ -7,6 +7,8 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include "input/gpio_button_source.hpp"
 #include "input/hid_keyboard_source.hpp"
@@ -58,6 +60,68 @@ TEST(HidKeyboardSource, NoKeyboardsIsSaidOnceAndScansGoOn) {
   const double wake = src.value()->next_wakeup(3.45);
   EXPECT_GT(wake, 3.45);
   EXPECT_LE(wake, 4.45);
+}
+
+// Hot-plug scans on a folder standing in for /dev: what they open, what they pass over and
+// when they look again. A regular file is no hidraw node: opening it fails (no report
+// descriptor), so it is said once and skipped until it goes or a new file takes its place.
+class HidScanTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() / ("talkface_hidscan_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  // Made beside the old one and renamed over it, so that it is certainly another inode.
+  void make(const std::string& name) {
+    std::ofstream(dir_ / (name + ".new")) << "not a device";
+    std::filesystem::rename(dir_ / (name + ".new"), dir_ / name);
+  }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  std::filesystem::path dir_;
+};
+
+TEST_F(HidScanTest, ListsOnlyHidrawNodesWithTheirStamps) {
+  make("hidraw_t0");
+  make("hidraw_t1");
+  make("event3");
+  const auto nodes = list_hidraw_nodes(dir_.string());
+  ASSERT_EQ(nodes.size(), 2u);
+  ASSERT_TRUE(nodes.count(path("hidraw_t0")));
+  const NodeStamp before = nodes.at(path("hidraw_t0"));
+  EXPECT_NE(before.inode, 0u);
+  make("hidraw_t0");
+  EXPECT_NE(list_hidraw_nodes(dir_.string()).at(path("hidraw_t0")), before);  // replaced: another stamp
+  EXPECT_TRUE(list_hidraw_nodes((dir_ / "absent").string()).empty());
+}
+
+TEST_F(HidScanTest, ANodeThatIsNoKeyboardIsSaidOnceAndRetriedWhenReplacedOrReplugged) {
+  Log log;
+  HidConfig config;
+  config.dev_dir = dir_.string();
+  auto src = HidKeyboardSource::create(config, log.fn());
+  ASSERT_TRUE(src.ok()) << src.error().message;
+  EventQueue q;
+  const std::string skipped = "hid: " + path("hidraw_t0") + ": cannot read report descriptor: HIDIOCGRDESCSIZE: ";
+  make("hidraw_t0");
+  double t = 0;
+  auto run_for = [&](double seconds) {
+    for (const double end = t + seconds; t < end; t += 0.1) src.value()->poll(t, q);
+  };
+  run_for(3.0);  // three scans
+  EXPECT_EQ(log.count(skipped), 1u) << log.lines.back();
+  EXPECT_EQ(log.count("hid: no keyboard found; watching for one"), 1u);
+  make("hidraw_t0");  // another device at the same path: tried again, once
+  run_for(3.0);
+  EXPECT_EQ(log.count(skipped), 2u);
+  std::filesystem::remove(path("hidraw_t0"));  // gone, then back: tried again
+  run_for(2.0);
+  make("hidraw_t0");
+  run_for(2.0);
+  EXPECT_EQ(log.count(skipped), 3u);
+  EXPECT_EQ(q.size(), 0u);
+  EXPECT_TRUE(src.value()->open_paths().empty());
 }
 
 TEST(HidKeyboardSource, UnknownLayoutFailsCreation) {
