@@ -6,9 +6,11 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "input/gpio_button_source.hpp"
 #include "input/hid_keyboard_source.hpp"
@@ -120,6 +122,12 @@ TEST_F(HidScanTest, ANodeThatIsNoKeyboardIsSaidOnceAndRetriedWhenReplacedOrReplu
   make("hidraw_t0");
   run_for(2.0);
   EXPECT_EQ(log.count(skipped), 3u);
+  // udev gives a new node its group and mode just after the kernel made it: the change of
+  // ctime has it tried again, so a node first met before udev (EACCES) is not lost.
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));  // past the kernel's coarse clock tick
+  std::filesystem::permissions(path("hidraw_t0"), std::filesystem::perms::group_read, std::filesystem::perm_options::add);
+  run_for(2.0);
+  EXPECT_EQ(log.count(skipped), 4u);
   EXPECT_EQ(q.size(), 0u);
   EXPECT_TRUE(src.value()->open_paths().empty());
 }
