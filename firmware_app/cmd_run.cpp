@@ -174,6 +174,11 @@ struct Kiosk {
     static constexpr const char* kModes[] = {"idle", "typing", "speaking"};
     service.status(std::string(kModes[int(mode)]) + ", " + std::to_string(state->spoken_count()) + " said");
   }
+  // READY=1 with what the kiosk shows; the next frame puts the mode back in the status line.
+  void ready(const std::string& what) {
+    service.ready(what);
+    said_mode.reset();
+  }
 };
 
 int run_headless(Kiosk& k, const RunArgs& a) {
@@ -261,7 +266,7 @@ int run_headless(Kiosk& k, const RunArgs& a) {
       return kExitOutput;
     }
     k.frame_made(monotonic_s(), f.mode);
-    if (i == 0) k.service.ready("rendering headless into " + a.out);
+    if (i == 0) k.ready("rendering headless into " + a.out);
     if (stats_step > 0 && i % stats_step == 0) print_stats(i, t, a.renderer == "gles2");
     if (sheet && i % sheet_step == 0 && sheet->tile_count() < 120) {
       static constexpr const char* kModes[] = {"idle", "typing", "speaking"};
@@ -353,7 +358,7 @@ int run_kms(Kiosk& k, const RunArgs& a) {
     if (dump) dump->frame(ft.index, t, f, ft.width, ft.height);
     k.frame_made(monotonic_s(), f.mode);
     // The callback of frame 1 runs after frame 0's flip: the face is on the screen.
-    if (ft.index == 1) k.service.ready("showing the face at " + std::to_string(w) + "x" + std::to_string(h));
+    if (ft.index == 1) k.ready("showing the face at " + std::to_string(w) + "x" + std::to_string(h));
     return true;
   });
   const auto stats = display.value().stats();

@@ -180,6 +180,28 @@ def main():
     check(last == "speaking", f"SIGTERM mid-speech: the last frame before the signal was '{last}' "
           f"({speaking} speaking frames after the long text was typed)")
 
+    # systemd's side (notify-sink's log): READY=1 once, after the first frame was on the screen;
+    # the watchdog fed from READY=1 to the signal with no gap as long as the interval (systemd
+    # would have killed the kiosk); STOPPING=1 after the signal.
+    notes = []
+    for line in (res / "notify.log").read_text(errors="replace").splitlines() if (res / "notify.log").exists() else []:
+        t, _, what = line.partition(" ")
+        notes.append((float(t), what))
+    interval = float((res / "watchdog-s").read_text()) if (res / "watchdog-s").exists() else 10.0
+    ready = [t for t, what in notes if what.startswith("READY=1")]
+    check(len(ready) == 1, f"talkface said READY=1 once ({len(ready)} times)")
+    if ready and frames:
+        check(ready[0] >= frames[0][0] - 0.05, f"READY=1 came {ready[0] - frames[0][0]:+.2f} s after the first frame's (predicted) flip")
+        fed = [ready[0]] + [t for t, what in notes if what == "WATCHDOG=1" and ready[0] <= t <= mark("sigterm")]
+        fed.append(mark("sigterm"))
+        gap = max(b - a for a, b in zip(fed, fed[1:]))
+        check(gap < interval, f"the watchdog was fed {len(fed) - 2} times from READY=1 to SIGTERM, "
+              f"longest gap {gap:.2f} s (interval {interval:.0f} s)")
+    stopping = [t for t, what in notes if what == "STOPPING=1"]
+    check(len(stopping) == 1 and stopping[0] >= mark("sigterm"), f"talkface said STOPPING=1 after SIGTERM ({len(stopping)} times)")
+    statuses = [what for t, what in notes if what.startswith("STATUS=") or "|STATUS=" in what]
+    print(f"vboard: {len(notes)} notifications, {len(statuses)} with a status line")
+
     print(f"vboard: {'PASS' if not fails else 'FAIL'} ({len(fails)} failed checks)")
     return 0 if not fails else 1
 

@@ -117,8 +117,18 @@ blink = false
 EOF
 export TALKFACE_DATA_DIR=/talkface/data TALKFACE_FACE_DIR=/talkface/face
 export XKB_CONFIG_ROOT=/usr/share/X11/xkb
+# systemd's side, as packaging/talkface.service sets it up: a notification socket (notify-sink
+# logs what arrives, with its time) and the unit's watchdog interval. The host checks READY=1
+# after the first frame, the watchdog fed all the way through and STOPPING=1 on SIGTERM.
+: "${VBOARD_WATCHDOG_S:=10}"
+/bin/notify-sink /run/notify.sock >$out/notify.log 2>&1 &
+ns=$!
+n=0
+while [ ! -S /run/notify.sock ] && [ $n -lt 50 ]; do sleep 0.1; n=$((n + 1)); done
+[ -S /run/notify.sock ] || fail "notify-sink did not make /run/notify.sock: $(cat $out/notify.log)"
 mark "talkface-start"
-/bin/talkface run --config /tmp/talkface.conf --display kms --wpm "$VBOARD_WPM" \
+NOTIFY_SOCKET=/run/notify.sock WATCHDOG_USEC=$((VBOARD_WATCHDOG_S * 1000000)) \
+  /bin/talkface run --config /tmp/talkface.conf --display kms --wpm "$VBOARD_WPM" \
   --dump-frames $out/frames --dump-every "$VBOARD_DUMP_EVERY" >$out/talkface.log 2>&1 &
 tf=$!
 
@@ -248,6 +258,8 @@ kms_state after-close  # the kernel's lastclose (fbdev restore) on top: for info
 kbd quit
 exec 3>&-
 wait $kbd_pid
+kill $ns
+echo "$VBOARD_WATCHDOG_S" >$out/watchdog-s
 [ $rc -eq 0 ] || fail "talkface exited with $rc after SIGTERM mid-speech: $(tail -n 3 $out/talkface.log)"
 # The KMS path says it stopped on the signal, then prints its run summary; a failed restore
 # logs "kms: could not restore".

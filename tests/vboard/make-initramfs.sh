@@ -5,7 +5,9 @@
 # GBM/EGL/GLES2, the default face, the lexicon and letter-to-sound model, the caption font and
 # the XKB data.
 #
-#   make-initramfs.sh OUT.cpio TRIPLE MODROOT KVER EXTRA_KO_DIR UHID_KBD TALKFACE DATA_DIR FACE_DIR
+#   make-initramfs.sh OUT.cpio TRIPLE MODROOT KVER EXTRA_KO_DIR HELPERS_DIR TALKFACE DATA_DIR FACE_DIR
+#
+# HELPERS_DIR: the board's static helper programs (uhid-kbd, notify-sink), put in /usr/bin.
 #
 # TRIPLE: x86_64-linux-gnu or aarch64-linux-gnu (libraries come from /usr/lib/TRIPLE, Debian's
 # multiarch, so the arm64 board uses the arm64 packages installed for the cross build).
@@ -13,7 +15,7 @@
 # Shared libraries are resolved with readelf (DT_NEEDED), not ldd, so that a foreign
 # architecture resolves the same way.
 set -euo pipefail
-out=$1 triple=$2 modroot=$3 kver=$4 extra=$5 uhid=$6 talkface=$7 data=$8 face=$9
+out=$1 triple=$2 modroot=$3 kver=$4 extra=$5 helpers=$6 talkface=$7 data=$8 face=$9
 here=$(cd "$(dirname "$0")" && pwd)
 fail() { echo "vboard: make-initramfs: $*" >&2; exit 1; }
 # The packages to name when a library is missing: the foreign architecture's, as NAME:ARCH.
@@ -39,7 +41,10 @@ fi
 cp "$busybox" "$root/usr/bin/busybox"
 cp "$here/init.sh" "$root/init"
 chmod +x "$root/init"
-cp "$uhid" "$root/usr/bin/uhid-kbd"
+for h in uhid-kbd notify-sink; do
+  [ -x "$helpers/$h" ] || fail "no helper $helpers/$h"
+  cp "$helpers/$h" "$root/usr/bin/$h"
+done
 cp "$talkface" "$root/usr/bin/talkface"
 
 # --- shared libraries --------------------------------------------------------------------
