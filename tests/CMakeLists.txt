@@ -129,5 +129,10 @@ add_dependencies(run_cli_gl_test talkface talkface_default_face)
 talkface_test(faults_test app/faults_test.cpp LIBS talkface::platform_video)
 target_compile_definitions(faults_test PRIVATE TALKFACE_BIN="${TALKFACE_TEST_BIN}")
 add_dependencies(faults_test talkface talkface_default_face talkface_lts_assets)
+# The kiosk's systemd unit as systemd reads it (Type=notify, the watchdog): no message at all.
+find_program(TALKFACE_SYSTEMD_ANALYZE systemd-analyze DOC "systemd-analyze (Debian package systemd)" REQUIRED)
+add_test(NAME packaging_unit_verify
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/packaging/verify_unit.sh ${PROJECT_SOURCE_DIR}/packaging/talkface.service
+          $<TARGET_FILE:talkface>)
 # The virtual board under qemu (label vboard, not in the default run): tests/vboard.
 add_subdirectory(vboard)
