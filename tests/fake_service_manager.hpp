@@ -6,6 +6,7 @@
 #include <sys/un.h>
 #include <unistd.h>
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -14,16 +15,24 @@ namespace talkface::testing {
 
 class FakeServiceManager {
  public:
-  explicit FakeServiceManager(const std::string& tag) {
-    dir_ = std::filesystem::temp_directory_path() / ("talkface_notify_" + tag + "_" + std::to_string(::getpid()));
+  /// A socket file in a scratch folder, or with `abstract` a name in the abstract namespace
+  /// (path() is then "@name", as NOTIFY_SOCKET spells it).
+  explicit FakeServiceManager(const std::string& tag, bool abstract = false) {
+    const std::string name = "talkface_notify_" + tag + "_" + std::to_string(::getpid());
+    dir_ = std::filesystem::temp_directory_path() / name;
     std::filesystem::create_directories(dir_);
-    path_ = (dir_ / "notify").string();
-    std::filesystem::remove(path_);
+    path_ = abstract ? "@" + name : (dir_ / "notify").string();
+    if (!abstract) std::filesystem::remove(path_);
     fd_ = ::socket(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC | SOCK_NONBLOCK, 0);
     sockaddr_un a{};
     a.sun_family = AF_UNIX;
     path_.copy(a.sun_path, sizeof a.sun_path - 1);
-    EXPECT_EQ(::bind(fd_, reinterpret_cast<sockaddr*>(&a), sizeof a), 0) << path_;
+    socklen_t len = sizeof a;
+    if (abstract) {
+      a.sun_path[0] = '\0';
+      len = socklen_t(offsetof(sockaddr_un, sun_path) + path_.size());
+    }
+    EXPECT_EQ(::bind(fd_, reinterpret_cast<sockaddr*>(&a), len), 0) << path_;
   }
   ~FakeServiceManager() {
     ::close(fd_);

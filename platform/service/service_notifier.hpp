@@ -1,15 +1,16 @@
 #pragma once
 /// \file service_notifier.hpp
-/// ServiceNotifier: what the service manager is told about the kiosk, through systemd's
-/// sd_notify protocol (libsystemd). The unit (packaging/talkface.service) is Type=notify with
+/// ServiceNotifier: what the service manager is told about the kiosk, in systemd's sd_notify
+/// protocol (a datagram a message to NOTIFY_SOCKET; libsystemd reads the watchdog's settings). The unit (packaging/talkface.service) is Type=notify with
 /// WatchdogSec: systemd counts the kiosk started when it says READY=1 (its first frame is on
 /// the screen), and kills and restarts it when the frame loop stops sending WATCHDOG=1 for a
 /// whole watchdog interval, whatever it hangs in. STOPPING=1 on the way out.
 ///
 /// Started by anything else (no NOTIFY_SOCKET in the environment) every call does nothing.
-/// A failed send is logged once ("service: NOTIFY_SOCKET=...: cannot notify: REASON") and the
-/// kiosk runs on: its display matters more than its supervisor.
-/// No libsystemd type leaves service_notifier.cpp.
+/// Sends never block (sd_notify's would while the manager's queue is full): a message that
+/// cannot go is dropped and counted. A failed send is logged once ("service: NOTIFY_SOCKET=...:
+/// cannot notify: REASON") and the kiosk runs on: its display matters more than its supervisor.
+/// No libsystemd or socket type leaves service_notifier.cpp.
 
 #include <cstdint>
 #include <functional>
@@ -26,6 +27,11 @@ class ServiceNotifier {
   /// when WATCHDOG_PID is unset or names it, as sd_watchdog_enabled says). A value that does
   /// not parse is logged and means no watchdog.
   static ServiceNotifier from_environment(LogFn log);
+  ~ServiceNotifier();
+  ServiceNotifier(ServiceNotifier&& other) noexcept;
+  ServiceNotifier(const ServiceNotifier&) = delete;
+  ServiceNotifier& operator=(const ServiceNotifier&) = delete;
+  ServiceNotifier& operator=(ServiceNotifier&&) = delete;
 
   /// True when a service manager listens (NOTIFY_SOCKET is set).
   bool active() const { return active_; }
@@ -45,14 +51,15 @@ class ServiceNotifier {
 
   /// WATCHDOG=1 messages tried so far (figures and tests).
   std::uint64_t pings() const { return pings_; }
-  /// Sends that failed so far.
+  /// Sends that failed (or found the manager's queue full) so far.
   std::uint64_t failures() const { return failures_; }
 
  private:
-  ServiceNotifier(LogFn log, bool active, double watchdog_s);
+  ServiceNotifier(LogFn log, std::string socket, double watchdog_s);
   void send(const std::string& message);
 
   LogFn log_;
+  std::string socket_;  // NOTIFY_SOCKET as it was at start
   bool active_ = false;
   bool readied_ = false;
   double watchdog_s_ = 0;
@@ -60,6 +67,7 @@ class ServiceNotifier {
   bool pinged_ = false;
   std::uint64_t pings_ = 0;
   std::uint64_t failures_ = 0;
+  int fd_ = -1;  // the sending socket, made at the first message
 };
 
 }  // namespace talkface::platform::service

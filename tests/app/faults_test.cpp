@@ -238,21 +238,32 @@ TEST(FaultsTest, UnderSystemdTheFrameLoopSaysReadyAndFeedsTheWatchdog) {
   const pid_t pid = spawn(cmd);
   ASSERT_GT(pid, 0);
   // Once it is drawing, stop it for 0.5 s (SIGSTOP: a hang as systemd sees one): no ping meanwhile.
-  for (int i = 0; i < 1200 && slurp(err).find("stats: frame") == std::string::npos; ++i)
+  std::vector<std::string> before_stop;
+  for (int i = 0; i < 12000 && slurp(err).find("stats: frame") == std::string::npos; ++i) {
+    for (auto& m : manager.received()) before_stop.push_back(m);
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
   ASSERT_EQ(::kill(pid, SIGSTOP), 0);
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  const auto before_stop = manager.received();
+  for (auto& m : manager.received()) before_stop.push_back(m);
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   EXPECT_TRUE(manager.received().empty()) << "a stopped kiosk fed the watchdog";
   ASSERT_EQ(::kill(pid, SIGCONT), 0);
-  int status = 0;
-  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
-  const std::string log = slurp(err);
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << log;
-
+  // Read as systemd does, all along: a full queue would only drop messages (service_notifier_test).
   std::vector<std::string> told = before_stop;
+  int status = 0;
+  pid_t done = 0;
+  for (int i = 0; i < 60000 && done == 0; ++i) {
+    done = ::waitpid(pid, &status, WNOHANG);
+    for (auto& m : manager.received()) told.push_back(m);
+    if (done == 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
   for (auto& m : manager.received()) told.push_back(m);
+  const std::string log = slurp(err);
+  ASSERT_EQ(done, pid) << log;
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << log;
+  EXPECT_EQ(count(log, "cannot notify"), 0u) << log;
+
   ASSERT_FALSE(told.empty()) << log;
   std::size_t ready = 0, pings = 0, speaking = 0;
   for (const auto& m : told) {

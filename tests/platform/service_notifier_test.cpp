@@ -103,6 +103,47 @@ TEST(ServiceNotifier, AWatchdogUsecThatDoesNotParseIsLoggedAndIgnored) {
   EXPECT_NE(log_lines[0].find("WATCHDOG_USEC"), std::string::npos) << log_lines[0];
 }
 
+// A manager that does not read (PID 1 busy or stuck): its queue fills (10 datagrams by
+// default) and then each send would block; the kiosk's frame loop must not. Messages that find
+// the queue full are dropped, counted and said once.
+TEST(ServiceNotifier, AManagerThatDoesNotReadNeverBlocksTheFrameLoop) {
+  FakeManager m;
+  ::setenv("WATCHDOG_USEC", "3000", 1);  // a ping due every 1 ms: each call below pings
+  log_lines.clear();
+  auto n = ServiceNotifier::from_environment(log_line);
+  for (int i = 0; i < 2000; ++i) n.alive(i * 2e-3);
+  EXPECT_EQ(n.pings(), 2000u);
+  EXPECT_GT(n.failures(), 0u);
+  ASSERT_EQ(log_lines.size(), 1u);
+  EXPECT_NE(log_lines[0].find("cannot notify"), std::string::npos) << log_lines[0];
+  const auto got = m.received();  // what fitted arrived whole
+  EXPECT_EQ(got.size() + n.failures(), 2000u);
+  for (const auto& g : got) EXPECT_EQ(g, "WATCHDOG=1");
+}
+
+TEST(ServiceNotifier, AnAbstractSocketNameIsSpokenTo) {
+  talkface::testing::FakeServiceManager m("abstract", /*abstract=*/true);
+  ::setenv("NOTIFY_SOCKET", m.path().c_str(), 1);
+  auto n = ServiceNotifier::from_environment(log_line);
+  n.ready("up");
+  EXPECT_EQ(m.received(), std::vector<std::string>{"READY=1\nSTATUS=up"});
+  EXPECT_EQ(n.failures(), 0u);
+  ::unsetenv("NOTIFY_SOCKET");
+}
+
+TEST(ServiceNotifier, ASocketItCannotSpeakToIsSaidOnce) {
+  ::setenv("NOTIFY_SOCKET", "vsock:2:1234", 1);
+  log_lines.clear();
+  auto n = ServiceNotifier::from_environment(log_line);
+  EXPECT_TRUE(n.active());
+  n.ready("up");
+  n.stopping();
+  EXPECT_EQ(n.failures(), 2u);
+  ASSERT_EQ(log_lines.size(), 1u);
+  EXPECT_NE(log_lines[0].find("NOTIFY_SOCKET=vsock:2:1234: cannot notify"), std::string::npos) << log_lines[0];
+  ::unsetenv("NOTIFY_SOCKET");
+}
+
 TEST(ServiceNotifier, AManagerThatIsGoneIsSaidOnceAndTheCallsGoOn) {
   std::string path;
   ServiceNotifier n = [&] {
