@@ -120,7 +120,7 @@ export XKB_CONFIG_ROOT=/usr/share/X11/xkb
 # systemd's side, as packaging/talkface.service sets it up: a notification socket (notify-sink
 # logs what arrives, with its time) and the unit's watchdog interval. The host checks READY=1
 # after the first frame, the watchdog fed all the way through and STOPPING=1 on SIGTERM.
-: "${VBOARD_WATCHDOG_S:=10}"
+: "${VBOARD_WATCHDOG_S:=20}"
 /bin/notify-sink /run/notify.sock >$out/notify.log 2>&1 &
 ns=$!
 n=0

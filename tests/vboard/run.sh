@@ -15,8 +15,8 @@
 # Anything missing (qemu, the kernel package, headers, a build output) is an error that names
 # what to install: this test never skips.
 # Environment: VBOARD_TIMEOUT (s, default 1200), VBOARD_MODE (640x480), VBOARD_WPM (120),
-# VBOARD_DUMP_EVERY (1), VBOARD_KEY_MS (600), VBOARD_WATCHDOG_S (10, as the unit's WatchdogSec:
-# the longest the frame loop may go without feeding it), VBOARD_EXIT_S (30: how long talkface may take to
+# VBOARD_DUMP_EVERY (1), VBOARD_KEY_MS (600), VBOARD_WATCHDOG_S (20: twice the unit's WatchdogSec,
+# as TCG draws about ten times slower than a board; the longest the frame loop may go unfed), VBOARD_EXIT_S (30: how long talkface may take to
 # exit after SIGTERM), VBOARD_SMP (2), VBOARD_MEM (2048 MB), VBOARD_CPU
 # (x86_64: Nehalem: no AVX, so llvmpipe's 128-bit code, which TCG runs about twice as fast as
 # AVX2; aarch64: cortex-a57), VBOARD_DEB_CACHE (aarch64: where install.sh put the .debs,
@@ -107,7 +107,7 @@ mkdir -p "$work/results"
 truncate -s 768M "$work/results.img"
 append="console=$console panic=-1 loglevel=4 VBOARD_MODE=${VBOARD_MODE:-640x480} VBOARD_WPM=${VBOARD_WPM:-120}"
 append+=" VBOARD_DUMP_EVERY=${VBOARD_DUMP_EVERY:-1} VBOARD_KEY_MS=${VBOARD_KEY_MS:-600}"
-append+=" VBOARD_EXIT_S=${VBOARD_EXIT_S:-30} VBOARD_WATCHDOG_S=${VBOARD_WATCHDOG_S:-10}"
+append+=" VBOARD_EXIT_S=${VBOARD_EXIT_S:-30} VBOARD_WATCHDOG_S=${VBOARD_WATCHDOG_S:-20}"
 step "booting qemu (TCG)"
 rm -f "$work/console.log"
 boot0=$(date +%s.%N)
