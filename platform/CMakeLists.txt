@@ -1,6 +1,6 @@
 # talkface::platform_* — files, display, input. Everything that touches the OS lives here.
 
-# Files: whole reads and atomic writes, errors naming the path.
+# Files: whole reads and atomic writes, errors naming the path; UniqueFd (header only).
 add_library(talkface_platform_io STATIC io/file_io.cpp)
 add_library(talkface::platform_io ALIAS talkface_platform_io)
 target_include_directories(talkface_platform_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -82,7 +82,8 @@ add_library(talkface_platform_kms STATIC
 )
 add_library(talkface::platform_kms ALIAS talkface_platform_kms)
 target_include_directories(talkface_platform_kms PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(talkface_platform_kms PUBLIC talkface::core talkface::platform_gl PRIVATE PkgConfig::TALKFACE_KMS)
+target_link_libraries(talkface_platform_kms PUBLIC talkface::core talkface::platform_gl talkface::platform_io
+  PRIVATE PkgConfig::TALKFACE_KMS)
 talkface_warnings(talkface_platform_kms)
 
 # Input: HID keyboards (hidapi, hidraw backend; layouts through libxkbcommon), the GPIO button
@@ -122,5 +123,5 @@ pkg_check_modules(TALKFACE_SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
 add_library(talkface_platform_service STATIC service/service_notifier.cpp)
 add_library(talkface::platform_service ALIAS talkface_platform_service)
 target_include_directories(talkface_platform_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(talkface_platform_service PRIVATE PkgConfig::TALKFACE_SYSTEMD)
+target_link_libraries(talkface_platform_service PUBLIC talkface::platform_io PRIVATE PkgConfig::TALKFACE_SYSTEMD)
 talkface_warnings(talkface_platform_service)

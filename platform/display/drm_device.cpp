@@ -74,11 +74,6 @@ std::uint32_t crtc_index_of(const drmModeRes& res, std::uint32_t crtc_id) {
 
 }  // namespace
 
-void UniqueFd::reset() {
-  if (fd_ >= 0) ::close(fd_);
-  fd_ = -1;
-}
-
 std::string errno_text(int err) { return std::strerror(err); }
 
 std::string connector_name(const drmModeConnector& c) {

@@ -14,33 +14,12 @@
 #include <vector>
 
 #include "display/kms_mode.hpp"
+#include "io/unique_fd.hpp"
 #include "talkface/core/result.hpp"
 
 namespace talkface::platform::display::detail {
 
-/// An owned file descriptor, closed on destruction. Move-only; -1 when empty.
-class UniqueFd {
- public:
-  UniqueFd() = default;
-  explicit UniqueFd(int fd) : fd_(fd) {}
-  ~UniqueFd() { reset(); }
-  UniqueFd(UniqueFd&& o) noexcept : fd_(std::exchange(o.fd_, -1)) {}
-  UniqueFd& operator=(UniqueFd&& o) noexcept {
-    if (this != &o) {
-      reset();
-      fd_ = std::exchange(o.fd_, -1);
-    }
-    return *this;
-  }
-  UniqueFd(const UniqueFd&) = delete;
-  UniqueFd& operator=(const UniqueFd&) = delete;
-  int get() const { return fd_; }
-  explicit operator bool() const { return fd_ >= 0; }
-  void reset();
-
- private:
-  int fd_ = -1;
-};
+using platform::UniqueFd;
 
 /// An open KMS-capable card.
 struct DrmCard {

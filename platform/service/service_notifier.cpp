@@ -1,9 +1,6 @@
 #include "service/service_notifier.hpp"
 
-#include <sys/socket.h>
-#include <sys/un.h>
 #include <systemd/sd-daemon.h>
-#include <unistd.h>
 
 #include <cerrno>
 #include <cstddef>
@@ -28,16 +25,9 @@ socklen_t notify_address(const std::string& socket, sockaddr_un& a) {
 }  // namespace
 
 ServiceNotifier::ServiceNotifier(LogFn log, std::string socket, double watchdog_s)
-    : log_(std::move(log)), socket_(std::move(socket)), active_(!socket_.empty()), watchdog_s_(watchdog_s) {}
-
-ServiceNotifier::~ServiceNotifier() {
-  if (fd_ >= 0) ::close(fd_);
+    : log_(std::move(log)), socket_(std::move(socket)), watchdog_s_(watchdog_s) {
+  address_size_ = notify_address(socket_, address_);
 }
-
-ServiceNotifier::ServiceNotifier(ServiceNotifier&& o) noexcept
-    : log_(std::move(o.log_)), socket_(std::move(o.socket_)), active_(o.active_), readied_(o.readied_),
-      watchdog_s_(o.watchdog_s_), last_ping_(o.last_ping_), pinged_(o.pinged_), pings_(o.pings_),
-      failures_(o.failures_), fd_(std::exchange(o.fd_, -1)) {}
 
 ServiceNotifier ServiceNotifier::from_environment(LogFn log) {
   const char* socket = std::getenv("NOTIFY_SOCKET");
@@ -55,22 +45,20 @@ ServiceNotifier ServiceNotifier::from_environment(LogFn log) {
 }
 
 void ServiceNotifier::send(const std::string& message) {
-  if (!active_) return;
+  if (!active()) return;
   // Sent here rather than with sd_notify(), whose send blocks while the manager's queue is full
   // (a busy or stuck PID 1, 10 datagrams by default): that would stall the frame loop, which
   // matters more than the manager hearing every message. A message that finds the queue full
   // is dropped and counted; the next ping is a third of an interval away.
-  sockaddr_un a;
-  const socklen_t len = notify_address(socket_, a);
   int err = 0;
-  if (len == 0) {
+  if (address_size_ == 0) {
     err = EAFNOSUPPORT;
   } else {
-    if (fd_ < 0) fd_ = ::socket(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC | SOCK_NONBLOCK, 0);
-    if (fd_ < 0) {
+    if (!fd_) fd_ = UniqueFd(::socket(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC | SOCK_NONBLOCK, 0));
+    if (!fd_) {
       err = errno;
-    } else if (::sendto(fd_, message.data(), message.size(), MSG_DONTWAIT | MSG_NOSIGNAL,
-                        reinterpret_cast<const sockaddr*>(&a), len) < 0) {
+    } else if (::sendto(fd_.get(), message.data(), message.size(), MSG_DONTWAIT | MSG_NOSIGNAL,
+                        reinterpret_cast<const sockaddr*>(&address_), address_size_) < 0) {
       err = errno;
     }
   }
@@ -92,9 +80,8 @@ void ServiceNotifier::ready(std::string_view status) {
 }
 
 void ServiceNotifier::alive(double now) {
-  if (!active_ || watchdog_s_ <= 0) return;
-  if (pinged_ && now - last_ping_ < watchdog_s_ / 3) return;
-  pinged_ = true;
+  if (!active() || watchdog_s_ <= 0) return;
+  if (now - last_ping_ < watchdog_s_ / 3) return;  // the first call always pings (-infinity)
   last_ping_ = now;
   ++pings_;
   send("WATCHDOG=1");
