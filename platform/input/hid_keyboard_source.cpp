@@ -3,9 +3,9 @@
 #include <dirent.h>
 #include <fcntl.h>
 #include <hidapi/hidapi.h>
-#include <sys/stat.h>
 #include <linux/hidraw.h>
 #include <sys/ioctl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -60,6 +60,13 @@ struct OpenKeyboard {
   HidKeyboard keyboard;
 };
 
+// The node's stamp, from stat(): none (zeros) when the path cannot be stat'ed.
+NodeStamp stamp_of(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return {};
+  return {std::uint64_t(st.st_ino), std::int64_t(st.st_ctim.tv_sec) * 1000000000LL + st.st_ctim.tv_nsec};
+}
+
 std::string basename_of(const std::string& path) {
   const auto slash = path.rfind('/');
   return slash == std::string::npos ? path : path.substr(slash + 1);
@@ -94,10 +101,8 @@ std::map<std::string, NodeStamp> list_hidraw_nodes(const std::string& dir) {
   while (const dirent* e = ::readdir(d)) {
     if (std::strncmp(e->d_name, "hidraw", 6) != 0) continue;
     const std::string path = dir + "/" + e->d_name;
-    struct stat st {};
-    if (::stat(path.c_str(), &st) != 0) continue;  // gone between readdir and stat
-    nodes.emplace(path, NodeStamp{std::uint64_t(st.st_ino),
-                                  std::int64_t(st.st_ctim.tv_sec) * 1000000000LL + st.st_ctim.tv_nsec});
+    const NodeStamp stamp = stamp_of(path);
+    if (stamp != NodeStamp{}) nodes.emplace(path, stamp);  // else gone between readdir and stat
   }
   ::closedir(d);
   return nodes;
@@ -149,11 +154,7 @@ HidKeyboardSource::HidKeyboardSource(std::unique_ptr<detail::HidState> s) : s_(s
 HidKeyboardSource::~HidKeyboardSource() = default;
 
 core::Status HidKeyboardSource::open_path(const std::string& path, double now, EventQueue& out) {
-  struct stat st {};
-  NodeStamp stamp;
-  if (::stat(path.c_str(), &st) == 0)
-    stamp = {std::uint64_t(st.st_ino), std::int64_t(st.st_ctim.tv_sec) * 1000000000LL + st.st_ctim.tv_nsec};
-  return open_named(path, stamp, std::string(), now, out);
+  return open_named(path, stamp_of(path), std::string(), now, out);
 }
 
 core::Status HidKeyboardSource::open_named(const std::string& path, NodeStamp stamp, const std::string& product,

@@ -12,8 +12,8 @@
 /// replugged device from the one before it. A keyboard whose read fails or whose node went or
 /// was replaced is dropped with one line "hid: NAME (PATH) removed" and a DeviceRemoved event;
 /// a node that is no keyboard (or failed to open) is said once and passed over until it goes
-/// or is replaced. hidapi's enumeration (sysfs, for product names) runs only when a node is new. Reads are
-/// non-blocking; hidapi keeps the hidraw fds to itself, so fd() is -1 and next_wakeup() asks
+/// or is replaced. hidapi's enumeration (sysfs, for product names) runs only when a node is
+/// new. Reads are non-blocking; hidapi keeps the hidraw fds to itself, so fd() is -1 and next_wakeup() asks
 /// to be polled every 8 ms (a USB keyboard's report interval) while a keyboard is open.
 ///
 /// Log lines begin "hid:". The first scan says which keyboards were chosen.
