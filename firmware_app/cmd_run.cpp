@@ -171,8 +171,7 @@ struct Kiosk {
     service.alive(now);
     if (said_mode == mode) return;
     said_mode = mode;
-    static constexpr const char* kModes[] = {"idle", "typing", "speaking"};
-    service.status(std::string(kModes[int(mode)]) + ", " + std::to_string(state->spoken_count()) + " said");
+    service.status(std::string(mode_name(mode)) + ", " + std::to_string(state->spoken_count()) + " said");
   }
   // READY=1 with what the kiosk shows; the next frame puts the mode back in the status line.
   void ready(const std::string& what) {
@@ -269,9 +268,8 @@ int run_headless(Kiosk& k, const RunArgs& a) {
     if (i == 0) k.ready("rendering headless into " + a.out);
     if (stats_step > 0 && i % stats_step == 0) print_stats(i, t, a.renderer == "gles2");
     if (sheet && i % sheet_step == 0 && sheet->tile_count() < 120) {
-      static constexpr const char* kModes[] = {"idle", "typing", "speaking"};
       char label[64];
-      std::snprintf(label, sizeof label, "%.2f s  %s  %s>%s", t, kModes[int(f.mode)],
+      std::snprintf(label, sizeof label, "%.2f s  %s  %s>%s", t, mode_name(f.mode),
                     std::string(core::viseme_name(f.sample.a)).c_str(), std::string(core::viseme_name(f.sample.b)).c_str());
       (void)sheet->add(frame, label);
     }

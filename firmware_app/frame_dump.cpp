@@ -47,9 +47,8 @@ void FrameDump::frame(std::uint64_t index, double t_s, const KioskFrame& f, int 
     return;
   }
   ++written_;
-  static constexpr const char* kModes[] = {"idle", "typing", "speaking"};
   std::fprintf(tsv_.get(), "%llu\t%.4f\t%s\t%s\t%s\t%.3f\t%.*s\t%.*s\n", static_cast<unsigned long long>(index), t_s,
-               kModes[int(f.mode)], std::string(core::viseme_name(f.sample.a)).c_str(),
+               mode_name(f.mode), std::string(core::viseme_name(f.sample.a)).c_str(),
                std::string(core::viseme_name(f.sample.b)).c_str(), double(f.sample.c), int(f.typed.size()),
                f.typed.data(), int(f.spoken.size()), f.spoken.data());
   std::fflush(tsv_.get());

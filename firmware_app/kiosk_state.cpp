@@ -34,6 +34,11 @@ bool blank(std::string_view s) {
 
 }  // namespace
 
+const char* mode_name(KioskMode mode) {
+  static constexpr const char* kNames[] = {"idle", "typing", "speaking"};
+  return kNames[int(mode)];
+}
+
 KioskState::KioskState(KioskOptions options, Speaker speaker)
     : opt_(std::move(options)), speaker_(std::move(speaker)), rng_(opt_.seed ? opt_.seed : 1) {}
 

@@ -19,6 +19,8 @@
 namespace talkface::app {
 
 enum class KioskMode : std::uint8_t { Idle, Typing, Speaking };
+/// "idle", "typing", "speaking": for logs, labels and the service status.
+const char* mode_name(KioskMode mode);
 
 /// What to draw at one instant. The views stay valid until the next call into KioskState.
 struct KioskFrame {
