@@ -187,7 +187,7 @@ def main():
     for line in (res / "notify.log").read_text(errors="replace").splitlines() if (res / "notify.log").exists() else []:
         t, _, what = line.partition(" ")
         notes.append((float(t), what))
-    interval = float((res / "watchdog-s").read_text()) if (res / "watchdog-s").exists() else 10.0
+    interval = float((res / "watchdog-s").read_text()) if (res / "watchdog-s").exists() else 20.0  # init.sh's default
     ready = [t for t, what in notes if what.startswith("READY=1")]
     check(len(ready) == 1, f"talkface said READY=1 once ({len(ready)} times)")
     if ready and frames:

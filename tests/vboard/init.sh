@@ -118,9 +118,11 @@ EOF
 export TALKFACE_DATA_DIR=/talkface/data TALKFACE_FACE_DIR=/talkface/face
 export XKB_CONFIG_ROOT=/usr/share/X11/xkb
 # systemd's side, as packaging/talkface.service sets it up: a notification socket (notify-sink
-# logs what arrives, with its time) and the unit's watchdog interval. The host checks READY=1
-# after the first frame, the watchdog fed all the way through and STOPPING=1 on SIGTERM.
+# logs what arrives, with its time) and a watchdog: 20 s, twice the unit's, as TCG draws about
+# ten times slower than a board. The host checks READY=1 after the first frame, the watchdog
+# fed all the way through and STOPPING=1 on SIGTERM.
 : "${VBOARD_WATCHDOG_S:=20}"
+echo "$VBOARD_WATCHDOG_S" >$out/watchdog-s
 /bin/notify-sink /run/notify.sock >$out/notify.log 2>&1 &
 ns=$!
 n=0
@@ -259,7 +261,6 @@ kbd quit
 exec 3>&-
 wait $kbd_pid
 kill $ns
-echo "$VBOARD_WATCHDOG_S" >$out/watchdog-s
 [ $rc -eq 0 ] || fail "talkface exited with $rc after SIGTERM mid-speech: $(tail -n 3 $out/talkface.log)"
 # The KMS path says it stopped on the signal, then prints its run summary; a failed restore
 # logs "kms: could not restore".
