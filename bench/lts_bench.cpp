@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "talkface/core/letter_to_sound.hpp"
+#include "talkface/core/text/letter_to_sound.hpp"
 
 namespace {
 

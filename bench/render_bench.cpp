@@ -25,7 +25,7 @@
 #include "gl/offscreen_target.hpp"
 #include "render/frame_source.hpp"
 #include "speech_pipeline.hpp"
-#include "talkface/core/cpu_renderer.hpp"
+#include "talkface/core/warp/cpu_renderer.hpp"
 
 namespace {
 

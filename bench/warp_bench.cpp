@@ -11,10 +11,10 @@
 #include <cmath>
 #include <vector>
 
-#include "talkface/core/cpu_renderer.hpp"
-#include "talkface/core/displacement_bank.hpp"
-#include "talkface/core/frame_sampler.hpp"
-#include "talkface/core/rbf_warp.hpp"
+#include "talkface/core/warp/cpu_renderer.hpp"
+#include "talkface/core/warp/displacement_bank.hpp"
+#include "talkface/core/warp/frame_sampler.hpp"
+#include "talkface/core/warp/rbf_warp.hpp"
 #include "test_face.hpp"
 
 using namespace talkface;

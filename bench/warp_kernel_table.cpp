@@ -14,11 +14,11 @@
 #include <string>
 #include <vector>
 
-#include "talkface/core/displacement_bank.hpp"
-#include "talkface/core/face_mesh.hpp"
-#include "talkface/core/fold_check.hpp"
-#include "talkface/core/rbf_warp.hpp"
-#include "talkface/core/warp_metrics.hpp"
+#include "talkface/core/warp/displacement_bank.hpp"
+#include "talkface/core/warp/face_mesh.hpp"
+#include "talkface/core/warp/fold_check.hpp"
+#include "talkface/core/warp/rbf_warp.hpp"
+#include "talkface/core/warp/warp_metrics.hpp"
 #include "test_face.hpp"
 
 using namespace talkface;

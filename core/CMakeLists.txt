@@ -1,34 +1,39 @@
-# talkface::core — the method: text to visemes, timing, RBF warps, frame sampling.
+# talkface::core — the method, in two halves that follow the data flow:
+#   text/  text to timed visemes: normaliser, lexicon, letter-to-sound, phonemizer, timing, track
+#   warp/  faces to frames: RBF warps, meshes, the displacement bank, the sampler, CPU renderer
+# and what both share (include/talkface/core: Result, UTF-8, visemes, images).
 # The standard library and Eigen only: no OS, GL or device headers; time is a parameter.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_library(talkface_core STATIC
-  src/cmudict_reader.cpp
-  src/cpu_renderer.cpp
-  src/displacement_bank.cpp
-  src/face_mesh.cpp
-  src/face_model.cpp
-  src/face_point_nodes.cpp
-  src/fold_check.cpp
-  src/frame_sampler.cpp
-  src/letter_to_sound.cpp
-  src/lexicon.cpp
-  src/mouth_layout.cpp
-  src/number_words.cpp
-  src/phoneme.cpp
-  src/phonemizer.cpp
-  src/rbf_warp.cpp
-  src/text_normalizer.cpp
-  src/text_normalizer_scanner.cpp
-  src/timing_model.cpp
-  src/track.cpp
   src/utf8.cpp
   src/viseme.cpp
-  src/warp_metrics.cpp
+  text/src/cmudict_reader.cpp
+  text/src/letter_to_sound.cpp
+  text/src/lexicon.cpp
+  text/src/number_words.cpp
+  text/src/phoneme.cpp
+  text/src/phonemizer.cpp
+  text/src/text_normalizer.cpp
+  text/src/text_normalizer_scanner.cpp
+  text/src/timing_model.cpp
+  text/src/track.cpp
+  warp/src/cpu_renderer.cpp
+  warp/src/displacement_bank.cpp
+  warp/src/face_mesh.cpp
+  warp/src/face_model.cpp
+  warp/src/face_point_nodes.cpp
+  warp/src/fold_check.cpp
+  warp/src/frame_sampler.cpp
+  warp/src/mouth_layout.cpp
+  warp/src/rbf_warp.cpp
+  warp/src/warp_metrics.cpp
 )
 add_library(talkface::core ALIAS talkface_core)
 target_include_directories(talkface_core PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/text/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/warp/include>)
 target_link_libraries(talkface_core PUBLIC Eigen3::Eigen)
 # The core never throws: failures come back as Result<T>. Eigen is told not to use exceptions
 # either, and asserts stay off in release builds.

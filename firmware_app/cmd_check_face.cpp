@@ -11,7 +11,7 @@
 #include "face/face_loader.hpp"
 #include "face/face_sheet.hpp"
 #include "face/image_io.hpp"
-#include "talkface/core/face_mesh.hpp"
+#include "talkface/core/warp/face_mesh.hpp"
 #include "video/text_painter.hpp"
 
 namespace talkface::app {

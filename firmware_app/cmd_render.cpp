@@ -21,7 +21,7 @@
 #include "exit_codes.hpp"
 #include "face/face_loader.hpp"
 #include "render/frame_source.hpp"
-#include "talkface/core/frame_sampler.hpp"
+#include "talkface/core/warp/frame_sampler.hpp"
 #include "text_input.hpp"
 #include "video/contact_sheet.hpp"
 #include "video/png_writer.hpp"

@@ -14,7 +14,7 @@
 
 #include "app_config.hpp"
 #include "input/input_event.hpp"
-#include "talkface/core/track.hpp"
+#include "talkface/core/text/track.hpp"
 
 namespace talkface::app {
 

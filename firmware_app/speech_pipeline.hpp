@@ -8,13 +8,13 @@
 #include <string>
 #include <string_view>
 
-#include "talkface/core/letter_to_sound.hpp"
-#include "talkface/core/lexicon.hpp"
-#include "talkface/core/phonemizer.hpp"
+#include "talkface/core/text/letter_to_sound.hpp"
+#include "talkface/core/text/lexicon.hpp"
+#include "talkface/core/text/phonemizer.hpp"
 #include "talkface/core/result.hpp"
-#include "talkface/core/text_normalizer.hpp"
-#include "talkface/core/timing_model.hpp"
-#include "talkface/core/track.hpp"
+#include "talkface/core/text/text_normalizer.hpp"
+#include "talkface/core/text/timing_model.hpp"
+#include "talkface/core/text/track.hpp"
 
 namespace talkface::app {
 

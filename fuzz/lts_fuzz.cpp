@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "fuzz_support.hpp"
-#include "talkface/core/letter_to_sound.hpp"
+#include "talkface/core/text/letter_to_sound.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using talkface::core::LetterToSound;

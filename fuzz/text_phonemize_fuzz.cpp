@@ -8,10 +8,10 @@
 #include <vector>
 
 #include "fuzz_support.hpp"
-#include "talkface/core/lexicon.hpp"
-#include "talkface/core/letter_to_sound.hpp"
-#include "talkface/core/phonemizer.hpp"
-#include "talkface/core/text_normalizer.hpp"
+#include "talkface/core/text/lexicon.hpp"
+#include "talkface/core/text/letter_to_sound.hpp"
+#include "talkface/core/text/phonemizer.hpp"
+#include "talkface/core/text/text_normalizer.hpp"
 
 namespace {
 

@@ -11,7 +11,7 @@
 #include "face/json_strict.hpp"
 #include "face/labelme.hpp"
 #include "io/file_io.hpp"
-#include "talkface/core/fold_check.hpp"
+#include "talkface/core/warp/fold_check.hpp"
 #include "talkface/core/viseme.hpp"
 
 namespace talkface::platform::face {

@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "face/face_error.hpp"
-#include "talkface/core/face_model.hpp"
+#include "talkface/core/warp/face_model.hpp"
 #include "talkface/core/result.hpp"
-#include "talkface/core/rbf_warp.hpp"
+#include "talkface/core/warp/rbf_warp.hpp"
 
 namespace talkface::platform::face {
 

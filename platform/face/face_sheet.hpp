@@ -4,8 +4,8 @@
 /// meshes (the coarse face grid and the fine mouth grid, as core::build_face_mesh stitches them)
 /// drawn over it, labelled with the key's name. People would rather look than read.
 
-#include "talkface/core/face_mesh.hpp"
-#include "talkface/core/face_model.hpp"
+#include "talkface/core/warp/face_mesh.hpp"
+#include "talkface/core/warp/face_model.hpp"
 #include "talkface/core/image.hpp"
 #include "talkface/core/result.hpp"
 #include "video/text_painter.hpp"

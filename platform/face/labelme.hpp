@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "face/face_error.hpp"
-#include "talkface/core/face_model.hpp"
+#include "talkface/core/warp/face_model.hpp"
 
 namespace talkface::platform::face {
 

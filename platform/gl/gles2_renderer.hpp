@@ -22,10 +22,10 @@
 #include <vector>
 
 #include "gl/gl_handles.hpp"
-#include "talkface/core/displacement_bank.hpp"
-#include "talkface/core/face_mesh.hpp"
-#include "talkface/core/face_model.hpp"
-#include "talkface/core/frame_sampler.hpp"
+#include "talkface/core/warp/displacement_bank.hpp"
+#include "talkface/core/warp/face_mesh.hpp"
+#include "talkface/core/warp/face_model.hpp"
+#include "talkface/core/warp/frame_sampler.hpp"
 #include "talkface/core/result.hpp"
 
 namespace talkface::platform::gl {

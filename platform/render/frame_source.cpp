@@ -9,7 +9,7 @@
 
 #include "gl/headless_context.hpp"
 #include "gl/offscreen_target.hpp"
-#include "talkface/core/cpu_renderer.hpp"
+#include "talkface/core/warp/cpu_renderer.hpp"
 
 namespace talkface::platform::render {
 

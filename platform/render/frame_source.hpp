@@ -12,10 +12,10 @@
 #include <string>
 
 #include "gl/gles2_renderer.hpp"
-#include "talkface/core/displacement_bank.hpp"
-#include "talkface/core/face_mesh.hpp"
-#include "talkface/core/face_model.hpp"
-#include "talkface/core/frame_sampler.hpp"
+#include "talkface/core/warp/displacement_bank.hpp"
+#include "talkface/core/warp/face_mesh.hpp"
+#include "talkface/core/warp/face_model.hpp"
+#include "talkface/core/warp/frame_sampler.hpp"
 #include "talkface/core/image.hpp"
 #include "talkface/core/result.hpp"
 #include "talkface/core/viseme.hpp"

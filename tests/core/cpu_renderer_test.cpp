@@ -1,4 +1,4 @@
-#include "talkface/core/cpu_renderer.hpp"
+#include "talkface/core/warp/cpu_renderer.hpp"
 
 #include <gtest/gtest.h>
 

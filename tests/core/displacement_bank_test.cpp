@@ -1,11 +1,11 @@
-#include "talkface/core/displacement_bank.hpp"
+#include "talkface/core/warp/displacement_bank.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <set>
 
-#include "talkface/core/fold_check.hpp"
+#include "talkface/core/warp/fold_check.hpp"
 #include "warp_fixture.hpp"
 
 namespace talkface::core {

@@ -1,13 +1,13 @@
-#include "talkface/core/face_mesh.hpp"
+#include "talkface/core/warp/face_mesh.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <span>
 
-#include "talkface/core/cpu_renderer.hpp"
-#include "talkface/core/fold_check.hpp"
-#include "talkface/core/frame_sampler.hpp"
+#include "talkface/core/warp/cpu_renderer.hpp"
+#include "talkface/core/warp/fold_check.hpp"
+#include "talkface/core/warp/frame_sampler.hpp"
 #include "warp_fixture.hpp"
 
 namespace talkface::core {

@@ -1,4 +1,4 @@
-#include "talkface/core/fold_check.hpp"
+#include "talkface/core/warp/fold_check.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "talkface/core/frame_sampler.hpp"
+#include "talkface/core/warp/frame_sampler.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <new>
 
-#include "talkface/core/fold_check.hpp"
+#include "talkface/core/warp/fold_check.hpp"
 #include "warp_fixture.hpp"
 
 // GCC sees malloc/free behind the replaced operators and warns of a mismatch that is not one.

@@ -1,4 +1,4 @@
-#include "talkface/core/letter_to_sound.hpp"
+#include "talkface/core/text/letter_to_sound.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "talkface/core/lts_model_format.hpp"
+#include "talkface/core/text/lts_model_format.hpp"
 
 namespace talkface::core {
 namespace {

@@ -1,4 +1,4 @@
-#include "talkface/core/lexicon.hpp"
+#include "talkface/core/text/lexicon.hpp"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <iterator>
 #include <string>
 
-#include "talkface/core/cmudict_reader.hpp"
+#include "talkface/core/text/cmudict_reader.hpp"
 
 namespace talkface::core {
 namespace {

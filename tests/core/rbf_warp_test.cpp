@@ -1,4 +1,4 @@
-#include "talkface/core/rbf_warp.hpp"
+#include "talkface/core/warp/rbf_warp.hpp"
 
 #include <gtest/gtest.h>
 
@@ -6,8 +6,8 @@
 #include <functional>
 #include <string>
 
-#include "talkface/core/fold_check.hpp"
-#include "talkface/core/warp_metrics.hpp"
+#include "talkface/core/warp/fold_check.hpp"
+#include "talkface/core/warp/warp_metrics.hpp"
 #include "warp_fixture.hpp"
 
 namespace talkface::core {

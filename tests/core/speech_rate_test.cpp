@@ -6,10 +6,10 @@
 #include <iterator>
 #include <sstream>
 
-#include "talkface/core/lexicon.hpp"
-#include "talkface/core/phonemizer.hpp"
-#include "talkface/core/text_normalizer.hpp"
-#include "talkface/core/timing_model.hpp"
+#include "talkface/core/text/lexicon.hpp"
+#include "talkface/core/text/phonemizer.hpp"
+#include "talkface/core/text/text_normalizer.hpp"
+#include "talkface/core/text/timing_model.hpp"
 
 namespace talkface::core {
 namespace {

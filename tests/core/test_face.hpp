@@ -9,7 +9,7 @@
 #include <span>
 #include <vector>
 
-#include "talkface/core/face_model.hpp"
+#include "talkface/core/warp/face_model.hpp"
 
 namespace talkface::test {
 

@@ -1,4 +1,4 @@
-#include "talkface/core/text_normalizer.hpp"
+#include "talkface/core/text/text_normalizer.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "talkface/core/number_words.hpp"
+#include "talkface/core/text/number_words.hpp"
 #include "talkface/core/utf8.hpp"
 
 namespace talkface::core {

@@ -1,8 +1,8 @@
-#include "talkface/core/timing_model.hpp"
+#include "talkface/core/text/timing_model.hpp"
 
 #include <gtest/gtest.h>
 
-#include "talkface/core/track.hpp"
+#include "talkface/core/text/track.hpp"
 
 namespace talkface::core {
 namespace {

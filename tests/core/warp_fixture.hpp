@@ -5,8 +5,8 @@
 #include <utility>
 #include <vector>
 
-#include "talkface/core/displacement_bank.hpp"
-#include "talkface/core/face_mesh.hpp"
+#include "talkface/core/warp/displacement_bank.hpp"
+#include "talkface/core/warp/face_mesh.hpp"
 #include "test_face.hpp"
 
 namespace talkface::test {

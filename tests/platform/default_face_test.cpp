@@ -8,8 +8,8 @@
 #include "face/face_loader.hpp"
 #include "face/image_io.hpp"
 #include "face_test_util.hpp"
-#include "talkface/core/face_mesh.hpp"
-#include "talkface/core/warp_metrics.hpp"
+#include "talkface/core/warp/face_mesh.hpp"
+#include "talkface/core/warp/warp_metrics.hpp"
 
 namespace talkface {
 namespace {

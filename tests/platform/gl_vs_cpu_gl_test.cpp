@@ -14,7 +14,7 @@
 #include "image_compare.hpp"
 #include "render/frame_source.hpp"
 #include "synthetic_face.hpp"
-#include "talkface/core/frame_sampler.hpp"
+#include "talkface/core/warp/frame_sampler.hpp"
 
 namespace {
 

@@ -20,7 +20,7 @@
 
 #include "face/face_loader.hpp"
 #include "gl/gles2_renderer.hpp"
-#include "talkface/core/face_mesh.hpp"
+#include "talkface/core/warp/face_mesh.hpp"
 #include "video/png_writer.hpp"
 #include "video/y4m_writer.hpp"
 

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <string>
 
-#include "talkface/core/face_model.hpp"
+#include "talkface/core/warp/face_model.hpp"
 
 namespace talkface::test {
 

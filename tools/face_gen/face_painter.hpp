@@ -7,7 +7,7 @@
 #include <string_view>
 
 #include "mouth_shape.hpp"
-#include "talkface/core/face_model.hpp"
+#include "talkface/core/warp/face_model.hpp"
 
 namespace talkface::tools::face_gen {
 

@@ -1,13 +1,13 @@
 // talkface-lexicon-compile CMUDICT OUT: converts Debian's CMUdict text into talkface's compact
-// lexicon (core/include/talkface/core/lexicon.hpp describes the layout). Runs at build time.
+// lexicon (core/text/include/talkface/core/text/lexicon.hpp describes the layout). Runs at build time.
 #include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <sstream>
 #include <string>
 
-#include "talkface/core/cmudict_reader.hpp"
-#include "talkface/core/lexicon.hpp"
+#include "talkface/core/text/cmudict_reader.hpp"
+#include "talkface/core/text/lexicon.hpp"
 
 int main(int argc, char** argv) {
   if (argc != 3) {

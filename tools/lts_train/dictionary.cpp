@@ -5,8 +5,8 @@
 #include <stdexcept>
 #include <unordered_map>
 
-#include "talkface/core/lts_model_format.hpp"
-#include "talkface/core/phoneme.hpp"
+#include "talkface/core/text/lts_model_format.hpp"
+#include "talkface/core/text/phoneme.hpp"
 
 namespace talkface::lts_train {
 

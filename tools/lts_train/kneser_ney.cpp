@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "talkface/core/lts_model_format.hpp"
+#include "talkface/core/text/lts_model_format.hpp"
 
 namespace talkface::lts_train {
 namespace {

@@ -18,8 +18,8 @@
 #include "dictionary.hpp"
 #include "graphone_aligner.hpp"
 #include "kneser_ney.hpp"
-#include "talkface/core/lts_model_format.hpp"
-#include "talkface/core/phoneme.hpp"
+#include "talkface/core/text/lts_model_format.hpp"
+#include "talkface/core/text/phoneme.hpp"
 
 namespace talkface::lts_train {
 namespace {

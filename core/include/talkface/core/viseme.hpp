@@ -8,7 +8,7 @@
 #include <optional>
 #include <string_view>
 
-#include "talkface/core/phoneme.hpp"
+#include "talkface/core/text/phoneme.hpp"
 
 namespace talkface::core {
 

@@ -1,0 +1,69 @@
+#pragma once
+/// \file lexicon.hpp
+/// The pronunciation lexicon: CMUdict compiled at build time (tools/lexicon_compile) into a
+/// compact, sorted binary form that loads with one read and is searched in place.
+///
+/// Binary layout (all integers little-endian u32, arrays packed, no padding):
+///   magic "TFLX", version (1), word_count W, pron_count P, string_bytes S, phone_bytes F
+///   word_offset[W + 1]   byte offsets into the string pool; words sorted bytewise, lower case
+///   pron_first[W + 1]    index of each word's first pronunciation; variants follow in order
+///   pron_offset[P + 1]   byte offsets into the phone pool
+///   strings[S]           the words, not terminated
+///   phones[F]            one byte per phoneme (the Phoneme enum value)
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "talkface/core/text/phoneme.hpp"
+#include "talkface/core/result.hpp"
+
+namespace talkface::core {
+
+/// One pronunciation: a view into the lexicon's memory, valid while the Lexicon lives.
+using Pronunciation = std::span<const Phoneme>;
+
+/// A loaded lexicon. Immutable; lookups are thread-safe and allocate nothing.
+class Lexicon {
+ public:
+  static constexpr std::uint32_t kVersion = 1;
+
+  /// Validates and adopts compiled lexicon bytes. `name` (the file's path) labels errors.
+  static Result<Lexicon> from_bytes(std::vector<std::uint8_t> bytes, std::string_view name);
+
+  /// Serialises (word, pronunciations) entries into the binary form. Entries need not be
+  /// sorted; words are lower-cased; a word given twice keeps the variants of both in order.
+  static std::vector<std::uint8_t> compile(
+      const std::vector<std::pair<std::string, std::vector<std::vector<Phoneme>>>>& entries);
+
+  /// All pronunciations of a word, the dictionary's default first; empty if unknown.
+  /// Case-insensitive for ASCII letters; the curly apostrophe is not folded here (the text
+  /// normaliser does that).
+  std::vector<Pronunciation> lookup(std::string_view word) const;
+
+  /// The default (first) pronunciation, or an empty span if the word is unknown.
+  Pronunciation first(std::string_view word) const;
+
+  bool contains(std::string_view word) const { return find(word) >= 0; }
+  std::size_t word_count() const { return word_count_; }
+  std::size_t pronunciation_count() const { return pron_count_; }
+
+ private:
+  Lexicon() = default;
+  long find(std::string_view word) const;  // index of the word, or -1
+  std::string_view word_at(std::size_t i) const;
+  Pronunciation pron_at(std::size_t p) const;
+
+  std::vector<std::uint8_t> bytes_;
+  std::uint32_t word_count_ = 0;
+  std::uint32_t pron_count_ = 0;
+  std::size_t word_offset_at_ = 0;  // byte positions of the arrays inside bytes_
+  std::size_t pron_first_at_ = 0;
+  std::size_t pron_offset_at_ = 0;
+  std::size_t strings_at_ = 0;
+  std::size_t phones_at_ = 0;
+};
+
+}  // namespace talkface::core
