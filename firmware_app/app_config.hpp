@@ -28,7 +28,7 @@ struct AppConfig {
   bool input_hid = true;
   bool input_gpio = true;
   bool input_stdin = false;
-  std::string layout = "us";       ///< XKB layout name
+  std::string layout = "us";  ///< XKB layout name
   std::string layout_variant;
   int repeat_delay_ms = 500;
   int repeat_rate_hz = 30;
@@ -57,7 +57,8 @@ struct AppConfig {
 
 /// Parses config text over `base` (defaults, or an earlier file). `name` labels errors.
 /// Every error found is reported, one per line of the message.
-core::Result<AppConfig> parse_config(std::string_view text, std::string_view name, AppConfig base = {});
+core::Result<AppConfig> parse_config(std::string_view text, std::string_view name,
+                                     AppConfig base = {});
 
 /// Parses a comma-separated input list ("hid,gpio,stdin") into the config.
 core::Status parse_input_list(std::string_view list, AppConfig& config);

@@ -19,8 +19,8 @@ namespace {
 
 namespace pf = platform::face;
 
-void print_report(const core::FaceModel& face, const core::FaceMesh& mesh, const pf::FaceLoadReport& report,
-                  bool all_points) {
+void print_report(const core::FaceModel& face, const core::FaceMesh& mesh,
+                  const pf::FaceLoadReport& report, bool all_points) {
   std::printf("face: %s (%s)\n", face.name.c_str(), report.manifest_path.c_str());
   std::printf("keys: %zu:", face.keys.size());
   for (const auto& k : face.keys) std::printf(" %s", k.name.c_str());
@@ -31,24 +31,28 @@ void print_report(const core::FaceModel& face, const core::FaceMesh& mesh, const
   using FP = core::FeaturePoint;
   for (const auto& k : face.keys) {
     auto p = [&](FP f) { return k.points[std::size_t(f)]; };
-    std::printf("  %-6s %8.1f %8.1f %8.1f %8.1f\n", k.name.c_str(), double(p(FP::MouthRight).x - p(FP::MouthLeft).x),
+    std::printf("  %-6s %8.1f %8.1f %8.1f %8.1f\n", k.name.c_str(),
+                double(p(FP::MouthRight).x - p(FP::MouthLeft).x),
                 double(p(FP::LowerLipTop).y - p(FP::UpperLipBottom).y),
                 double(p(FP::LowerLipBottom).y - p(FP::UpperLipTop).y), double(p(FP::Chin).y));
     if (all_points)
       for (int i = 0; i < core::kFeaturePointCount; ++i)
-        std::printf("         %-17s %7.1f %7.1f\n", std::string(core::feature_point_label(FP(i))).c_str(),
+        std::printf("         %-17s %7.1f %7.1f\n",
+                    std::string(core::feature_point_label(FP(i))).c_str(),
                     double(k.points[std::size_t(i)].x), double(k.points[std::size_t(i)].y));
   }
   const auto& g = face.grid;
   const auto& r = mesh.mouth;
-  std::printf("face grid: %dx%d cells of %.1fx%.1f px\n", g.face_cols, g.face_rows, double(face.width()) / g.face_cols,
-              double(face.height()) / g.face_rows);
-  std::printf("mouth-grid region: x %.1f..%.1f, y %.1f..%.1f (%.1fx%.1f px), %dx%d cells of %.1fx%.1f px\n",
-              double(r.x0), double(r.x1), double(r.y0), double(r.y1), double(r.x1 - r.x0), double(r.y1 - r.y0),
-              g.mouth_cols, g.mouth_rows, double(r.x1 - r.x0) / g.mouth_cols, double(r.y1 - r.y0) / g.mouth_rows);
+  std::printf("face grid: %dx%d cells of %.1fx%.1f px\n", g.face_cols, g.face_rows,
+              double(face.width()) / g.face_cols, double(face.height()) / g.face_rows);
+  std::printf(
+      "mouth-grid region: x %.1f..%.1f, y %.1f..%.1f (%.1fx%.1f px), %dx%d cells of %.1fx%.1f px\n",
+      double(r.x0), double(r.x1), double(r.y0), double(r.y1), double(r.x1 - r.x0),
+      double(r.y1 - r.y0), g.mouth_cols, g.mouth_rows, double(r.x1 - r.x0) / g.mouth_cols,
+      double(r.y1 - r.y0) / g.mouth_rows);
   std::printf("mesh: %d nodes, %d triangles\n", mesh.node_count(), mesh.triangle_count());
-  std::printf("fold-overs: %d of %d ordered transitions (warp %s)\n", report.fold_overs, report.transitions_checked,
-              core::describe(core::WarpSettings{}).c_str());
+  std::printf("fold-overs: %d of %d ordered transitions (warp %s)\n", report.fold_overs,
+              report.transitions_checked, core::describe(core::WarpSettings{}).c_str());
 }
 
 }  // namespace
@@ -58,7 +62,8 @@ int cmd_check_face(int argc, char** argv) {
   std::string dir, sheet_path;
   bool all_points = false;
   app.add_option("DIR", dir, "Face folder (holding face.json) or the face.json itself")->required();
-  app.add_option("--contact-sheet", sheet_path, "Write a PNG of every key with its points and meshes");
+  app.add_option("--contact-sheet", sheet_path,
+                 "Write a PNG of every key with its points and meshes");
   app.add_flag("--points", all_points, "Print every feature point of every key");
   try {
     app.parse(argc, argv);
@@ -69,8 +74,8 @@ int cmd_check_face(int argc, char** argv) {
   const pf::FaceLoadReport report = pf::load_face_report(dir);
   if (!report.face) {
     for (const auto& e : report.errors) std::fprintf(stderr, "error: %s\n", e.text().c_str());
-    std::fprintf(stderr, "check-face: %s: %zu error%s\n", report.manifest_path.c_str(), report.errors.size(),
-                 report.errors.size() == 1 ? "" : "s");
+    std::fprintf(stderr, "check-face: %s: %zu error%s\n", report.manifest_path.c_str(),
+                 report.errors.size(), report.errors.size() == 1 ? "" : "s");
     return kExitBadFace;
   }
   const core::FaceModel& face = *report.face;
@@ -96,7 +101,8 @@ int cmd_check_face(int argc, char** argv) {
       std::fprintf(stderr, "check-face: %s\n", st.error.message.c_str());
       return kExitOutput;
     }
-    std::printf("contact sheet: %s (%dx%d)\n", sheet_path.c_str(), sheet.value().width, sheet.value().height);
+    std::printf("contact sheet: %s (%dx%d)\n", sheet_path.c_str(), sheet.value().width,
+                sheet.value().height);
   }
   std::printf("ok\n");
   return kExitOk;

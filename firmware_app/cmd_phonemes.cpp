@@ -8,8 +8,9 @@
 namespace talkface::app {
 
 int cmd_phonemes(int argc, char** argv) {
-  CLI::App app{"Print the phonemes of each word of TEXT: word, phonemes, source (dict, lts or spelled)",
-               "talkface phonemes"};
+  CLI::App app{
+      "Print the phonemes of each word of TEXT: word, phonemes, source (dict, lts or spelled)",
+      "talkface phonemes"};
   TextInput in;
   in.add_to(app);
   try {
@@ -25,7 +26,8 @@ int cmd_phonemes(int argc, char** argv) {
     for (std::size_t i = 0; i < w.phonemes.size(); ++i)
       std::printf("%s%.*s", i ? " " : "", int(core::phoneme_name(w.phonemes[i]).size()),
                   core::phoneme_name(w.phonemes[i]).data());
-    std::printf("\t%.*s\n", int(core::source_name(w.source).size()), core::source_name(w.source).data());
+    std::printf("\t%.*s\n", int(core::source_name(w.source).size()),
+                core::source_name(w.source).data());
   }
   return kExitOk;
 }

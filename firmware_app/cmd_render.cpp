@@ -1,5 +1,6 @@
 // talkface render --text TEXT --out FILE.y4m [--size WxH] [--fps N] [--face DIR]
-//                 [--contact-sheet FILE.png] [--png-dir DIR] [--renderer gles2|cpu] [--fit fit|fill]
+//                 [--contact-sheet FILE.png] [--png-dir DIR] [--renderer gles2|cpu] [--fit
+//                 fit|fill]
 //
 // Renders an utterance headless at a fixed frame rate. Frame i shows time i / fps (never a
 // clock), the frame count is ceil(duration * fps), and both renderers are integer- or
@@ -46,8 +47,8 @@ struct RenderArgs {
 bool parse_size(const std::string& s, int& w, int& h) {
   char x = 0;
   char extra = 0;
-  return std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &extra) == 3 && (x == 'x' || x == 'X') && w > 0 &&
-         h > 0 && w <= 8192 && h <= 8192;
+  return std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &extra) == 3 && (x == 'x' || x == 'X') &&
+         w > 0 && h > 0 && w <= 8192 && h <= 8192;
 }
 
 /// Frames of a track of `duration` seconds at `fps`: ceil(duration * fps), at least 1. The
@@ -65,7 +66,8 @@ std::string tile_label(double t, const core::TrackSample& s) {
   if (s.a == s.b || s.c <= 0.0f || s.c >= 1.0f)
     std::snprintf(buf, sizeof buf, "%.2f s  %s", t, shown.c_str());
   else
-    std::snprintf(buf, sizeof buf, "%.2f s  %s (%s>%s %.2f)", t, shown.c_str(), a.c_str(), b.c_str(), double(s.c));
+    std::snprintf(buf, sizeof buf, "%.2f s  %s (%s>%s %.2f)", t, shown.c_str(), a.c_str(),
+                  b.c_str(), double(s.c));
   return buf;
 }
 
@@ -78,15 +80,23 @@ int cmd_render(int argc, char** argv) {
   RenderArgs a;
   app.add_option("--out", a.out, "Output video (YUV4MPEG2, plays in mpv and ffplay)")->required();
   app.add_option("--size", a.size, "Output size WxH")->capture_default_str();
-  app.add_option("--fps", a.fps, "Frames per second")->check(CLI::Range(1, 240))->capture_default_str();
+  app.add_option("--fps", a.fps, "Frames per second")
+      ->check(CLI::Range(1, 240))
+      ->capture_default_str();
   app.add_option("--face", a.face_dir, "Face folder (default: the generated default face)");
-  app.add_option("--contact-sheet", a.contact_sheet, "Also write a PNG of sampled frames labelled with time and viseme");
-  app.add_option("--sheet-tiles", a.sheet_tiles, "Frames on the contact sheet")->check(CLI::Range(1, 400))->capture_default_str();
+  app.add_option("--contact-sheet", a.contact_sheet,
+                 "Also write a PNG of sampled frames labelled with time and viseme");
+  app.add_option("--sheet-tiles", a.sheet_tiles, "Frames on the contact sheet")
+      ->check(CLI::Range(1, 400))
+      ->capture_default_str();
   app.add_option("--png-dir", a.png_dir, "Also write every frame as DIR/frame_00000.png ...");
-  app.add_option("--renderer", a.renderer, "gles2 (headless EGL) or cpu (reference renderer, no EGL)")
-      ->check(CLI::IsMember({"gles2", "cpu"}))->capture_default_str();
+  app.add_option("--renderer", a.renderer,
+                 "gles2 (headless EGL) or cpu (reference renderer, no EGL)")
+      ->check(CLI::IsMember({"gles2", "cpu"}))
+      ->capture_default_str();
   app.add_option("--fit", a.fit, "fit: whole face visible; fill: target covered, face cropped")
-      ->check(CLI::IsMember({"fit", "fill"}))->capture_default_str();
+      ->check(CLI::IsMember({"fit", "fill"}))
+      ->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -94,7 +104,8 @@ int cmd_render(int argc, char** argv) {
   }
   platform::render::SourceOptions so;
   if (!parse_size(a.size, so.width, so.height)) {
-    std::fprintf(stderr, "talkface render: --size %s: expected WxH, e.g. 1280x720\n", a.size.c_str());
+    std::fprintf(stderr, "talkface render: --size %s: expected WxH, e.g. 1280x720\n",
+                 a.size.c_str());
     return kExitUsage;
   }
   so.fit = a.fit == "fill" ? platform::render::FitMode::Fill : platform::render::FitMode::Fit;
@@ -109,12 +120,14 @@ int cmd_render(int argc, char** argv) {
   lo.check_fold_overs = false;  // the bank below counts folds of what is actually drawn
   auto face = platform::face::load_face(face_dir, lo);
   if (!face) {
-    std::fprintf(stderr, "talkface render: face %s:\n%s\n", face_dir.c_str(), face.error().message.c_str());
+    std::fprintf(stderr, "talkface render: face %s:\n%s\n", face_dir.c_str(),
+                 face.error().message.c_str());
     return kExitData;
   }
   auto prepared = platform::render::prepare_face(std::move(face.value()));
   if (!prepared) {
-    std::fprintf(stderr, "talkface render: face %s: %s\n", face_dir.c_str(), prepared.error().message.c_str());
+    std::fprintf(stderr, "talkface render: face %s: %s\n", face_dir.c_str(),
+                 prepared.error().message.c_str());
     return kExitData;
   }
   const platform::render::RenderFace& rf = prepared.value();
@@ -126,7 +139,8 @@ int cmd_render(int argc, char** argv) {
       return kExitData;
     }
 
-  auto source = a.renderer == "cpu" ? platform::render::make_cpu_source(rf, so) : platform::render::make_gl_source(rf, so);
+  auto source = a.renderer == "cpu" ? platform::render::make_cpu_source(rf, so)
+                                    : platform::render::make_gl_source(rf, so);
   if (!source) {
     std::fprintf(stderr, "talkface render: %s\n", source.error().message.c_str());
     return a.renderer == "cpu" ? kExitFailure : kExitDisplay;
@@ -134,9 +148,12 @@ int cmd_render(int argc, char** argv) {
   platform::render::FrameSource& src = *source.value();
 
   const int frames = frame_count(track.duration(), a.fps);
-  std::fprintf(stderr, "render: face %s (%zu keys, %dx%d, %d folds), %s\nrender: %dx%d at %d fps, %.3f s, %d frames -> %s\n",
-               face_dir.c_str(), rf.face.keys.size(), rf.face.width(), rf.face.height(), rf.bank.folds(),
-               src.description().c_str(), so.width, so.height, a.fps, track.duration(), frames, a.out.c_str());
+  std::fprintf(stderr,
+               "render: face %s (%zu keys, %dx%d, %d folds), %s\nrender: %dx%d at %d fps, %.3f s, "
+               "%d frames -> %s\n",
+               face_dir.c_str(), rf.face.keys.size(), rf.face.width(), rf.face.height(),
+               rf.bank.folds(), src.description().c_str(), so.width, so.height, a.fps,
+               track.duration(), frames, a.out.c_str());
 
   auto video = platform::video::Y4mWriter::open(a.out, so.width, so.height, a.fps);
   if (!video) {
@@ -147,7 +164,8 @@ int cmd_render(int argc, char** argv) {
     std::error_code ec;
     std::filesystem::create_directories(a.png_dir, ec);
     if (ec) {
-      std::fprintf(stderr, "talkface render: %s: cannot create folder: %s\n", a.png_dir.c_str(), ec.message().c_str());
+      std::fprintf(stderr, "talkface render: %s: cannot create folder: %s\n", a.png_dir.c_str(),
+                   ec.message().c_str());
       return kExitOutput;
     }
   }
@@ -162,10 +180,12 @@ int cmd_render(int argc, char** argv) {
     }
     painter.emplace(std::move(p.value()));
     const int tiles = std::min(a.sheet_tiles, frames);
-    sheet = std::make_unique<platform::video::ContactSheet>(*painter, tiles <= 12 ? std::min(tiles, 4) : 6, 200);
+    sheet = std::make_unique<platform::video::ContactSheet>(
+        *painter, tiles <= 12 ? std::min(tiles, 4) : 6, 200);
     // Evenly spaced frames, the first and the last included.
     for (int i = 0; i < tiles; ++i)
-      sheet_frames.push_back(tiles == 1 ? 0 : int((std::int64_t(i) * (frames - 1) + (tiles - 1) / 2) / (tiles - 1)));
+      sheet_frames.push_back(
+          tiles == 1 ? 0 : int((std::int64_t(i) * (frames - 1) + (tiles - 1) / 2) / (tiles - 1)));
   }
 
   const bool progress = isatty(STDERR_FILENO) != 0;
@@ -176,27 +196,34 @@ int cmd_render(int argc, char** argv) {
   for (int i = 0; i < frames; ++i) {
     const double t = double(i) / double(a.fps);
     const core::TrackSample s = track.sample(t);
-    const core::FrameState fs{std::uint16_t(key_of_viseme[std::size_t(s.a)]),
-                              std::uint16_t(key_of_viseme[std::size_t(s.b)]),
-                              std::uint16_t(std::lround(std::clamp(s.c, 0.0f, 1.0f) * float(core::kQ15One)))};
+    const core::FrameState fs{
+        std::uint16_t(key_of_viseme[std::size_t(s.a)]),
+        std::uint16_t(key_of_viseme[std::size_t(s.b)]),
+        std::uint16_t(std::lround(std::clamp(s.c, 0.0f, 1.0f) * float(core::kQ15One)))};
     if (!sampler.describe(fs, desc)) {
-      std::fprintf(stderr, "%stalkface render: frame %d: the sampler refused keys %d, %d at c = %.3f\n",
+      std::fprintf(stderr,
+                   "%stalkface render: frame %d: the sampler refused keys %d, %d at c = %.3f\n",
                    progress ? "\n" : "", i, int(fs.key_a), int(fs.key_b), double(s.c));
       return kExitFailure;
     }
     if (auto st = src.render(desc, frame); !st) {
-      std::fprintf(stderr, "%stalkface render: frame %d: %s\n", progress ? "\n" : "", i, st.error.message.c_str());
+      std::fprintf(stderr, "%stalkface render: frame %d: %s\n", progress ? "\n" : "", i,
+                   st.error.message.c_str());
       return a.renderer == "cpu" ? kExitFailure : kExitDisplay;
     }
     if (auto st = video.value().write_frame(frame); !st) {
-      std::fprintf(stderr, "%stalkface render: %s\n", progress ? "\n" : "", st.error.message.c_str());
+      std::fprintf(stderr, "%stalkface render: %s\n", progress ? "\n" : "",
+                   st.error.message.c_str());
       return kExitOutput;
     }
     if (!a.png_dir.empty()) {
       char name[32];
       std::snprintf(name, sizeof name, "frame_%05d.png", i);
-      if (auto st = platform::video::write_png((std::filesystem::path(a.png_dir) / name).string(), frame); !st) {
-        std::fprintf(stderr, "%stalkface render: %s\n", progress ? "\n" : "", st.error.message.c_str());
+      if (auto st =
+              platform::video::write_png((std::filesystem::path(a.png_dir) / name).string(), frame);
+          !st) {
+        std::fprintf(stderr, "%stalkface render: %s\n", progress ? "\n" : "",
+                     st.error.message.c_str());
         return kExitOutput;
       }
     }

@@ -5,6 +5,8 @@
 //                [--gpio-chip C] [--gpio-line L] [--face DIR] [--wpm N]
 //                [--script FILE] [--out FILE.y4m] [--size WxH] [--fps N] [--renderer gles2|cpu]
 //                [--dump-frames DIR] [--dump-every N] [--stats SECONDS]
+#include <time.h>
+#include <unistd.h>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -13,8 +15,6 @@
 #include <optional>
 #include <string>
 #include <system_error>
-#include <time.h>
-#include <unistd.h>
 
 #include "app_config.hpp"
 #include "caption/caption_painter.hpp"
@@ -81,10 +81,11 @@ void print_stats(long frame, double t, bool gl) {
   const std::string errors = platform::gl::take_gl_errors();
   const auto c = platform::gl::count_gl_objects();
   std::fprintf(stderr,
-               "stats: frame %ld t %.2f rss_kb %ld gl_errors %s gl_objects %d (textures %d buffers %d framebuffers %d "
+               "stats: frame %ld t %.2f rss_kb %ld gl_errors %s gl_objects %d (textures %d buffers "
+               "%d framebuffers %d "
                "renderbuffers %d shaders %d programs %d)\n",
-               frame, t, rss_kb, errors.empty() ? "none" : errors.c_str(), c.total(), c.textures, c.buffers,
-               c.framebuffers, c.renderbuffers, c.shaders, c.programs);
+               frame, t, rss_kb, errors.empty() ? "none" : errors.c_str(), c.total(), c.textures,
+               c.buffers, c.framebuffers, c.renderbuffers, c.shaders, c.programs);
 }
 
 core::Result<AppConfig> load_config(const RunArgs& a) {
@@ -98,9 +99,11 @@ core::Result<AppConfig> load_config(const RunArgs& a) {
     if (!parsed) return parsed.error();
     c = std::move(parsed.value());
   }
-  if (!a.display.empty()) c.display = a.display == "kms" ? DisplayBackend::Kms : DisplayBackend::Headless;
+  if (!a.display.empty())
+    c.display = a.display == "kms" ? DisplayBackend::Kms : DisplayBackend::Headless;
   if (!a.input.empty()) {
-    if (auto st = parse_input_list(a.input, c); !st) return core::Error{"--input: " + st.error.message};
+    if (auto st = parse_input_list(a.input, c); !st)
+      return core::Error{"--input: " + st.error.message};
   } else if (!a.script.empty()) {
     c.input_hid = c.input_gpio = c.input_stdin = false;  // a script run is reproducible: no devices
   }
@@ -117,7 +120,8 @@ platform::input::InputConfig input_config(const AppConfig& c) {
   ic.hid = c.input_hid;
   ic.gpio = c.input_gpio;
   ic.stdin_lines = c.input_stdin;
-  ic.hid_config.layout = c.layout_variant.empty() ? c.layout : c.layout + "(" + c.layout_variant + ")";
+  ic.hid_config.layout =
+      c.layout_variant.empty() ? c.layout : c.layout + "(" + c.layout_variant + ")";
   ic.hid_config.repeat.delay = c.repeat_delay_ms / 1000.0;
   ic.hid_config.repeat.rate = c.repeat_rate_hz;
   ic.gpio_config.chip = c.gpio_chip;
@@ -171,7 +175,8 @@ struct Kiosk {
     service.alive(now);
     if (said_mode == mode) return;
     said_mode = mode;
-    service.status(std::string(mode_name(mode)) + ", " + std::to_string(state->spoken_count()) + " said");
+    service.status(std::string(mode_name(mode)) + ", " + std::to_string(state->spoken_count()) +
+                   " said");
   }
   // READY=1 with what the kiosk shows; the next frame puts the mode back in the status line.
   void ready(const std::string& what) {
@@ -192,14 +197,16 @@ int run_headless(Kiosk& k, const RunArgs& a) {
     std::fprintf(stderr, "talkface run: --size %s: expected WxH, e.g. 1280x720\n", a.size.c_str());
     return kExitUsage;
   }
-  so.fit = k.config.fit == FitMode::Fill ? platform::render::FitMode::Fill : platform::render::FitMode::Fit;
+  so.fit = k.config.fit == FitMode::Fill ? platform::render::FitMode::Fill
+                                         : platform::render::FitMode::Fit;
   auto source = a.renderer == "cpu" ? platform::render::make_cpu_source(k.face.face, so)
                                     : platform::render::make_gl_source(k.face.face, so);
   if (!source) {
     std::fprintf(stderr, "talkface run: %s\n", source.error().message.c_str());
     return kExitDisplay;
   }
-  auto caption = platform::caption::CaptionPainter::create(k.config.font, k.config.font_px, so.width, so.height);
+  auto caption = platform::caption::CaptionPainter::create(k.config.font, k.config.font_px,
+                                                           so.width, so.height);
   if (!caption) {
     std::fprintf(stderr, "talkface run: %s\n", caption.error().message.c_str());
     return kExitData;
@@ -242,7 +249,8 @@ int run_headless(Kiosk& k, const RunArgs& a) {
       break;
     }
     if (k.script_end ? t >= *k.script_end
-                     : (k.script && k.script->finished() && t >= last_event + 1.0 && k.state->mode() == KioskMode::Idle))
+                     : (k.script && k.script->finished() && t >= last_event + 1.0 &&
+                        k.state->mode() == KioskMode::Idle))
       break;
     if (t >= a.max_seconds) {
       std::fprintf(stderr, "run: stopped at --max-seconds %.0f\n", a.max_seconds);
@@ -270,14 +278,16 @@ int run_headless(Kiosk& k, const RunArgs& a) {
     if (sheet && i % sheet_step == 0 && sheet->tile_count() < 120) {
       char label[64];
       std::snprintf(label, sizeof label, "%.2f s  %s  %s>%s", t, mode_name(f.mode),
-                    std::string(core::viseme_name(f.sample.a)).c_str(), std::string(core::viseme_name(f.sample.b)).c_str());
+                    std::string(core::viseme_name(f.sample.a)).c_str(),
+                    std::string(core::viseme_name(f.sample.b)).c_str());
       (void)sheet->add(frame, label);
     }
   }
   if (sheet && sheet->tile_count() > 0) {
     auto img = sheet->compose();
     if (!img || !platform::video::write_png(a.contact_sheet, img.value())) {
-      std::fprintf(stderr, "talkface run: %s: contact sheet not written\n", a.contact_sheet.c_str());
+      std::fprintf(stderr, "talkface run: %s: contact sheet not written\n",
+                   a.contact_sheet.c_str());
       return kExitOutput;
     }
   }
@@ -286,9 +296,11 @@ int run_headless(Kiosk& k, const RunArgs& a) {
     return kExitOutput;
   }
   if (stats_step > 0) print_stats(i, double(i) / double(a.fps), a.renderer == "gles2");
-  std::fprintf(stderr, "run: %ld frames, %zu utterances said, %zu dropped, %llu input events dropped -> %s\n", i,
-               k.state->spoken_count(), k.state->dropped(), static_cast<unsigned long long>(k.hub->dropped()),
-               a.out.c_str());
+  std::fprintf(
+      stderr,
+      "run: %ld frames, %zu utterances said, %zu dropped, %llu input events dropped -> %s\n", i,
+      k.state->spoken_count(), k.state->dropped(),
+      static_cast<unsigned long long>(k.hub->dropped()), a.out.c_str());
   return kExitOk;
 }
 
@@ -298,7 +310,8 @@ int run_kms(Kiosk& k, const RunArgs& a) {
   if (!k.config.mode.empty()) {
     auto m = platform::display::parse_mode_request(k.config.mode);
     if (!m) {
-      std::fprintf(stderr, "talkface run: mode '%s': %s\n", k.config.mode.c_str(), m.error().message.c_str());
+      std::fprintf(stderr, "talkface run: mode '%s': %s\n", k.config.mode.c_str(),
+                   m.error().message.c_str());
       return kExitUsage;
     }
     ko.mode = m.value();
@@ -310,7 +323,8 @@ int run_kms(Kiosk& k, const RunArgs& a) {
   }
   platform::gl::RendererOptions ro;
   ro.fit = k.config.fit == FitMode::Fill ? platform::gl::FitMode::Fill : platform::gl::FitMode::Fit;
-  auto renderer = platform::gl::Gles2Renderer::create(k.face.face.face, k.face.face.mesh, k.face.face.bank, ro);
+  auto renderer =
+      platform::gl::Gles2Renderer::create(k.face.face.face, k.face.face.mesh, k.face.face.bank, ro);
   if (!renderer) {
     std::fprintf(stderr, "talkface run: %s\n", renderer.error().message.c_str());
     return kExitDisplay;
@@ -334,7 +348,8 @@ int run_kms(Kiosk& k, const RunArgs& a) {
       return kExitOutput;
     }
     dump.emplace(std::move(d.value()));
-    std::fprintf(stderr, "run: dumping every %d. frame into %s\n", a.dump_every, a.dump_frames.c_str());
+    std::fprintf(stderr, "run: dumping every %d. frame into %s\n", a.dump_every,
+                 a.dump_frames.c_str());
   }
   core::FrameSampler sampler(k.face.face.bank);
   core::FrameDescription desc;
@@ -346,17 +361,20 @@ int run_kms(Kiosk& k, const RunArgs& a) {
     const KioskFrame f = k.state->frame(t);
     if (!sampler.describe(k.face.state(f.sample, f.blink), desc)) {
       ++refused;  // counted, not logged per frame; the face is drawn at rest instead
-      sampler.describe(core::FrameState{std::uint16_t(k.face.key_of_viseme[std::size_t(core::Viseme::CM)]),
-                                        std::uint16_t(k.face.key_of_viseme[std::size_t(core::Viseme::CM)]), 0},
-                       desc);
+      sampler.describe(
+          core::FrameState{std::uint16_t(k.face.key_of_viseme[std::size_t(core::Viseme::CM)]),
+                           std::uint16_t(k.face.key_of_viseme[std::size_t(core::Viseme::CM)]), 0},
+          desc);
     }
     renderer.value().draw(desc, ft.width, ft.height);
     if (caption.value().paint(caption_of(f))) overlay.value().upload(caption.value().image());
-    if (!caption.value().empty()) overlay.value().draw(0, caption.value().top(), ft.width, ft.height);
+    if (!caption.value().empty())
+      overlay.value().draw(0, caption.value().top(), ft.width, ft.height);
     if (dump) dump->frame(ft.index, t, f, ft.width, ft.height);
     k.frame_made(monotonic_s(), f.mode);
     // The callback of frame 1 runs after frame 0's flip: the face is on the screen.
-    if (ft.index == 1) k.ready("showing the face at " + std::to_string(w) + "x" + std::to_string(h));
+    if (ft.index == 1)
+      k.ready("showing the face at " + std::to_string(w) + "x" + std::to_string(h));
     return true;
   });
   const auto stats = display.value().stats();
@@ -366,13 +384,16 @@ int run_kms(Kiosk& k, const RunArgs& a) {
     std::fprintf(stderr, "run: stopped by a signal; restoring the display\n");
   }
   std::fprintf(stderr,
-               "run: %llu frames, %llu missed vblanks, %zu utterances said, %llu refused frames, %llu input events "
+               "run: %llu frames, %llu missed vblanks, %zu utterances said, %llu refused frames, "
+               "%llu input events "
                "dropped\n",
-               static_cast<unsigned long long>(stats.frames), static_cast<unsigned long long>(stats.missed_vblanks),
-               k.state->spoken_count(), static_cast<unsigned long long>(refused),
+               static_cast<unsigned long long>(stats.frames),
+               static_cast<unsigned long long>(stats.missed_vblanks), k.state->spoken_count(),
+               static_cast<unsigned long long>(refused),
                static_cast<unsigned long long>(k.hub->dropped()));
   if (dump)
-    std::fprintf(stderr, "run: %llu frames dumped, %llu failed\n", static_cast<unsigned long long>(dump->written()),
+    std::fprintf(stderr, "run: %llu frames dumped, %llu failed\n",
+                 static_cast<unsigned long long>(dump->written()),
                  static_cast<unsigned long long>(dump->failed()));
   if (!st) {
     std::fprintf(stderr, "talkface run: %s\n", st.error.message.c_str());
@@ -384,10 +405,13 @@ int run_kms(Kiosk& k, const RunArgs& a) {
 }  // namespace
 
 int cmd_run(int argc, char** argv) {
-  CLI::App app{"Run the kiosk: the face full screen, keyboards and a button as input", "talkface run"};
+  CLI::App app{"Run the kiosk: the face full screen, keyboards and a button as input",
+               "talkface run"};
   RunArgs a;
-  app.add_option("--config", a.config, std::string("Config file (default: ") + kDefaultConfigPath + " when it exists)");
-  app.add_option("--display", a.display, "kms (full screen) or headless (into --out)")->check(CLI::IsMember({"kms", "headless"}));
+  app.add_option("--config", a.config,
+                 std::string("Config file (default: ") + kDefaultConfigPath + " when it exists)");
+  app.add_option("--display", a.display, "kms (full screen) or headless (into --out)")
+      ->check(CLI::IsMember({"kms", "headless"}));
   app.add_option("--input", a.input, "Input sources, comma-separated: hid, gpio, stdin");
   app.add_option("--layout", a.layout, "Keyboard layout (XKB name: us, de, ...)");
   app.add_option("--gpio-chip", a.gpio_chip, "GPIO chip of the button: name, path or label");
@@ -398,16 +422,27 @@ int cmd_run(int argc, char** argv) {
   app.add_option("--script", a.script, "Headless: a timed input script to replay (docs/cli.md)");
   app.add_option("--out", a.out, "Headless: the Y4M video to write");
   app.add_option("--size", a.size, "Headless: frame size WxH")->capture_default_str();
-  app.add_option("--fps", a.fps, "Headless: frames per second")->check(CLI::Range(1, 240))->capture_default_str();
-  app.add_option("--renderer", a.renderer, "Headless: gles2 or cpu")->check(CLI::IsMember({"gles2", "cpu"}))->capture_default_str();
-  app.add_option("--contact-sheet", a.contact_sheet, "Headless: also write a PNG of frames every --sheet-every seconds");
+  app.add_option("--fps", a.fps, "Headless: frames per second")
+      ->check(CLI::Range(1, 240))
+      ->capture_default_str();
+  app.add_option("--renderer", a.renderer, "Headless: gles2 or cpu")
+      ->check(CLI::IsMember({"gles2", "cpu"}))
+      ->capture_default_str();
+  app.add_option("--contact-sheet", a.contact_sheet,
+                 "Headless: also write a PNG of frames every --sheet-every seconds");
   app.add_option("--sheet-every", a.sheet_every, "Headless: seconds between contact-sheet tiles")
-      ->check(CLI::Range(0.01, 60.0))->capture_default_str();
+      ->check(CLI::Range(0.01, 60.0))
+      ->capture_default_str();
   app.add_option("--max-seconds", a.max_seconds, "Headless: stop after this long at the latest")
-      ->check(CLI::Range(0.1, 1e7))->capture_default_str();
-  app.add_option("--dump-frames", a.dump_frames, "KMS: write the frames drawn as PPMs (and frames.tsv) into DIR");
-  app.add_option("--dump-every", a.dump_every, "KMS: dump every Nth frame")->check(CLI::Range(1, 100000))->capture_default_str();
-  app.add_option("--stats", a.stats_every, "Headless: print resident memory, GL errors and GL objects every SECONDS")
+      ->check(CLI::Range(0.1, 1e7))
+      ->capture_default_str();
+  app.add_option("--dump-frames", a.dump_frames,
+                 "KMS: write the frames drawn as PPMs (and frames.tsv) into DIR");
+  app.add_option("--dump-every", a.dump_every, "KMS: dump every Nth frame")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  app.add_option("--stats", a.stats_every,
+                 "Headless: print resident memory, GL errors and GL objects every SECONDS")
       ->check(CLI::Range(0.0, 1e6));
   try {
     app.parse(argc, argv);
@@ -433,8 +468,9 @@ int cmd_run(int argc, char** argv) {
     return kExitData;
   }
   k.face = std::move(face.value());
-  std::fprintf(stderr, "run: face %s (%zu keys%s), %zu-word lexicon\n", k.face.dir.c_str(), k.face.face.face.keys.size(),
-               k.face.blink_key >= 0 ? ", blinks" : "", k.speech.lexicon().word_count());
+  std::fprintf(stderr, "run: face %s (%zu keys%s), %zu-word lexicon\n", k.face.dir.c_str(),
+               k.face.face.face.keys.size(), k.face.blink_key >= 0 ? ", blinks" : "",
+               k.speech.lexicon().word_count());
 
   core::NormalizeOptions norm;
   norm.max_chars = std::size_t(k.config.max_chars);
@@ -469,7 +505,8 @@ int cmd_run(int argc, char** argv) {
   if (k.config.display == DisplayBackend::Headless) return run_headless(k, a);
   const int code = run_kms(k, a);
   if (code == kExitDisplay && k.config.headless_fallback && !a.out.empty()) {
-    std::fprintf(stderr, "run: no KMS display; headless_fallback is on: rendering into %s\n", a.out.c_str());
+    std::fprintf(stderr, "run: no KMS display; headless_fallback is on: rendering into %s\n",
+                 a.out.c_str());
     return run_headless(k, a);
   }
   return code;

@@ -24,7 +24,9 @@ int cmd_track(int argc, char** argv) {
   TextInput in;
   in.add_to(app);
   std::string format = "json";
-  app.add_option("--format", format, "Output format")->check(CLI::IsMember({"json", "tsv"}))->capture_default_str();
+  app.add_option("--format", format, "Output format")
+      ->check(CLI::IsMember({"json", "tsv"}))
+      ->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -38,13 +40,15 @@ int cmd_track(int argc, char** argv) {
   if (format == "tsv") {
     std::printf("start\tend\tvalue\tphoneme\tword\n");
     for (const auto& c : track.cues())
-      std::printf("%.3f\t%.3f\t%s\t%s\t%s\n", ms(c.start), ms(c.end), sv(core::viseme_name(c.viseme)).c_str(),
+      std::printf("%.3f\t%.3f\t%s\t%s\t%s\n", ms(c.start), ms(c.end),
+                  sv(core::viseme_name(c.viseme)).c_str(),
                   c.phoneme ? sv(core::phoneme_name(*c.phoneme)).c_str() : "sil",
                   c.word >= 0 ? words[std::size_t(c.word)].text.c_str() : "");
     return kExitOk;
   }
   nlohmann::ordered_json out;
-  out["metadata"] = {{"soundFile", nullptr}, {"duration", ms(track.duration())}, {"wordsPerMinute", in.wpm}};
+  out["metadata"] = {
+      {"soundFile", nullptr}, {"duration", ms(track.duration())}, {"wordsPerMinute", in.wpm}};
   auto cues = nlohmann::ordered_json::array();
   for (const auto& c : track.cues()) {
     nlohmann::ordered_json j;

@@ -8,7 +8,8 @@ namespace talkface::app {
 
 std::string data_dir(const std::string& override_dir) {
   if (!override_dir.empty()) return override_dir;
-  if (const char* env = std::getenv("TALKFACE_DATA_DIR"); env != nullptr && *env != '\0') return env;
+  if (const char* env = std::getenv("TALKFACE_DATA_DIR"); env != nullptr && *env != '\0')
+    return env;
   // Running from a build tree: <build>/firmware_app/talkface next to <build>/assets.
   std::error_code ec;
   const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);

@@ -8,9 +8,12 @@
 namespace talkface::app {
 
 core::FrameState PlayableFace::state(const core::TrackSample& s, float blink) const {
-  auto q15 = [](float c) { return std::uint16_t(std::lround(std::clamp(c, 0.0f, 1.0f) * float(core::kQ15One))); };
+  auto q15 = [](float c) {
+    return std::uint16_t(std::lround(std::clamp(c, 0.0f, 1.0f) * float(core::kQ15One)));
+  };
   const int a = key_of_viseme[std::size_t(s.a)], b = key_of_viseme[std::size_t(s.b)];
-  if (blink > 0 && blink_key >= 0 && s.a == core::Viseme::CM && (s.b == core::Viseme::CM || s.c == 0.f))
+  if (blink > 0 && blink_key >= 0 && s.a == core::Viseme::CM &&
+      (s.b == core::Viseme::CM || s.c == 0.f))
     return {std::uint16_t(a), std::uint16_t(blink_key), q15(blink)};
   return {std::uint16_t(a), std::uint16_t(b), q15(s.c)};
 }
@@ -28,7 +31,8 @@ core::Result<PlayableFace> load_playable_face(const std::string& dir_in) {
   for (int v = 0; v < core::kVisemeCount; ++v) {
     p.key_of_viseme[std::size_t(v)] = platform::render::key_of(p.face.face, core::Viseme(v));
     if (p.key_of_viseme[std::size_t(v)] < 0)
-      return core::Error{"face " + p.dir + " has no key " + std::string(core::viseme_name(core::Viseme(v)))};
+      return core::Error{"face " + p.dir + " has no key " +
+                         std::string(core::viseme_name(core::Viseme(v)))};
   }
   p.blink_key = p.face.face.find_key("blink");
   return p;

@@ -8,9 +8,9 @@
 #include <string>
 
 #include "render/frame_source.hpp"
-#include "talkface/core/warp/frame_sampler.hpp"
 #include "talkface/core/result.hpp"
 #include "talkface/core/text/track.hpp"
+#include "talkface/core/warp/frame_sampler.hpp"
 
 namespace talkface::app {
 

@@ -42,15 +42,17 @@ void FrameDump::frame(std::uint64_t index, double t_s, const KioskFrame& f, int 
     rgb_[j + 1] = image_.pixels[i + 1];
     rgb_[j + 2] = image_.pixels[i + 2];
   }
-  if (std::fwrite(rgb_.data(), 1, rgb_.size(), f_out.get()) != rgb_.size() || std::fclose(f_out.release()) != 0) {
+  if (std::fwrite(rgb_.data(), 1, rgb_.size(), f_out.get()) != rgb_.size() ||
+      std::fclose(f_out.release()) != 0) {
     ++failed_;
     return;
   }
   ++written_;
-  std::fprintf(tsv_.get(), "%llu\t%.4f\t%s\t%s\t%s\t%.3f\t%.*s\t%.*s\n", static_cast<unsigned long long>(index), t_s,
-               mode_name(f.mode), std::string(core::viseme_name(f.sample.a)).c_str(),
-               std::string(core::viseme_name(f.sample.b)).c_str(), double(f.sample.c), int(f.typed.size()),
-               f.typed.data(), int(f.spoken.size()), f.spoken.data());
+  std::fprintf(tsv_.get(), "%llu\t%.4f\t%s\t%s\t%s\t%.3f\t%.*s\t%.*s\n",
+               static_cast<unsigned long long>(index), t_s, mode_name(f.mode),
+               std::string(core::viseme_name(f.sample.a)).c_str(),
+               std::string(core::viseme_name(f.sample.b)).c_str(), double(f.sample.c),
+               int(f.typed.size()), f.typed.data(), int(f.spoken.size()), f.spoken.data());
   std::fflush(tsv_.get());
 }
 

@@ -37,8 +37,8 @@ class FrameDump {
   std::string dir_;
   int every_ = 1;
   std::unique_ptr<std::FILE, FileCloser> tsv_;  ///< owned; one line a kept frame, flushed each
-  core::ImageRgba8 image_;                       ///< reused read-back buffer
-  std::vector<std::uint8_t> rgb_;                ///< reused PPM row buffer
+  core::ImageRgba8 image_;                      ///< reused read-back buffer
+  std::vector<std::uint8_t> rgb_;               ///< reused PPM row buffer
   std::uint64_t written_ = 0, failed_ = 0;
 };
 

@@ -75,7 +75,8 @@ void KioskState::submit(std::string text, double now) {
   }
   if (queue_.size() >= opt_.queue_capacity) {
     ++dropped_;
-    set_notice("Busy: " + std::to_string(opt_.queue_capacity) + " waiting, that one was dropped", now);
+    set_notice("Busy: " + std::to_string(opt_.queue_capacity) + " waiting, that one was dropped",
+               now);
     return;
   }
   queue_.push_back(std::move(text));
@@ -111,8 +112,7 @@ void KioskState::handle(const platform::InputEvent& e, double now) {
           typed_.clear();
           sync_typed();
           break;
-        default:
-          break;  // cursor movement is not offered: the caption edits at its end only
+        default: break;  // cursor movement is not offered: the caption edits at its end only
       }
       break;
     case Kind::Button: {
@@ -126,14 +126,14 @@ void KioskState::handle(const platform::InputEvent& e, double now) {
         typed_.clear();
         sync_typed();
         submit(std::move(text), now);
-      } else if ((a == ButtonAction::Repeat || a == ButtonAction::SayOrRepeat) && !last_said_.empty()) {
+      } else if ((a == ButtonAction::Repeat || a == ButtonAction::SayOrRepeat) &&
+                 !last_said_.empty()) {
         submit(last_said_, now);
       }
       break;
     }
     case Kind::DeviceAdded:
-    case Kind::DeviceRemoved:
-      break;  // the typed text is kept whatever the keyboards do
+    case Kind::DeviceRemoved: break;  // the typed text is kept whatever the keyboards do
   }
 }
 

@@ -25,13 +25,13 @@ const char* mode_name(KioskMode mode);
 /// What to draw at one instant. The views stay valid until the next call into KioskState.
 struct KioskFrame {
   KioskMode mode = KioskMode::Idle;
-  core::TrackSample sample;     ///< keys and blend of the speech track (CM at rest)
-  float blink = 0;              ///< 0..1: how far the eyes are closed (blink key weight)
-  std::string_view spoken;      ///< the utterance being said (Speaking)
-  std::string_view typed;       ///< the text being typed, shown with a cursor
-  bool cursor_on = false;       ///< the cursor's blink phase
-  std::string_view notice;      ///< a short message (dropped utterance, text limit), or empty
-  std::size_t queued = 0;       ///< utterances waiting
+  core::TrackSample sample;  ///< keys and blend of the speech track (CM at rest)
+  float blink = 0;           ///< 0..1: how far the eyes are closed (blink key weight)
+  std::string_view spoken;   ///< the utterance being said (Speaking)
+  std::string_view typed;    ///< the text being typed, shown with a cursor
+  bool cursor_on = false;    ///< the cursor's blink phase
+  std::string_view notice;   ///< a short message (dropped utterance, text limit), or empty
+  std::size_t queued = 0;    ///< utterances waiting
 };
 
 struct KioskOptions {

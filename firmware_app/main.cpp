@@ -28,10 +28,13 @@ const Command kCommands[] = {
 };
 
 void usage(std::FILE* to) {
-  std::fprintf(to, "usage: talkface <command> [options]   (talkface <command> --help for more)\n\ncommands:\n");
+  std::fprintf(
+      to,
+      "usage: talkface <command> [options]   (talkface <command> --help for more)\n\ncommands:\n");
   for (const auto& c : kCommands) std::fprintf(to, "  %-12s %s\n", c.name, c.summary);
-  std::fprintf(to, "\nexit codes: 0 ok, 1 failure, 2 usage, 3 data missing or corrupt, 4 display,\n"
-                   "            5 output not written, 6 face has errors\n");
+  std::fprintf(to,
+               "\nexit codes: 0 ok, 1 failure, 2 usage, 3 data missing or corrupt, 4 display,\n"
+               "            5 output not written, 6 face has errors\n");
 }
 
 }  // namespace

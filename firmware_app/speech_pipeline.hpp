@@ -8,10 +8,10 @@
 #include <string>
 #include <string_view>
 
+#include "talkface/core/result.hpp"
 #include "talkface/core/text/letter_to_sound.hpp"
 #include "talkface/core/text/lexicon.hpp"
 #include "talkface/core/text/phonemizer.hpp"
-#include "talkface/core/result.hpp"
 #include "talkface/core/text/text_normalizer.hpp"
 #include "talkface/core/text/timing_model.hpp"
 #include "talkface/core/text/track.hpp"

@@ -14,11 +14,15 @@ void TextInput::add_to(CLI::App& app, bool positional) {
     app.add_option("TEXT", text, "The text to say; '-' reads it from standard input")->required();
   else
     app.add_option("--text", text, "The text to say; '-' reads it from standard input")->required();
-  app.add_option("--data-dir", data_dir, "Folder with lexicon.bin and lts.bin (default: build tree or /usr/share/talkface)");
+  app.add_option(
+      "--data-dir", data_dir,
+      "Folder with lexicon.bin and lts.bin (default: build tree or /usr/share/talkface)");
   app.add_option("--max-chars", max_chars, "Longer text is cut at a word boundary")
-      ->check(CLI::Range(std::size_t(1), std::size_t(1000000)))->capture_default_str();
+      ->check(CLI::Range(std::size_t(1), std::size_t(1000000)))
+      ->capture_default_str();
   app.add_option("--wpm", wpm, "Speech rate in words per minute")
-      ->check(CLI::Range(60.0, 400.0))->capture_default_str();
+      ->check(CLI::Range(60.0, 400.0))
+      ->capture_default_str();
 }
 
 std::optional<SpokenText> TextInput::speak(const char* who, int& exit_code) const {
@@ -29,15 +33,17 @@ std::optional<SpokenText> TextInput::speak(const char* who, int& exit_code) cons
     return std::nullopt;
   }
   std::string input = text;
-  if (input == "-") input.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
+  if (input == "-")
+    input.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
   core::NormalizeOptions norm;
   norm.max_chars = max_chars;
   core::TimingOptions timing;
   timing.words_per_minute = wpm;
   SpokenText s = pipeline.value().speak(input, norm, timing);
   if (s.normalized.truncated)
-    std::fprintf(stderr, "%s: text of %zu characters cut at a word boundary before %zu (--max-chars)\n", who,
-                 s.normalized.input_chars, max_chars);
+    std::fprintf(stderr,
+                 "%s: text of %zu characters cut at a word boundary before %zu (--max-chars)\n",
+                 who, s.normalized.input_chars, max_chars);
   exit_code = kExitOk;
   return s;
 }

@@ -9,10 +9,9 @@ namespace {
 // Windows-1252 bytes 0x80-0x9F (the rest of the upper half equals Latin-1). Zero marks the
 // five undefined bytes.
 constexpr std::array<char16_t, 32> kCp1252High{
-    0x20AC, 0,      0x201A, 0x0192, 0x201E, 0x2026, 0x2020, 0x2021,
-    0x02C6, 0x2030, 0x0160, 0x2039, 0x0152, 0,      0x017D, 0,
-    0,      0x2018, 0x2019, 0x201C, 0x201D, 0x2022, 0x2013, 0x2014,
-    0x02DC, 0x2122, 0x0161, 0x203A, 0x0153, 0,      0x017E, 0x0178,
+    0x20AC, 0,      0x201A, 0x0192, 0x201E, 0x2026, 0x2020, 0x2021, 0x02C6, 0x2030, 0x0160,
+    0x2039, 0x0152, 0,      0x017D, 0,      0,      0x2018, 0x2019, 0x201C, 0x201D, 0x2022,
+    0x2013, 0x2014, 0x02DC, 0x2122, 0x0161, 0x203A, 0x0153, 0,      0x017E, 0x0178,
 };
 
 char32_t cp1252(unsigned char b) {
@@ -25,23 +24,23 @@ bool is_cont(unsigned char b) { return (b & 0xC0) == 0x80; }
 
 // U+00C0-U+00FF. nullptr: not a letter (× and ÷). Upper case is C0-DE, lower DF-FF.
 constexpr std::array<const char*, 64> kLatin1{
-    "a", "a", "a", "a", "a", "a", "ae", "c", "e", "e", "e", "e", "i", "i", "i", "i",         //
+    "a", "a", "a", "a", "a", "a", "ae", "c",     "e", "e", "e", "e", "i", "i", "i",  "i",   //
     "d", "n", "o", "o", "o", "o", "o",  nullptr, "o", "u", "u", "u", "u", "y", "th", "ss",  //
-    "a", "a", "a", "a", "a", "a", "ae", "c", "e", "e", "e", "e", "i", "i", "i", "i",         //
+    "a", "a", "a", "a", "a", "a", "ae", "c",     "e", "e", "e", "e", "i", "i", "i",  "i",   //
     "d", "n", "o", "o", "o", "o", "o",  nullptr, "o", "u", "u", "u", "u", "y", "th", "y",   //
 };
 
 // U+0100-U+017F, one entry per code point; case follows the block's pairing (see
 // latin_ext_a_upper).
 constexpr std::array<const char*, 128> kLatinExtA{
-    "a",  "a",  "a",  "a", "a", "a", "c", "c", "c", "c", "c", "c", "c",  "c",  "d", "d",  // 0100
-    "d",  "d",  "e",  "e", "e", "e", "e", "e", "e", "e", "e", "e", "g",  "g",  "g", "g",  // 0110
-    "g",  "g",  "g",  "g", "h", "h", "h", "h", "i", "i", "i", "i", "i",  "i",  "i", "i",  // 0120
-    "i",  "i",  "ij", "ij", "j", "j", "k", "k", "k", "l", "l", "l", "l",  "l",  "l", "l",  // 0130
-    "l",  "l",  "l",  "n", "n", "n", "n", "n", "n", "n", "ng", "ng", "o", "o", "o", "o",  // 0140
-    "o",  "o",  "oe", "oe", "r", "r", "r", "r", "r", "r", "s", "s", "s",  "s",  "s", "s",  // 0150
-    "s",  "s",  "t",  "t", "t", "t", "t", "t", "u", "u", "u", "u", "u",  "u",  "u", "u",  // 0160
-    "u",  "u",  "u",  "u", "w", "w", "y", "y", "y", "z", "z", "z", "z",  "z",  "z", "s",  // 0170
+    "a", "a", "a",  "a",  "a", "a", "c", "c", "c", "c", "c",  "c",  "c", "c", "d", "d",  // 0100
+    "d", "d", "e",  "e",  "e", "e", "e", "e", "e", "e", "e",  "e",  "g", "g", "g", "g",  // 0110
+    "g", "g", "g",  "g",  "h", "h", "h", "h", "i", "i", "i",  "i",  "i", "i", "i", "i",  // 0120
+    "i", "i", "ij", "ij", "j", "j", "k", "k", "k", "l", "l",  "l",  "l", "l", "l", "l",  // 0130
+    "l", "l", "l",  "n",  "n", "n", "n", "n", "n", "n", "ng", "ng", "o", "o", "o", "o",  // 0140
+    "o", "o", "oe", "oe", "r", "r", "r", "r", "r", "r", "s",  "s",  "s", "s", "s", "s",  // 0150
+    "s", "s", "t",  "t",  "t", "t", "t", "t", "u", "u", "u",  "u",  "u", "u", "u", "u",  // 0160
+    "u", "u", "u",  "u",  "w", "w", "y", "y", "y", "z", "z",  "z",  "z", "z", "z", "s",  // 0170
 };
 
 bool latin_ext_a_upper(char32_t c) {
@@ -100,9 +99,9 @@ std::vector<char32_t> decode_utf8_lossy(std::string_view bytes) {
 }
 
 LetterFold fold_letter(char32_t c) {
-  static constexpr std::array<const char*, 26> kAscii{
-      "a", "b", "c", "d", "e", "f", "g", "h", "i", "j", "k", "l", "m",
-      "n", "o", "p", "q", "r", "s", "t", "u", "v", "w", "x", "y", "z"};
+  static constexpr std::array<const char*, 26> kAscii{"a", "b", "c", "d", "e", "f", "g", "h", "i",
+                                                      "j", "k", "l", "m", "n", "o", "p", "q", "r",
+                                                      "s", "t", "u", "v", "w", "x", "y", "z"};
   if (c >= 'a' && c <= 'z') return {kAscii[c - 'a'], false};
   if (c >= 'A' && c <= 'Z') return {kAscii[c - 'A'], true};
   if (c >= 0xC0 && c <= 0xFF) {
@@ -112,13 +111,13 @@ LetterFold fold_letter(char32_t c) {
   }
   if (c >= 0x100 && c <= 0x17F) return {kLatinExtA[c - 0x100], latin_ext_a_upper(c)};
   switch (c) {
-    case 0xAA: return {"a", false};   // ª feminine ordinal indicator
-    case 0xBA: return {"o", false};   // º masculine ordinal indicator
-    case 0x192: return {"f", false};  // ƒ
-    case 0x218: return {"s", true};   // Ș
-    case 0x219: return {"s", false};  // ș
-    case 0x21A: return {"t", true};   // Ț
-    case 0x21B: return {"t", false};  // ț
+    case 0xAA: return {"a", false};    // ª feminine ordinal indicator
+    case 0xBA: return {"o", false};    // º masculine ordinal indicator
+    case 0x192: return {"f", false};   // ƒ
+    case 0x218: return {"s", true};    // Ș
+    case 0x219: return {"s", false};   // ș
+    case 0x21A: return {"t", true};    // Ț
+    case 0x21B: return {"t", false};   // ț
     case 0x1E9E: return {"ss", true};  // ẞ capital sharp s
     case 0xFB00: return {"ff", false};
     case 0xFB01: return {"fi", false};

@@ -14,33 +14,33 @@ constexpr std::array<std::string_view, kVisemeCount> kNames{
 // (10) NG and one class for each vowel.
 constexpr std::array<Viseme, kPhonemeCount> kClassOf{
     Viseme::AA, Viseme::AE, Viseme::AH, Viseme::AO, Viseme::AW, Viseme::AY,  // AA..AY
-    Viseme::P,                                                                // B
-    Viseme::CH,                                                               // CH
-    Viseme::T,                                                                // D
-    Viseme::TH,                                                               // DH
-    Viseme::EH, Viseme::ER, Viseme::EY,                                       // EH ER EY
-    Viseme::F,                                                                // F
-    Viseme::K,                                                                // G
-    Viseme::HH,                                                               // HH
-    Viseme::IH, Viseme::IY,                                                   // IH IY
-    Viseme::CH,                                                               // JH
-    Viseme::K, Viseme::K,                                                     // K L
-    Viseme::P,                                                                // M
-    Viseme::K,                                                                // N
-    Viseme::NG,                                                               // NG
-    Viseme::OW, Viseme::OY,                                                   // OW OY
-    Viseme::P,                                                                // P
-    Viseme::W,                                                                // R
-    Viseme::T,                                                                // S
-    Viseme::CH,                                                               // SH
-    Viseme::T,                                                                // T
-    Viseme::TH,                                                               // TH
-    Viseme::UH, Viseme::UW,                                                   // UH UW
-    Viseme::F,                                                                // V
-    Viseme::W,                                                                // W
-    Viseme::Y,                                                                // Y
-    Viseme::T,                                                                // Z
-    Viseme::CH,                                                               // ZH
+    Viseme::P,                                                               // B
+    Viseme::CH,                                                              // CH
+    Viseme::T,                                                               // D
+    Viseme::TH,                                                              // DH
+    Viseme::EH, Viseme::ER, Viseme::EY,                                      // EH ER EY
+    Viseme::F,                                                               // F
+    Viseme::K,                                                               // G
+    Viseme::HH,                                                              // HH
+    Viseme::IH, Viseme::IY,                                                  // IH IY
+    Viseme::CH,                                                              // JH
+    Viseme::K,  Viseme::K,                                                   // K L
+    Viseme::P,                                                               // M
+    Viseme::K,                                                               // N
+    Viseme::NG,                                                              // NG
+    Viseme::OW, Viseme::OY,                                                  // OW OY
+    Viseme::P,                                                               // P
+    Viseme::W,                                                               // R
+    Viseme::T,                                                               // S
+    Viseme::CH,                                                              // SH
+    Viseme::T,                                                               // T
+    Viseme::TH,                                                              // TH
+    Viseme::UH, Viseme::UW,                                                  // UH UW
+    Viseme::F,                                                               // V
+    Viseme::W,                                                               // W
+    Viseme::Y,                                                               // Y
+    Viseme::T,                                                               // Z
+    Viseme::CH,                                                              // ZH
 };
 
 }  // namespace

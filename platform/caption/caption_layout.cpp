@@ -13,7 +13,8 @@ std::size_t seq_len(unsigned char lead) {
 }
 
 // Splits an over-long word into pieces that fit, between code points.
-void break_word(std::string_view word, int max_width, const MeasureFn& measure, std::vector<std::string>& out) {
+void break_word(std::string_view word, int max_width, const MeasureFn& measure,
+                std::vector<std::string>& out) {
   std::string piece;
   for (std::size_t i = 0; i < word.size();) {
     const std::size_t n = std::min(seq_len(static_cast<unsigned char>(word[i])), word.size() - i);
@@ -65,7 +66,8 @@ std::vector<std::string> wrap_text(std::string_view text, int max_width, const M
   return lines;
 }
 
-std::vector<std::string> limit_lines(std::vector<std::string> lines, std::size_t max_lines, bool keep_end) {
+std::vector<std::string> limit_lines(std::vector<std::string> lines, std::size_t max_lines,
+                                     bool keep_end) {
   if (lines.size() <= max_lines) return lines;
   if (max_lines == 0) return {};
   if (keep_end) return {lines.end() - std::ptrdiff_t(max_lines), lines.end()};

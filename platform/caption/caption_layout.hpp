@@ -20,6 +20,7 @@ std::vector<std::string> wrap_text(std::string_view text, int max_width, const M
 
 /// Keeps at most `max_lines`: the last ones when `keep_end` (typing: the cursor's end stays in
 /// view), else the first ones with "…" ending the last kept line.
-std::vector<std::string> limit_lines(std::vector<std::string> lines, std::size_t max_lines, bool keep_end);
+std::vector<std::string> limit_lines(std::vector<std::string> lines, std::size_t max_lines,
+                                     bool keep_end);
 
 }  // namespace talkface::platform::caption

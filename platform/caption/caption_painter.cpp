@@ -18,7 +18,10 @@ void fill_band(core::ImageRgba8& img, int used_top) {
     const auto alpha = std::uint8_t(170 * fade / 255);
     for (int x = 0; x < img.width; ++x) {
       std::uint8_t* p = img.at(x, y);
-      p[0] = 10; p[1] = 12; p[2] = 16; p[3] = alpha;
+      p[0] = 10;
+      p[1] = 12;
+      p[2] = 16;
+      p[3] = alpha;
     }
   }
 }
@@ -42,14 +45,16 @@ void text_over_band(core::ImageRgba8& band, const core::ImageRgba8& glyphs) {
 
 }  // namespace
 
-core::Result<CaptionPainter> CaptionPainter::create(const std::string& font_path, int font_px, int width, int height) {
+core::Result<CaptionPainter> CaptionPainter::create(const std::string& font_path, int font_px,
+                                                    int width, int height) {
   if (width <= 0 || height <= 0) return core::Error{"caption: bad screen size"};
   auto p = video::TextPainter::open(font_path, font_px);
   if (!p) return core::Error{"caption: " + p.error().message};
   return CaptionPainter(std::move(p.value()), width, height);
 }
 
-CaptionPainter::CaptionPainter(video::TextPainter painter, int width, int height) : painter_(std::move(painter)) {
+CaptionPainter::CaptionPainter(video::TextPainter painter, int width, int height)
+    : painter_(std::move(painter)) {
   // Room for three lines of speech or typing plus a notice line, and a margin.
   const int lh = painter_.line_height();
   const int band_h = std::min(height, lh * (max_lines_ + 1) + lh);
@@ -60,7 +65,8 @@ CaptionPainter::CaptionPainter(video::TextPainter painter, int width, int height
 bool CaptionPainter::paint(const CaptionContent& c) {
   std::string key;
   key.reserve(c.spoken.size() + c.typed.size() + c.notice.size() + 4);
-  key.append(c.spoken).append("\x1f").append(c.typed).append("\x1f").append(c.notice).append(c.cursor ? "|" : "");
+  key.append(c.spoken).append("\x1f").append(c.typed).append("\x1f").append(c.notice).append(
+      c.cursor ? "|" : "");
   if (key == last_key_ && !last_key_.empty()) return false;
   const bool was_empty = empty_;
   last_key_ = key;

@@ -26,7 +26,8 @@ struct CaptionContent {
 class CaptionPainter {
  public:
   /// Opens the font at `font_px` and sizes the band for a screen of width x height.
-  static core::Result<CaptionPainter> create(const std::string& font_path, int font_px, int width, int height);
+  static core::Result<CaptionPainter> create(const std::string& font_path, int font_px, int width,
+                                             int height);
 
   /// Paints `c` into image() if it differs from the last content. Returns true when the image
   /// changed (the GL overlay then re-uploads it).

@@ -78,7 +78,8 @@ std::string errno_text(int err) { return std::strerror(err); }
 
 std::string connector_name(const drmModeConnector& c) {
   const char* type = drmModeGetConnectorTypeName(c.connector_type);
-  return std::string(type != nullptr ? type : "Unknown") + "-" + std::to_string(c.connector_type_id);
+  return std::string(type != nullptr ? type : "Unknown") + "-" +
+         std::to_string(c.connector_type_id);
 }
 
 ModeEntry mode_entry(const drmModeModeInfo& m) {
@@ -114,7 +115,8 @@ core::Result<DrmCard> open_card(const std::string& path, bool want_atomic) {
   // DRM_IOCTL_VERSION answers on every DRM node and on nothing else.
   std::unique_ptr<drmVersion, VersionFree> version(drmGetVersion(fd));
   if (!version) {
-    return core::Error{"kms: " + path + ": not a DRM device (DRM_IOCTL_VERSION: " + errno_text(errno) + ")"};
+    return core::Error{"kms: " + path +
+                       ": not a DRM device (DRM_IOCTL_VERSION: " + errno_text(errno) + ")"};
   }
   card.driver.assign(version->name, static_cast<std::size_t>(std::max(version->name_len, 0)));
   if (want_atomic) card.atomic = drmSetClientCap(fd, DRM_CLIENT_CAP_ATOMIC, 1) == 0;
@@ -135,7 +137,8 @@ core::Result<std::vector<std::string>> list_cards(const std::string& dir) {
   if (d == nullptr) {
     const int err = errno;
     if (err == ENOENT)
-      return core::Error{"kms: no DRM device: " + dir + " does not exist (no display driver loaded)"};
+      return core::Error{"kms: no DRM device: " + dir +
+                         " does not exist (no display driver loaded)"};
     return core::Error{"kms: no DRM device: cannot read " + dir + ": " + errno_text(err)};
   }
   std::vector<std::pair<int, std::string>> found;
@@ -182,7 +185,8 @@ core::Result<DrmOutput> find_output(const DrmCard& card, const std::string& name
   }
   if (!chosen) {
     if (!name.empty())
-      return core::Error{"kms: " + card.path + ": no connector " + name + " (there are: " + seen + ")"};
+      return core::Error{"kms: " + card.path + ": no connector " + name + " (there are: " + seen +
+                         ")"};
     return core::Error{"kms: " + card.path + ": no connected connector (" + seen + ")"};
   }
 
@@ -223,7 +227,8 @@ core::Result<DrmOutput> find_output(const DrmCard& card, const std::string& name
 core::Status find_primary_plane(const DrmCard& card, DrmOutput& out) {
   const int fd = card.fd.get();
   std::unique_ptr<drmModePlaneRes, PlaneResFree> planes(drmModeGetPlaneResources(fd));
-  if (!planes) return core::Error{"kms: " + card.path + ": drmModeGetPlaneResources: " + errno_text(errno)};
+  if (!planes)
+    return core::Error{"kms: " + card.path + ": drmModeGetPlaneResources: " + errno_text(errno)};
   std::uint32_t fallback = 0;  // a plane of unknown type that can feed the CRTC
   for (std::uint32_t i = 0; i < planes->count_planes; ++i) {
     std::unique_ptr<drmModePlane, PlaneFree> plane(drmModeGetPlane(fd, planes->planes[i]));
@@ -246,7 +251,8 @@ core::Status find_primary_plane(const DrmCard& card, DrmOutput& out) {
     out.plane_id = fallback;
     return {};
   }
-  return core::Error{"kms: " + card.path + ": no primary plane for CRTC " + std::to_string(out.crtc_id)};
+  return core::Error{"kms: " + card.path + ": no primary plane for CRTC " +
+                     std::to_string(out.crtc_id)};
 }
 
 core::Status ensure_master(const DrmCard& card) {

@@ -24,11 +24,12 @@ using platform::UniqueFd;
 /// An open KMS-capable card.
 struct DrmCard {
   UniqueFd fd;
-  std::string path;    ///< "/dev/dri/card0"
-  std::string driver;  ///< the kernel driver's name: "vc4", "vkms", "i915"
-  bool atomic = false;               ///< DRM_CLIENT_CAP_ATOMIC was accepted
-  bool monotonic_timestamps = true;  ///< DRM_CAP_TIMESTAMP_MONOTONIC: event times are CLOCK_MONOTONIC
-  bool fb_modifiers = false;         ///< DRM_CAP_ADDFB2_MODIFIERS
+  std::string path;     ///< "/dev/dri/card0"
+  std::string driver;   ///< the kernel driver's name: "vc4", "vkms", "i915"
+  bool atomic = false;  ///< DRM_CLIENT_CAP_ATOMIC was accepted
+  bool monotonic_timestamps =
+      true;                   ///< DRM_CAP_TIMESTAMP_MONOTONIC: event times are CLOCK_MONOTONIC
+  bool fb_modifiers = false;  ///< DRM_CAP_ADDFB2_MODIFIERS
 };
 
 /// The chosen output path: connector -> encoder -> CRTC -> primary plane.

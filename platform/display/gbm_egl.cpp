@@ -44,15 +44,17 @@ EGLConfig config_for(EGLDisplay d, std::uint32_t format) {
   const EGLint alpha = format == DRM_FORMAT_ARGB8888 ? 8 : 0;
   const EGLint bits = format == DRM_FORMAT_RGB565 ? 5 : 8;
   const EGLint want[] = {EGL_SURFACE_TYPE, EGL_WINDOW_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_ES2_BIT,
-                         EGL_RED_SIZE, bits, EGL_GREEN_SIZE, bits, EGL_BLUE_SIZE, bits,
-                         EGL_ALPHA_SIZE, alpha, EGL_NONE};
+                         EGL_RED_SIZE,     bits,           EGL_GREEN_SIZE,      bits,
+                         EGL_BLUE_SIZE,    bits,           EGL_ALPHA_SIZE,      alpha,
+                         EGL_NONE};
   EGLint n = 0;
   if (eglChooseConfig(d, want, nullptr, 0, &n) != EGL_TRUE || n <= 0) return nullptr;
   std::vector<EGLConfig> configs(static_cast<std::size_t>(n));
   if (eglChooseConfig(d, want, configs.data(), n, &n) != EGL_TRUE) return nullptr;
   for (EGLint i = 0; i < n; ++i) {
     EGLint visual = 0;
-    if (eglGetConfigAttrib(d, configs[static_cast<std::size_t>(i)], EGL_NATIVE_VISUAL_ID, &visual) == EGL_TRUE &&
+    if (eglGetConfigAttrib(d, configs[static_cast<std::size_t>(i)], EGL_NATIVE_VISUAL_ID,
+                           &visual) == EGL_TRUE &&
         static_cast<std::uint32_t>(visual) == format)
       return configs[static_cast<std::size_t>(i)];
   }
@@ -93,24 +95,30 @@ core::Result<std::unique_ptr<GbmEgl>> GbmEgl::create(const GbmEglRequest& req) {
   g->fd_ = req.fd;
   g->fb_modifiers_ = req.fb_modifiers;
   g->device_ = gbm_create_device(req.fd);
-  if (g->device_ == nullptr) return core::Error{"kms: gbm_create_device: " + std::string(std::strerror(errno))};
+  if (g->device_ == nullptr)
+    return core::Error{"kms: gbm_create_device: " + std::string(std::strerror(errno))};
 
   const char* client_ext = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
-  if (has_word(client_ext, "EGL_KHR_platform_gbm") || has_word(client_ext, "EGL_MESA_platform_gbm")) {
-    auto get_display =
-        reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
-    if (get_display != nullptr) g->display_ = get_display(EGL_PLATFORM_GBM_KHR, g->device_, nullptr);
+  if (has_word(client_ext, "EGL_KHR_platform_gbm") ||
+      has_word(client_ext, "EGL_MESA_platform_gbm")) {
+    auto get_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
+        eglGetProcAddress("eglGetPlatformDisplayEXT"));
+    if (get_display != nullptr)
+      g->display_ = get_display(EGL_PLATFORM_GBM_KHR, g->device_, nullptr);
   }
   // EGL without client extensions (old drivers) still takes a gbm_device as its native display.
-  if (g->display_ == EGL_NO_DISPLAY) g->display_ = eglGetDisplay(reinterpret_cast<EGLNativeDisplayType>(g->device_));
-  if (g->display_ == EGL_NO_DISPLAY) return core::Error{"kms: " + egl_failure("eglGetPlatformDisplay(GBM)")};
+  if (g->display_ == EGL_NO_DISPLAY)
+    g->display_ = eglGetDisplay(reinterpret_cast<EGLNativeDisplayType>(g->device_));
+  if (g->display_ == EGL_NO_DISPLAY)
+    return core::Error{"kms: " + egl_failure("eglGetPlatformDisplay(GBM)")};
   EGLint major = 0, minor = 0;
   if (eglInitialize(g->display_, &major, &minor) != EGL_TRUE) {
     g->display_ = EGL_NO_DISPLAY;  // not initialised: nothing to terminate
     return core::Error{"kms: " + egl_failure("eglInitialize(GBM display)")};
   }
   gl::pin_gl_driver_for_leak_checks();
-  if (eglBindAPI(EGL_OPENGL_ES_API) != EGL_TRUE) return core::Error{"kms: " + egl_failure("eglBindAPI")};
+  if (eglBindAPI(EGL_OPENGL_ES_API) != EGL_TRUE)
+    return core::Error{"kms: " + egl_failure("eglBindAPI")};
 
   std::string tried;  // "XRGB8888: no EGL config; ARGB8888: gbm_surface_create: ..."
   for (const std::uint32_t format : kFormats) {
@@ -121,7 +129,8 @@ core::Result<std::unique_ptr<GbmEgl>> GbmEgl::create(const GbmEglRequest& req) {
       tried += "no EGL config with that native visual";
       continue;
     }
-    if (!gbm_device_is_format_supported(g->device_, format, GBM_BO_USE_SCANOUT | GBM_BO_USE_RENDERING)) {
+    if (!gbm_device_is_format_supported(g->device_, format,
+                                        GBM_BO_USE_SCANOUT | GBM_BO_USE_RENDERING)) {
       tried += "GBM cannot scan it out";
       continue;
     }
@@ -134,11 +143,12 @@ core::Result<std::unique_ptr<GbmEgl>> GbmEgl::create(const GbmEglRequest& req) {
     // nothing from an explicit list, and Mesa's software GBM refuses one with a warning.
     if (mods.size() == 1 && mods[0] == DRM_FORMAT_MOD_LINEAR) mods.clear();
     if (!mods.empty()) {
-      g->surface_ = gbm_surface_create_with_modifiers(g->device_, static_cast<std::uint32_t>(req.width),
-                                                      static_cast<std::uint32_t>(req.height), format,
-                                                      mods.data(), static_cast<unsigned>(mods.size()));
+      g->surface_ = gbm_surface_create_with_modifiers(
+          g->device_, static_cast<std::uint32_t>(req.width), static_cast<std::uint32_t>(req.height),
+          format, mods.data(), static_cast<unsigned>(mods.size()));
       how = std::to_string(mods.size()) + " plane modifier(s)";
-      if (g->surface_ == nullptr) tried += "with modifiers: " + std::string(std::strerror(errno)) + ", ";
+      if (g->surface_ == nullptr)
+        tried += "with modifiers: " + std::string(std::strerror(errno)) + ", ";
     }
     if (g->surface_ == nullptr) {
       g->surface_ = gbm_surface_create(g->device_, static_cast<std::uint32_t>(req.width),
@@ -152,7 +162,8 @@ core::Result<std::unique_ptr<GbmEgl>> GbmEgl::create(const GbmEglRequest& req) {
     }
     g->egl_surface_ = eglCreatePlatformWindowSurface(g->display_, config, g->surface_, nullptr);
     if (g->egl_surface_ == EGL_NO_SURFACE)
-      g->egl_surface_ = eglCreateWindowSurface(g->display_, config, reinterpret_cast<EGLNativeWindowType>(g->surface_), nullptr);
+      g->egl_surface_ = eglCreateWindowSurface(
+          g->display_, config, reinterpret_cast<EGLNativeWindowType>(g->surface_), nullptr);
     if (g->egl_surface_ == EGL_NO_SURFACE) {
       tried += egl_failure("eglCreateWindowSurface");
       gbm_surface_destroy(g->surface_);
@@ -161,7 +172,8 @@ core::Result<std::unique_ptr<GbmEgl>> GbmEgl::create(const GbmEglRequest& req) {
     }
     const EGLint attribs[] = {EGL_CONTEXT_CLIENT_VERSION, 2, EGL_NONE};
     g->context_ = eglCreateContext(g->display_, config, EGL_NO_CONTEXT, attribs);
-    if (g->context_ == EGL_NO_CONTEXT) return core::Error{"kms: " + egl_failure("eglCreateContext(GLES2)")};
+    if (g->context_ == EGL_NO_CONTEXT)
+      return core::Error{"kms: " + egl_failure("eglCreateContext(GLES2)")};
     if (eglMakeCurrent(g->display_, g->egl_surface_, g->egl_surface_, g->context_) != EGL_TRUE)
       return core::Error{"kms: " + egl_failure("eglMakeCurrent(GBM surface)")};
     g->format_ = format;
@@ -170,9 +182,10 @@ core::Result<std::unique_ptr<GbmEgl>> GbmEgl::create(const GbmEglRequest& req) {
       return std::string(s ? s : "?");
     };
     const char* vendor = eglQueryString(g->display_, EGL_VENDOR);
-    g->description_ = "gbm " + fourcc_name(format) + " (" + how + "), EGL " + std::to_string(major) + "." +
-                      std::to_string(minor) + " (" + (vendor ? vendor : "?") + "), " + gl_string(GL_RENDERER) +
-                      ", " + gl_string(GL_VERSION);
+    g->description_ = "gbm " + fourcc_name(format) + " (" + how + "), EGL " +
+                      std::to_string(major) + "." + std::to_string(minor) + " (" +
+                      (vendor ? vendor : "?") + "), " + gl_string(GL_RENDERER) + ", " +
+                      gl_string(GL_VERSION);
     return g;
   }
   return core::Error{"kms: no scanout format works with EGL on GBM (" + tried + ")"};
@@ -229,14 +242,16 @@ std::uint32_t GbmEgl::framebuffer(gbm_bo* bo, std::string* error) {
                                     DRM_MODE_FB_MODIFIERS);
   if (rc != 0) {
     if (modifier != DRM_FORMAT_MOD_INVALID && modifier != DRM_FORMAT_MOD_LINEAR && !fb_modifiers_) {
-      if (error != nullptr) *error = "kms: buffer has modifier " + std::to_string(modifier) +
-                                     " but the driver takes no framebuffer modifiers";
+      if (error != nullptr)
+        *error = "kms: buffer has modifier " + std::to_string(modifier) +
+                 " but the driver takes no framebuffer modifiers";
       return 0;
     }
     rc = drmModeAddFB2(fd_, w, h, format, handles, strides, offsets, &fb_id, 0);
   }
   if (rc != 0) {
-    if (error != nullptr) *error = "kms: drmModeAddFB2(" + fourcc_name(format) + "): " + std::strerror(errno);
+    if (error != nullptr)
+      *error = "kms: drmModeAddFB2(" + fourcc_name(format) + "): " + std::strerror(errno);
     return 0;
   }
   gbm_bo_set_user_data(bo, new FbData{fd_, fb_id}, destroy_fb);

@@ -34,7 +34,8 @@ std::string fourcc_name(std::uint32_t fourcc);
 struct GbmEglRequest {
   int fd = -1;  ///< the card, borrowed
   int width = 0, height = 0;
-  bool fb_modifiers = false;  ///< DRM_CAP_ADDFB2_MODIFIERS: framebuffers may carry explicit modifiers
+  bool fb_modifiers =
+      false;  ///< DRM_CAP_ADDFB2_MODIFIERS: framebuffers may carry explicit modifiers
   /// The primary plane, whose IN_FORMATS give the modifiers to try; 0 (legacy): implicit only.
   std::uint32_t plane_id = 0;
 };

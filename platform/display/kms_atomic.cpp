@@ -31,21 +31,25 @@ using ReqPtr = std::unique_ptr<drmModeAtomicReq, ReqFree>;
 
 // Adds object.name = value to `req`; the error names the missing property, since a driver
 // without, say, the plane's SRC_W cannot be driven this way at all.
-core::Status add(drmModeAtomicReq* req, const PropertyIds& obj, const char* name, std::uint64_t value) {
+core::Status add(drmModeAtomicReq* req, const PropertyIds& obj, const char* name,
+                 std::uint64_t value) {
   const std::uint32_t prop = obj.find(name);
   if (prop == 0) return core::Error{"kms: " + obj.what() + " has no property " + name};
   if (drmModeAtomicAddProperty(req, obj.object_id(), prop, value) < 0)
-    return core::Error{"kms: drmModeAtomicAddProperty(" + obj.what() + "." + name + "): " + errno_text(errno)};
+    return core::Error{"kms: drmModeAtomicAddProperty(" + obj.what() + "." + name +
+                       "): " + errno_text(errno)};
   return {};
 }
 
 }  // namespace
 
-core::Result<PropertyIds> PropertyIds::load(int fd, std::uint32_t id, std::uint32_t type, const char* what) {
+core::Result<PropertyIds> PropertyIds::load(int fd, std::uint32_t id, std::uint32_t type,
+                                            const char* what) {
   PropertyIds p;
   p.object_id_ = id;
   p.what_ = std::string(what) + " " + std::to_string(id);
-  std::unique_ptr<drmModeObjectProperties, PropsFree> props(drmModeObjectGetProperties(fd, id, type));
+  std::unique_ptr<drmModeObjectProperties, PropsFree> props(
+      drmModeObjectGetProperties(fd, id, type));
   if (!props) return core::Error{"kms: properties of " + p.what_ + ": " + errno_text(errno)};
   for (std::uint32_t i = 0; i < props->count_props; ++i) {
     std::unique_ptr<drmModePropertyRes, PropFree> prop(drmModeGetProperty(fd, props->props[i]));
@@ -97,11 +101,18 @@ core::Result<AtomicOutput> AtomicOutput::create(const DrmCard& card, const DrmOu
 }
 
 AtomicOutput::AtomicOutput(AtomicOutput&& o) noexcept
-    : fd_(o.fd_), path_(std::move(o.path_)), connector_(std::move(o.connector_)), crtc_(std::move(o.crtc_)),
-      plane_(std::move(o.plane_)), blob_id_(std::exchange(o.blob_id_, 0)),
-      flip_req_(std::exchange(o.flip_req_, nullptr)), fb_prop_(o.fb_prop_),
-      plane_crtc_prop_(o.plane_crtc_prop_), test_refused_(o.test_refused_),
-      width_(o.width_), height_(o.height_) {}
+    : fd_(o.fd_),
+      path_(std::move(o.path_)),
+      connector_(std::move(o.connector_)),
+      crtc_(std::move(o.crtc_)),
+      plane_(std::move(o.plane_)),
+      blob_id_(std::exchange(o.blob_id_, 0)),
+      flip_req_(std::exchange(o.flip_req_, nullptr)),
+      fb_prop_(o.fb_prop_),
+      plane_crtc_prop_(o.plane_crtc_prop_),
+      test_refused_(o.test_refused_),
+      width_(o.width_),
+      height_(o.height_) {}
 
 AtomicOutput& AtomicOutput::operator=(AtomicOutput&& o) noexcept {
   if (this != &o) {
@@ -128,7 +139,8 @@ AtomicOutput::~AtomicOutput() {
   if (flip_req_ != nullptr) drmModeAtomicFree(flip_req_);
 }
 
-core::Status AtomicOutput::modeset(const drmModeModeInfo& mode, std::uint32_t fb_id, void* user_data) {
+core::Status AtomicOutput::modeset(const drmModeModeInfo& mode, std::uint32_t fb_id,
+                                   void* user_data) {
   test_refused_ = false;
   if (blob_id_ != 0) {
     drmModeDestroyPropertyBlob(fd_, blob_id_);
@@ -142,25 +154,30 @@ core::Status AtomicOutput::modeset(const drmModeModeInfo& mode, std::uint32_t fb
   height_ = mode.vdisplay;
   ReqPtr req(drmModeAtomicAlloc());
   if (!req) return core::Error{"kms: drmModeAtomicAlloc failed"};
-  const std::uint64_t w = static_cast<std::uint64_t>(width_), h = static_cast<std::uint64_t>(height_);
-  for (auto st : {add(req.get(), connector_, "CRTC_ID", crtc_.object_id()),
-                  add(req.get(), crtc_, "MODE_ID", blob_id_), add(req.get(), crtc_, "ACTIVE", 1),
-                  add(req.get(), plane_, "FB_ID", fb_id), add(req.get(), plane_, "CRTC_ID", crtc_.object_id()),
-                  add(req.get(), plane_, "SRC_X", 0), add(req.get(), plane_, "SRC_Y", 0),
-                  add(req.get(), plane_, "SRC_W", w << 16), add(req.get(), plane_, "SRC_H", h << 16),
-                  add(req.get(), plane_, "CRTC_X", 0), add(req.get(), plane_, "CRTC_Y", 0),
-                  add(req.get(), plane_, "CRTC_W", w), add(req.get(), plane_, "CRTC_H", h)}) {
+  const std::uint64_t w = static_cast<std::uint64_t>(width_),
+                      h = static_cast<std::uint64_t>(height_);
+  for (auto st :
+       {add(req.get(), connector_, "CRTC_ID", crtc_.object_id()),
+        add(req.get(), crtc_, "MODE_ID", blob_id_), add(req.get(), crtc_, "ACTIVE", 1),
+        add(req.get(), plane_, "FB_ID", fb_id),
+        add(req.get(), plane_, "CRTC_ID", crtc_.object_id()), add(req.get(), plane_, "SRC_X", 0),
+        add(req.get(), plane_, "SRC_Y", 0), add(req.get(), plane_, "SRC_W", w << 16),
+        add(req.get(), plane_, "SRC_H", h << 16), add(req.get(), plane_, "CRTC_X", 0),
+        add(req.get(), plane_, "CRTC_Y", 0), add(req.get(), plane_, "CRTC_W", w),
+        add(req.get(), plane_, "CRTC_H", h)}) {
     if (!st) {
       test_refused_ = true;
       return st;
     }
   }
   // TEST_ONLY may not carry PAGE_FLIP_EVENT (the kernel refuses the pair).
-  if (drmModeAtomicCommit(fd_, req.get(), DRM_MODE_ATOMIC_TEST_ONLY | DRM_MODE_ATOMIC_ALLOW_MODESET, nullptr) != 0) {
+  if (drmModeAtomicCommit(fd_, req.get(), DRM_MODE_ATOMIC_TEST_ONLY | DRM_MODE_ATOMIC_ALLOW_MODESET,
+                          nullptr) != 0) {
     test_refused_ = true;
     return core::Error{"kms: " + path_ + ": atomic test commit refused: " + errno_text(errno)};
   }
-  if (drmModeAtomicCommit(fd_, req.get(), DRM_MODE_ATOMIC_ALLOW_MODESET | DRM_MODE_PAGE_FLIP_EVENT, user_data) != 0)
+  if (drmModeAtomicCommit(fd_, req.get(), DRM_MODE_ATOMIC_ALLOW_MODESET | DRM_MODE_PAGE_FLIP_EVENT,
+                          user_data) != 0)
     return core::Error{"kms: " + path_ + ": atomic modeset commit: " + errno_text(errno)};
   return {};
 }
@@ -174,9 +191,11 @@ int AtomicOutput::flip(std::uint32_t fb_id, void* user_data) {
   }
   drmModeAtomicSetCursor(flip_req_, 0);
   if (drmModeAtomicAddProperty(flip_req_, plane_.object_id(), fb_prop_, fb_id) < 0 ||
-      drmModeAtomicAddProperty(flip_req_, plane_.object_id(), plane_crtc_prop_, crtc_.object_id()) < 0)
+      drmModeAtomicAddProperty(flip_req_, plane_.object_id(), plane_crtc_prop_, crtc_.object_id()) <
+          0)
     return -EINVAL;
-  if (drmModeAtomicCommit(fd_, flip_req_, DRM_MODE_ATOMIC_NONBLOCK | DRM_MODE_PAGE_FLIP_EVENT, user_data) != 0)
+  if (drmModeAtomicCommit(fd_, flip_req_, DRM_MODE_ATOMIC_NONBLOCK | DRM_MODE_PAGE_FLIP_EVENT,
+                          user_data) != 0)
     return -errno;
   return 0;
 }

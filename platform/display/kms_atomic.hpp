@@ -25,7 +25,8 @@ struct DrmOutput;
 class PropertyIds {
  public:
   /// Reads the properties of object `id` of `type` (DRM_MODE_OBJECT_CONNECTOR, _CRTC, _PLANE).
-  static core::Result<PropertyIds> load(int fd, std::uint32_t id, std::uint32_t type, const char* what);
+  static core::Result<PropertyIds> load(int fd, std::uint32_t id, std::uint32_t type,
+                                        const char* what);
   /// The id of property `name`, 0 when the object has none.
   std::uint32_t find(std::string_view name) const;
   std::uint32_t object_id() const { return object_id_; }

@@ -38,7 +38,9 @@ std::int64_t monotonic_ns() {
 }
 
 // "kms: a: b" -> "a: b", for messages that gather several.
-std::string strip_prefix(const std::string& m) { return m.rfind("kms: ", 0) == 0 ? m.substr(5) : m; }
+std::string strip_prefix(const std::string& m) {
+  return m.rfind("kms: ", 0) == 0 ? m.substr(5) : m;
+}
 
 void log_line(bool enabled, const std::string& line) {
   if (enabled) std::fprintf(stderr, "%s\n", line.c_str());
@@ -123,7 +125,8 @@ void page_flip_handler(int /*fd*/, unsigned /*sequence*/, unsigned sec, unsigned
 }  // namespace
 
 void KmsState::on_flip(unsigned sec, unsigned usec) {
-  std::int64_t t = static_cast<std::int64_t>(sec) * 1000000000LL + static_cast<std::int64_t>(usec) * 1000;
+  std::int64_t t =
+      static_cast<std::int64_t>(sec) * 1000000000LL + static_cast<std::int64_t>(usec) * 1000;
   // Without monotonic kernel timestamps (old drivers) the time of arrival is the best estimate.
   if (!card.monotonic_timestamps || t == 0) t = monotonic_ns();
   clock.on_flip(t);
@@ -137,7 +140,8 @@ core::Status KmsState::wait_for_flip() {
   drmEventContext ctx{};
   ctx.version = 2;
   ctx.page_flip_handler = page_flip_handler;
-  const std::int64_t deadline = monotonic_ns() + static_cast<std::int64_t>(options.flip_timeout_ms) * 1000000LL;
+  const std::int64_t deadline =
+      monotonic_ns() + static_cast<std::int64_t>(options.flip_timeout_ms) * 1000000LL;
   while (flip_pending) {
     const std::int64_t left_ms = (deadline - monotonic_ns()) / 1000000LL;
     if (left_ms <= 0) {
@@ -181,7 +185,8 @@ core::Status KmsState::present(gbm_bo* bo) {
     if (drmModeSetCrtc(fd, output.crtc_id, fb, 0, 0, &output.connector_id, 1, &mode) != 0) {
       const int err = errno;
       gbm->release(bo);
-      return core::Error{"kms: " + card.path + ": drmModeSetCrtc(" + format_mode(mode_entry) + "): " + errno_text(err)};
+      return core::Error{"kms: " + card.path + ": drmModeSetCrtc(" + format_mode(mode_entry) +
+                         "): " + errno_text(err)};
     }
     // SetCrtc returns with the frame on screen and sends no event: its return is the flip time.
     modeset_done = true;
@@ -189,12 +194,15 @@ core::Status KmsState::present(gbm_bo* bo) {
     scanned_bo = bo;
     return {};
   }
-  const int rc = atomic ? atomic->flip(fb, this)
-                        : (drmModePageFlip(fd, output.crtc_id, fb, DRM_MODE_PAGE_FLIP_EVENT, this) == 0 ? 0 : -errno);
+  const int rc =
+      atomic
+          ? atomic->flip(fb, this)
+          : (drmModePageFlip(fd, output.crtc_id, fb, DRM_MODE_PAGE_FLIP_EVENT, this) == 0 ? 0
+                                                                                          : -errno);
   if (rc != 0) {
     gbm->release(bo);
-    return core::Error{std::string("kms: ") + (atomic ? "atomic page flip" : "drmModePageFlip") + ": " +
-                       errno_text(-rc)};
+    return core::Error{std::string("kms: ") + (atomic ? "atomic page flip" : "drmModePageFlip") +
+                       ": " + errno_text(-rc)};
   }
   pending_bo = bo;
   flip_pending = true;
@@ -208,15 +216,16 @@ void KmsState::shutdown() {
     int rc = 0;
     if (s != nullptr && s->mode_valid && s->buffer_id != 0) {
       drmModeModeInfo m = s->mode;
-      rc = drmModeSetCrtc(card.fd.get(), s->crtc_id, s->buffer_id, s->x, s->y, &output.connector_id, 1, &m);
+      rc = drmModeSetCrtc(card.fd.get(), s->crtc_id, s->buffer_id, s->x, s->y, &output.connector_id,
+                          1, &m);
     } else {
       // It was off (or its state unknown): turn it off again.
       rc = drmModeSetCrtc(card.fd.get(), output.crtc_id, 0, 0, 0, nullptr, 0, nullptr);
     }
     if (rc != 0 && !logged_restore_failure) {
       logged_restore_failure = true;
-      log_line(true, "kms: could not restore the previous state of CRTC " + std::to_string(output.crtc_id) + ": " +
-                         errno_text(errno));
+      log_line(true, "kms: could not restore the previous state of CRTC " +
+                         std::to_string(output.crtc_id) + ": " + errno_text(errno));
     }
     modeset_done = false;
   }
@@ -250,7 +259,8 @@ core::Status find_card(detail::KmsState& st, bool want_atomic) {
   std::string only_error;
   for (const std::string& path : paths.value()) {
     auto card = detail::open_card(path, want_atomic);
-    auto out = card ? detail::find_output(card.value(), o.connector) : core::Result<detail::DrmOutput>(card.error());
+    auto out = card ? detail::find_output(card.value(), o.connector)
+                    : core::Result<detail::DrmOutput>(card.error());
     if (out) {
       st.card = std::move(card.value());
       st.output = std::move(out.value());
@@ -265,7 +275,8 @@ core::Status find_card(detail::KmsState& st, bool want_atomic) {
 
 std::string offered_modes(const std::vector<ModeEntry>& modes) {
   std::string s;
-  for (std::size_t i = 0; i < modes.size() && i < 12; ++i) s += (i ? ", " : "") + format_mode(modes[i]);
+  for (std::size_t i = 0; i < modes.size() && i < 12; ++i)
+    s += (i ? ", " : "") + format_mode(modes[i]);
   if (modes.size() > 12) s += ", ...";
   return s;
 }
@@ -279,19 +290,22 @@ core::Result<KmsDisplay> KmsDisplay::open(const KmsOptions& options) {
   const bool want_atomic = options.api != KmsApi::Legacy;
   if (auto s = find_card(*st, want_atomic); !s) return s.error;
   if (options.api == KmsApi::Atomic && !st->card.atomic)
-    return core::Error{"kms: " + st->card.path + ": the driver (" + st->card.driver + ") refuses atomic modesetting"};
+    return core::Error{"kms: " + st->card.path + ": the driver (" + st->card.driver +
+                       ") refuses atomic modesetting"};
   if (auto s = detail::ensure_master(st->card); !s) return s.error;
 
   auto choice = choose_mode(st->output.entries, options.mode);
-  if (!choice) return core::Error{choice.error().message + " (connector " + st->output.connector_name + ")"};
+  if (!choice)
+    return core::Error{choice.error().message + " (connector " + st->output.connector_name + ")"};
   st->choice = choice.value();
   st->mode = st->output.modes[st->choice.index];
   st->mode_entry = st->output.entries[st->choice.index];
   st->clock = FlipClock(refresh_period_ns(st->mode_entry.refresh_mhz));
   if (st->choice.request_not_offered) {
     log_line(options.log, "kms: mode " + format_mode_request(options.mode) + " is not offered by " +
-                              st->output.connector_name + " (it offers " + offered_modes(st->output.entries) +
-                              "); using the " + mode_rule_name(st->choice.rule) + " mode");
+                              st->output.connector_name + " (it offers " +
+                              offered_modes(st->output.entries) + "); using the " +
+                              mode_rule_name(st->choice.rule) + " mode");
   }
 
   // Atomic needs the primary plane and the properties by name; a driver short of either is
@@ -300,8 +314,10 @@ core::Result<KmsDisplay> KmsDisplay::open(const KmsOptions& options) {
     core::Status s = detail::find_primary_plane(st->card, st->output);
     if (s) {
       auto a = detail::AtomicOutput::create(st->card, st->output);
-      if (a) st->atomic.emplace(std::move(a.value()));
-      else s = a.error();
+      if (a)
+        st->atomic.emplace(std::move(a.value()));
+      else
+        s = a.error();
     }
     if (!s) {
       if (options.api == KmsApi::Atomic) return s.error;
@@ -321,9 +337,10 @@ core::Result<KmsDisplay> KmsDisplay::open(const KmsOptions& options) {
   if (!gbm) return gbm.error();
   st->gbm = std::move(gbm.value());
 
-  std::string d = "kms: " + st->card.path + " (" + st->card.driver + "), connector " + st->output.connector_name +
-                  ", mode " + format_mode(st->mode_entry) + " (" + mode_rule_name(st->choice.rule) + "), " +
-                  (st->atomic ? "atomic" : "legacy") + ", CRTC " + std::to_string(st->output.crtc_id);
+  std::string d = "kms: " + st->card.path + " (" + st->card.driver + "), connector " +
+                  st->output.connector_name + ", mode " + format_mode(st->mode_entry) + " (" +
+                  mode_rule_name(st->choice.rule) + "), " + (st->atomic ? "atomic" : "legacy") +
+                  ", CRTC " + std::to_string(st->output.crtc_id);
   if (st->atomic) d += ", plane " + std::to_string(st->output.plane_id);
   d += "; " + st->gbm->description();
   st->description = std::move(d);
@@ -355,7 +372,8 @@ core::Status KmsDisplay::run(const DrawFn& draw, std::uint64_t max_frames) {
     gbm_bo* bo = st.gbm->swap_and_lock();
     if (bo == nullptr) {
       // Counted; a surface that never gives a buffer again is an error, not a spin.
-      if (++st.stats.swap_failures > 3) return core::Error{"kms: eglSwapBuffers / gbm_surface_lock_front_buffer keep failing"};
+      if (++st.stats.swap_failures > 3)
+        return core::Error{"kms: eglSwapBuffers / gbm_surface_lock_front_buffer keep failing"};
       continue;
     }
     if (auto s = st.present(bo); !s) return s;

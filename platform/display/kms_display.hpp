@@ -33,20 +33,21 @@ namespace talkface::platform::display {
 
 /// Which modesetting API to use.
 enum class KmsApi : std::uint8_t {
-  Automatic,  ///< atomic when the driver accepts DRM_CLIENT_CAP_ATOMIC and the test commit, else legacy
+  Automatic,  ///< atomic when the driver accepts DRM_CLIENT_CAP_ATOMIC and the test commit, else
+              ///< legacy
   Atomic,     ///< atomic or fail
   Legacy,     ///< drmModeSetCrtc + drmModePageFlip
 };
 
 struct KmsOptions {
-  std::string device;              ///< "/dev/dri/card1"; empty: discover in dri_dir
+  std::string device;                ///< "/dev/dri/card1"; empty: discover in dri_dir
   std::string dri_dir = "/dev/dri";  ///< where discovery looks for card* nodes
-  std::string connector;           ///< "HDMI-A-1"; empty: the first connected connector
-  ModeRequest mode;                ///< from parse_mode_request; default: preferred, else largest
+  std::string connector;             ///< "HDMI-A-1"; empty: the first connected connector
+  ModeRequest mode;                  ///< from parse_mode_request; default: preferred, else largest
   KmsApi api = KmsApi::Automatic;
-  bool handle_signals = true;      ///< SIGINT/SIGTERM end run() (and so restore the CRTC)
-  int flip_timeout_ms = 2000;      ///< a flip event later than this ends run() with an error
-  bool log = true;                 ///< print the start-up choice (and fallbacks) to stderr
+  bool handle_signals = true;  ///< SIGINT/SIGTERM end run() (and so restore the CRTC)
+  int flip_timeout_ms = 2000;  ///< a flip event later than this ends run() with an error
+  bool log = true;             ///< print the start-up choice (and fallbacks) to stderr
 };
 
 /// What a draw callback is told about the frame it draws. Times are CLOCK_MONOTONIC

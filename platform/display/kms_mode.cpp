@@ -9,12 +9,13 @@ namespace talkface::platform::display {
 
 namespace {
 
-constexpr int kMaxSide = 16384;            // DRM's own limit on a mode's size is lower; be generous
+constexpr int kMaxSide = 16384;  // DRM's own limit on a mode's size is lower; be generous
 constexpr std::int64_t kMaxRefreshMhz = 1000 * 1000;
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\n' || s.back() == '\r'))
+  while (!s.empty() &&
+         (s.back() == ' ' || s.back() == '\t' || s.back() == '\n' || s.back() == '\r'))
     s.remove_suffix(1);
   return s;
 }
@@ -148,10 +149,13 @@ core::Result<ModeRequest> parse_mode_request(std::string_view text) {
   ModeRequest r;
   r.kind = ModeRequest::Kind::Size;
   std::string_view rest = s;
-  if (!take_int(rest, kMaxSide, r.width)) return bad("width must be a whole number from 1 to 16384");
-  if (rest.empty() || (rest.front() != 'x' && rest.front() != 'X')) return bad("missing 'x' after the width");
+  if (!take_int(rest, kMaxSide, r.width))
+    return bad("width must be a whole number from 1 to 16384");
+  if (rest.empty() || (rest.front() != 'x' && rest.front() != 'X'))
+    return bad("missing 'x' after the width");
   rest.remove_prefix(1);
-  if (!take_int(rest, kMaxSide, r.height)) return bad("height must be a whole number from 1 to 16384");
+  if (!take_int(rest, kMaxSide, r.height))
+    return bad("height must be a whole number from 1 to 16384");
   if (rest.empty()) return r;
   if (rest.front() != '@') return bad("unexpected text after the height");
   rest.remove_prefix(1);
@@ -192,8 +196,8 @@ std::int64_t refresh_period_ns(std::int64_t refresh_mhz) {
 }
 
 std::string format_mode(const ModeEntry& m) {
-  return std::to_string(m.width) + "x" + std::to_string(m.height) + (m.interlaced ? "i" : "") + "@" +
-         format_refresh(m.refresh_mhz);
+  return std::to_string(m.width) + "x" + std::to_string(m.height) + (m.interlaced ? "i" : "") +
+         "@" + format_refresh(m.refresh_mhz);
 }
 
 const char* mode_rule_name(ModeRule r) {

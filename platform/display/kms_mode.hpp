@@ -28,9 +28,9 @@ struct ModeRequest {
     Size,       ///< "WxH" or "WxH@Hz"
   };
   Kind kind = Kind::Automatic;
-  int width = 0;                   ///< pixels, for Size
-  int height = 0;                  ///< pixels, for Size
-  std::int64_t refresh_mhz = 0;    ///< millihertz, for Size; 0 = any refresh
+  int width = 0;                 ///< pixels, for Size
+  int height = 0;                ///< pixels, for Size
+  std::int64_t refresh_mhz = 0;  ///< millihertz, for Size; 0 = any refresh
   bool operator==(const ModeRequest&) const = default;
 };
 
@@ -78,7 +78,7 @@ enum class ModeRule : std::uint8_t { Requested, Preferred, Largest };
 const char* mode_rule_name(ModeRule r);
 
 struct ModeChoice {
-  std::size_t index = 0;         ///< into the table given to choose_mode
+  std::size_t index = 0;  ///< into the table given to choose_mode
   ModeRule rule = ModeRule::Preferred;
   bool request_not_offered = false;  ///< a Size request matched nothing; the rule fell back
   bool operator==(const ModeChoice&) const = default;

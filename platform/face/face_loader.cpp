@@ -11,8 +11,8 @@
 #include "face/json_strict.hpp"
 #include "face/labelme.hpp"
 #include "io/file_io.hpp"
-#include "talkface/core/warp/fold_check.hpp"
 #include "talkface/core/viseme.hpp"
+#include "talkface/core/warp/fold_check.hpp"
 
 namespace talkface::platform::face {
 namespace {
@@ -44,14 +44,17 @@ class Loader {
  public:
   Loader(fs::path dir, FaceLoadReport& report) : dir_(std::move(dir)), report_(report) {}
 
-  void error(FaceIssue issue, std::string file, std::string key, std::string field, std::string reason) {
-    report_.errors.push_back({issue, std::move(file), std::move(key), std::move(field), std::move(reason)});
+  void error(FaceIssue issue, std::string file, std::string key, std::string field,
+             std::string reason) {
+    report_.errors.push_back(
+        {issue, std::move(file), std::move(key), std::move(field), std::move(reason)});
   }
 
   std::optional<core::FaceModel> run(const fs::path& manifest) {
     auto text = read_text_file(manifest.string());
     if (!text) {
-      error(FaceIssue::FileUnreadable, manifest.string(), "", "", "cannot read the manifest (" + text.error().message + ")");
+      error(FaceIssue::FileUnreadable, manifest.string(), "", "",
+            "cannot read the manifest (" + text.error().message + ")");
       return std::nullopt;
     }
     return run_text(text.value(), manifest.filename().string());
@@ -78,7 +81,8 @@ class Loader {
     // The version decides how everything else reads, so an unknown one stops here.
     auto ver = doc->find("schema_version");
     if (ver == doc->end()) {
-      error(FaceIssue::SchemaVersion, mfile, "", "schema_version", "missing (this loader reads version 1)");
+      error(FaceIssue::SchemaVersion, mfile, "", "schema_version",
+            "missing (this loader reads version 1)");
       return std::nullopt;
     }
     if (!ver->is_number_integer() || ver->get<long long>() != kFaceSchemaVersion) {
@@ -102,7 +106,8 @@ class Loader {
       return std::nullopt;
     }
     if (!keys->is_object()) {
-      error(FaceIssue::FieldType, mfile, "", "keys", "must be an object of key name to key, not " + detail::json_type_name(*keys));
+      error(FaceIssue::FieldType, mfile, "", "keys",
+            "must be an object of key name to key, not " + detail::json_type_name(*keys));
       return std::nullopt;
     }
     std::vector<KeyDraft> drafts;
@@ -117,7 +122,8 @@ class Loader {
     }
     for (int v = 0; v < core::kVisemeCount; ++v) {
       const std::string name(core::viseme_name(core::Viseme(v)));
-      if (!keys->contains(name)) error(FaceIssue::KeyMissing, mfile, name, "keys." + name, "the viseme key is missing");
+      if (!keys->contains(name))
+        error(FaceIssue::KeyMissing, mfile, name, "keys." + name, "the viseme key is missing");
     }
     check_sizes(drafts);
     for (auto& d : drafts) check_points(d, face.keys.emplace_back());
@@ -130,7 +136,9 @@ class Loader {
     };
     for (std::size_t i = 0; i < drafts.size(); ++i) face.keys[i].image = std::move(drafts[i].image);
     std::stable_sort(face.keys.begin(), face.keys.end(),
-                     [&](const core::FaceKey& a, const core::FaceKey& b) { return rank(a.name) < rank(b.name); });
+                     [&](const core::FaceKey& a, const core::FaceKey& b) {
+                       return rank(a.name) < rank(b.name);
+                     });
     return face;
   }
 
@@ -144,19 +152,22 @@ class Loader {
       const char* name;
       int* target;
     };
-    for (IntField f : {IntField{"face_cols", &grid.face_cols}, IntField{"face_rows", &grid.face_rows},
-                       IntField{"mouth_cols", &grid.mouth_cols}, IntField{"mouth_rows", &grid.mouth_rows}}) {
+    for (IntField f :
+         {IntField{"face_cols", &grid.face_cols}, IntField{"face_rows", &grid.face_rows},
+          IntField{"mouth_cols", &grid.mouth_cols}, IntField{"mouth_rows", &grid.mouth_rows}}) {
       auto it = g.find(f.name);
       if (it == g.end()) continue;
       if (!it->is_number_integer() || it->get<long long>() < 1 || it->get<long long>() > 64)
-        error(FaceIssue::FieldType, mfile, "", std::string("grid.") + f.name, "must be an integer from 1 to 64");
+        error(FaceIssue::FieldType, mfile, "", std::string("grid.") + f.name,
+              "must be an integer from 1 to 64");
       else
         *f.target = it->get<int>();
     }
     if (auto it = g.find("mouth_margin"); it != g.end()) {
       auto m = detail::json_number(*it);
       if (!m || *m < 0 || *m > 0.5)
-        error(FaceIssue::FieldType, mfile, "", "grid.mouth_margin", "must be a number from 0 to 0.5 (fraction of the image height)");
+        error(FaceIssue::FieldType, mfile, "", "grid.mouth_margin",
+              "must be a number from 0 to 0.5 (fraction of the image height)");
       else
         grid.mouth_margin = float(*m);
     }
@@ -171,12 +182,14 @@ class Loader {
     d.name = name;
     const std::string base = "keys." + name;
     if (!k.is_object()) {
-      error(FaceIssue::FieldType, mfile, name, base, "a key must be an object with \"image\" and its points");
+      error(FaceIssue::FieldType, mfile, name, base,
+            "a key must be an object with \"image\" and its points");
       return d;
     }
     auto img = k.find("image");
     if (img == k.end() || !img->is_string() || img->get<std::string>().empty()) {
-      error(img == k.end() ? FaceIssue::FieldMissing : FaceIssue::FieldType, mfile, name, base + ".image",
+      error(img == k.end() ? FaceIssue::FieldMissing : FaceIssue::FieldType, mfile, name,
+            base + ".image",
             "needs the image file name (PNG or JPEG, relative to the face folder)");
     } else {
       d.image_file = img->get<std::string>();
@@ -185,7 +198,8 @@ class Loader {
     auto pts = k.find("points");
     auto lm = k.find("labelme");
     if (pts != k.end() && lm != k.end()) {
-      error(FaceIssue::FieldType, mfile, name, base, "give either \"points\" or \"labelme\", not both");
+      error(FaceIssue::FieldType, mfile, name, base,
+            "give either \"points\" or \"labelme\", not both");
       return d;
     }
     if (pts != k.end()) {
@@ -195,7 +209,8 @@ class Loader {
     std::string lm_file;
     if (lm != k.end()) {
       if (!lm->is_string() || lm->get<std::string>().empty()) {
-        error(FaceIssue::FieldType, mfile, name, base + ".labelme", "must be a LabelMe JSON file name");
+        error(FaceIssue::FieldType, mfile, name, base + ".labelme",
+              "must be a LabelMe JSON file name");
         return d;
       }
       lm_file = lm->get<std::string>();
@@ -226,7 +241,8 @@ class Loader {
     if (!image) {
       // decode_image names the file first; keep only its reason here.
       std::string reason = image.error().message;
-      if (reason.rfind(d.image_file + ": ", 0) == 0) reason = reason.substr(d.image_file.size() + 2);
+      if (reason.rfind(d.image_file + ": ", 0) == 0)
+        reason = reason.substr(d.image_file.size() + 2);
       error(FaceIssue::ImageCorrupt, d.image_file, d.name, "keys." + d.name + ".image", reason);
       return;
     }
@@ -234,7 +250,8 @@ class Loader {
     d.image_ok = true;
   }
 
-  void read_inline_points(KeyDraft& d, const json& pts, const std::string& mfile, const std::string& field) {
+  void read_inline_points(KeyDraft& d, const json& pts, const std::string& mfile,
+                          const std::string& field) {
     d.points_file = mfile;
     if (!pts.is_object()) {
       error(FaceIssue::FieldType, mfile, d.name, field, "must be an object of label to [x, y]");
@@ -245,7 +262,8 @@ class Loader {
       auto x = p.is_array() && p.size() == 2 ? detail::json_number(p[0]) : std::nullopt;
       auto y = p.is_array() && p.size() == 2 ? detail::json_number(p[1]) : std::nullopt;
       if (!x || !y) {
-        error(FaceIssue::FieldType, mfile, d.name, field + "." + it.key(), "must be [x, y] with finite numbers (pixels)");
+        error(FaceIssue::FieldType, mfile, d.name, field + "." + it.key(),
+              "must be [x, y] with finite numbers (pixels)");
         continue;
       }
       d.points.push_back({it.key(), {float(*x), float(*y)}, field + "." + it.key()});
@@ -281,13 +299,14 @@ class Loader {
       if (!d.image_ok) continue;
       if (&d != ref && (d.image.width != ref->image.width || d.image.height != ref->image.height))
         error(FaceIssue::ImageSizeMismatch, d.image_file, d.name, "keys." + d.name + ".image",
-              "image is " + size_text(d.image.width, d.image.height) + ", key " + ref->name + " is " +
-                  size_text(ref->image.width, ref->image.height) + "; all keys must have one size");
+              "image is " + size_text(d.image.width, d.image.height) + ", key " + ref->name +
+                  " is " + size_text(ref->image.width, ref->image.height) +
+                  "; all keys must have one size");
       if ((d.labelme_width != 0 && d.labelme_width != d.image.width) ||
           (d.labelme_height != 0 && d.labelme_height != d.image.height))
         error(FaceIssue::ImageSizeMismatch, d.points_file, d.name, "imageWidth/imageHeight",
-              "the LabelMe file was made for a " + size_text(d.labelme_width, d.labelme_height) + " image, " +
-                  d.image_file + " is " + size_text(d.image.width, d.image.height));
+              "the LabelMe file was made for a " + size_text(d.labelme_width, d.labelme_height) +
+                  " image, " + d.image_file + " is " + size_text(d.image.width, d.image.height));
     }
   }
 
@@ -300,7 +319,8 @@ class Loader {
       auto fp = core::parse_feature_point(p.label);
       if (!fp) {
         error(FaceIssue::LabelUnknown, d.points_file, d.name, p.field,
-              "unknown label \"" + p.label + "\" (labels: mouth_left, mouth_right, ..., nose_tip; see docs/face-format.md)");
+              "unknown label \"" + p.label +
+                  "\" (labels: mouth_left, mouth_right, ..., nose_tip; see docs/face-format.md)");
         continue;
       }
       auto& slot = seen[std::size_t(*fp)];
@@ -311,11 +331,13 @@ class Loader {
       }
       slot = &p;
       key.points[std::size_t(*fp)] = p.position;
-      if (d.image_ok && (p.position.x < 0 || p.position.y < 0 || p.position.x > float(d.image.width) ||
-                         p.position.y > float(d.image.height))) {
+      if (d.image_ok &&
+          (p.position.x < 0 || p.position.y < 0 || p.position.x > float(d.image.width) ||
+           p.position.y > float(d.image.height))) {
         inside = false;
         error(FaceIssue::PointOutside, d.points_file, d.name, p.field,
-              point_text(p.position) + " is outside the " + size_text(d.image.width, d.image.height) + " image");
+              point_text(p.position) + " is outside the " +
+                  size_text(d.image.width, d.image.height) + " image");
       }
     }
     bool complete = true;
@@ -323,7 +345,8 @@ class Loader {
       if (seen[std::size_t(i)] == nullptr) {
         complete = false;
         const std::string label(core::feature_point_label(core::FeaturePoint(i)));
-        error(FaceIssue::LabelMissing, d.points_file, d.name, label, "feature point \"" + label + "\" is missing");
+        error(FaceIssue::LabelMissing, d.points_file, d.name, label,
+              "feature point \"" + label + "\" is missing");
       }
     if (complete && inside) check_order(d, key.points, seen);
   }
@@ -358,7 +381,8 @@ class Loader {
     for (const Rule& r : kRules) {
       const auto a = p[std::size_t(r.first)], b = p[std::size_t(r.second)];
       if (r.along_x ? a.x < b.x : a.y <= b.y) continue;
-      const std::string la(core::feature_point_label(r.first)), lb(core::feature_point_label(r.second));
+      const std::string la(core::feature_point_label(r.first)),
+          lb(core::feature_point_label(r.second));
       error(FaceIssue::PointOrder, d.points_file, d.name, seen[std::size_t(r.first)]->field,
             la + " " + point_text(a) + " must be " + r.what + " " + lb + " " + point_text(b) +
                 " (left and right are the viewer's; swapped labels?)");
@@ -371,7 +395,8 @@ class Loader {
 
 /// Every ordered transition through the warp engine's own check (fold_check.hpp), with the
 /// settings the player will use. A transition folds when either of its two passes does.
-void check_folds(const core::FaceModel& face, const FaceLoadOptions& options, FaceLoadReport& report) {
+void check_folds(const core::FaceModel& face, const FaceLoadOptions& options,
+                 FaceLoadReport& report) {
   const std::string mfile = fs::path(report.manifest_path).filename().string();
   auto folds = core::check_fold_overs(face, options.warp);
   if (!folds) {
@@ -388,19 +413,21 @@ void check_folds(const core::FaceModel& face, const FaceLoadOptions& options, Fa
     const auto& b = face.keys[std::size_t(pair.key_b)].name;
     report.errors.push_back({FaceIssue::FoldOver, mfile, a, "transition " + a + "->" + b,
                              std::to_string(pair.triangles) +
-                                 " mesh triangles fold over; check the order of the points of " + a +
-                                 " and " + b + " (left and right swapped? lips crossed?)"});
+                                 " mesh triangles fold over; check the order of the points of " +
+                                 a + " and " + b + " (left and right swapped? lips crossed?)"});
   }
   if (f.pairs_folded > options.max_fold_errors_listed)
     report.errors.push_back({FaceIssue::FoldOver, mfile, "", "",
-                             "... and " + std::to_string(f.pairs_folded - options.max_fold_errors_listed) +
-                                 " more folding transitions (" + std::to_string(f.pairs_folded) + " of " +
-                                 std::to_string(f.pairs_checked) + ")"});
+                             "... and " +
+                                 std::to_string(f.pairs_folded - options.max_fold_errors_listed) +
+                                 " more folding transitions (" + std::to_string(f.pairs_folded) +
+                                 " of " + std::to_string(f.pairs_checked) + ")"});
 }
 
 // What both entry points do with a parsed face: the fold check when asked, then the face is the
 // report's only if no error was found.
-void finish_report(std::optional<core::FaceModel> face, const FaceLoadOptions& options, FaceLoadReport& report) {
+void finish_report(std::optional<core::FaceModel> face, const FaceLoadOptions& options,
+                   FaceLoadReport& report) {
   if (!face || !report.errors.empty()) return;
   if (options.check_fold_overs) {
     check_folds(*face, options, report);
@@ -424,7 +451,7 @@ FaceLoadReport load_face_report(const std::string& dir, const FaceLoadOptions& o
 }
 
 FaceLoadReport load_face_report_from_text(std::string_view manifest_text, const std::string& dir,
-                                         const FaceLoadOptions& options) {
+                                          const FaceLoadOptions& options) {
   FaceLoadReport report;
   const fs::path folder = dir.empty() ? fs::path(".") : fs::path(dir);
   report.manifest_path = (folder / kManifestName).string();
@@ -444,7 +471,8 @@ std::string default_face_dir() {
   if (const char* env = std::getenv("TALKFACE_FACE_DIR"); env != nullptr && *env != 0) return env;
   std::error_code ec;
 #ifdef TALKFACE_BUILD_FACE_DIR
-  if (fs::exists(fs::path(TALKFACE_BUILD_FACE_DIR) / kManifestName, ec)) return TALKFACE_BUILD_FACE_DIR;
+  if (fs::exists(fs::path(TALKFACE_BUILD_FACE_DIR) / kManifestName, ec))
+    return TALKFACE_BUILD_FACE_DIR;
 #endif
   return TALKFACE_INSTALLED_FACE_DIR;
 }

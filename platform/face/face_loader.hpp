@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "face/face_error.hpp"
-#include "talkface/core/warp/face_model.hpp"
 #include "talkface/core/result.hpp"
+#include "talkface/core/warp/face_model.hpp"
 #include "talkface/core/warp/rbf_warp.hpp"
 
 namespace talkface::platform::face {
@@ -42,9 +42,9 @@ struct FaceLoadOptions {
 struct FaceLoadReport {
   std::optional<core::FaceModel> face;  ///< set iff errors is empty
   std::vector<FaceError> errors;
-  std::string manifest_path;            ///< the face.json that was read
-  int transitions_checked = 0;          ///< ordered key pairs whose warp was checked for folds
-  int fold_overs = 0;                   ///< transitions that fold the mesh
+  std::string manifest_path;    ///< the face.json that was read
+  int transitions_checked = 0;  ///< ordered key pairs whose warp was checked for folds
+  int fold_overs = 0;           ///< transitions that fold the mesh
 };
 
 /// Loads the face in `dir` (a folder holding face.json, or the path of a face.json). Keys come
@@ -56,11 +56,12 @@ FaceLoadReport load_face_report(const std::string& dir, const FaceLoadOptions& o
 /// folder its image and LabelMe file names are relative to, and messages name the manifest
 /// face.json.
 FaceLoadReport load_face_report_from_text(std::string_view manifest_text, const std::string& dir,
-                                         const FaceLoadOptions& options = {});
+                                          const FaceLoadOptions& options = {});
 
 /// load_face_report as a Result: the face, or one Error whose message lists every problem, one
 /// per line ("error: face.json: key AA: keys.AA.image: ...").
-core::Result<core::FaceModel> load_face(const std::string& dir, const FaceLoadOptions& options = {});
+core::Result<core::FaceModel> load_face(const std::string& dir,
+                                        const FaceLoadOptions& options = {});
 
 /// The face used when none is given: $TALKFACE_FACE_DIR if set, else the build tree's generated
 /// face (when running from a build), else the installed one (share/talkface/faces/default).

@@ -30,8 +30,10 @@ void blend(ImageRgba8& img, int x, int y, Color c, float cover) {
 
 /// An anti-aliased line of `width` pixels: coverage from the distance to the segment.
 void draw_line(ImageRgba8& img, Vec2 a, Vec2 b, float width, Color c) {
-  const int x0 = int(std::floor(std::min(a.x, b.x) - width - 1)), x1 = int(std::ceil(std::max(a.x, b.x) + width + 1));
-  const int y0 = int(std::floor(std::min(a.y, b.y) - width - 1)), y1 = int(std::ceil(std::max(a.y, b.y) + width + 1));
+  const int x0 = int(std::floor(std::min(a.x, b.x) - width - 1)),
+            x1 = int(std::ceil(std::max(a.x, b.x) + width + 1));
+  const int y0 = int(std::floor(std::min(a.y, b.y) - width - 1)),
+            y1 = int(std::ceil(std::max(a.y, b.y) + width + 1));
   const float dx = b.x - a.x, dy = b.y - a.y, len2 = std::max(1e-6f, dx * dx + dy * dy);
   for (int y = std::max(0, y0); y <= std::min(img.height - 1, y1); ++y)
     for (int x = std::max(0, x0); x <= std::min(img.width - 1, x1); ++x) {
@@ -53,19 +55,22 @@ void draw_dot(ImageRgba8& img, Vec2 p, float radius, Color fill) {
 }
 
 Color point_color(int i) {
-  if (i < core::kLipPointCount) return {255, 70, 70, 1.f};                      // lips: red
-  if (i == int(core::FeaturePoint::NoseTip)) return {80, 160, 255, 1.f};        // nose: blue
-  return {90, 230, 90, 1.f};                                                    // boundary: green
+  if (i < core::kLipPointCount) return {255, 70, 70, 1.f};                // lips: red
+  if (i == int(core::FeaturePoint::NoseTip)) return {80, 160, 255, 1.f};  // nose: blue
+  return {90, 230, 90, 1.f};                                              // boundary: green
 }
 
 }  // namespace
 
 core::Result<ImageRgba8> draw_face_sheet(const core::FaceModel& face, const core::FaceMesh& mesh,
-                                         const video::TextPainter& painter, const FaceSheetOptions& options) {
-  if (face.keys.empty() || face.width() <= 0) return core::Error{"face sheet: the face has no keys"};
+                                         const video::TextPainter& painter,
+                                         const FaceSheetOptions& options) {
+  if (face.keys.empty() || face.width() <= 0)
+    return core::Error{"face sheet: the face has no keys"};
   if (mesh.feature_aware() && mesh.key_nodes.size() != face.keys.size())
-    return core::Error{"face sheet: the mesh has layouts for " + std::to_string(mesh.key_nodes.size()) +
-                       " keys but face '" + face.name + "' has " + std::to_string(face.keys.size())};
+    return core::Error{"face sheet: the mesh has layouts for " +
+                       std::to_string(mesh.key_nodes.size()) + " keys but face '" + face.name +
+                       "' has " + std::to_string(face.keys.size())};
   const int cols = std::max(1, std::min(options.columns, int(face.keys.size())));
   const int rows = (int(face.keys.size()) + cols - 1) / cols;
   const int tw = options.tile_width;
@@ -101,13 +106,16 @@ core::Result<ImageRgba8> draw_face_sheet(const core::FaceModel& face, const core
       // points), not the reference layout, so the sheet shows the mesh that key is drawn with.
       const auto rest = mesh.rest(int(k));
       for (const auto& [a, b] : face_edges)
-        draw_line(tile, to_tile(rest[std::size_t(a)]), to_tile(rest[std::size_t(b)]), 1.f, {255, 210, 60, 0.55f});
+        draw_line(tile, to_tile(rest[std::size_t(a)]), to_tile(rest[std::size_t(b)]), 1.f,
+                  {255, 210, 60, 0.55f});
       for (const auto& [a, b] : mouth_edges)
-        draw_line(tile, to_tile(rest[std::size_t(a)]), to_tile(rest[std::size_t(b)]), 0.8f, {70, 220, 255, 0.45f});
+        draw_line(tile, to_tile(rest[std::size_t(a)]), to_tile(rest[std::size_t(b)]), 0.8f,
+                  {70, 220, 255, 0.45f});
     }
     if (options.draw_points)
       for (int i = 0; i < core::kFeaturePointCount; ++i)
-        draw_dot(tile, to_tile(key.points[std::size_t(i)]), std::max(1.5f, float(tw) / 160.f), point_color(i));
+        draw_dot(tile, to_tile(key.points[std::size_t(i)]), std::max(1.5f, float(tw) / 160.f),
+                 point_color(i));
     const int ox = gap + int(k % std::size_t(cols)) * (tw + gap);
     const int oy = gap + int(k / std::size_t(cols)) * (th + label_h + gap);
     for (int y = 0; y < th; ++y)

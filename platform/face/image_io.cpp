@@ -5,11 +5,11 @@
 
 #include <png.h>
 // jpeglib.h needs FILE and size_t declared before it.
-#include <cstdio>
 #include <jpeglib.h>
+#include <cstdio>
 
-#include <csetjmp>
 #include <algorithm>
+#include <csetjmp>
 #include <cstdlib>
 #include <cstring>
 #include <vector>
@@ -37,10 +37,11 @@ Result<ImageRgba8> decode_png(std::span<const std::uint8_t> bytes, const std::st
   img.version = PNG_IMAGE_VERSION;
   if (!png_image_begin_read_from_memory(&img, bytes.data(), bytes.size()))
     return Error{name + ": corrupt PNG: " + img.message};
-  if (img.width == 0 || img.height == 0 || img.width > kMaxImageSide || img.height > kMaxImageSide) {
+  if (img.width == 0 || img.height == 0 || img.width > kMaxImageSide ||
+      img.height > kMaxImageSide) {
     png_image_free(&img);
-    return Error{name + ": PNG size " + std::to_string(img.width) + "x" + std::to_string(img.height) +
-                 " out of range"};
+    return Error{name + ": PNG size " + std::to_string(img.width) + "x" +
+                 std::to_string(img.height) + " out of range"};
   }
   img.format = PNG_FORMAT_RGBA;
   ImageRgba8 out(static_cast<int>(img.width), static_cast<int>(img.height));
@@ -91,9 +92,10 @@ bool decode_jpeg_into(const std::uint8_t* data, unsigned long size, ImageRgba8* 
   jpeg_mem_src(&cinfo, data, size);
   jpeg_read_header(&cinfo, TRUE);
   cinfo.out_color_space = JCS_RGB;
-  if (cinfo.image_width == 0 || cinfo.image_height == 0 || cinfo.image_width > unsigned(kMaxImageSide) ||
-      cinfo.image_height > unsigned(kMaxImageSide)) {
-    std::snprintf(msg, JMSG_LENGTH_MAX, "JPEG size %ux%u out of range", cinfo.image_width, cinfo.image_height);
+  if (cinfo.image_width == 0 || cinfo.image_height == 0 ||
+      cinfo.image_width > unsigned(kMaxImageSide) || cinfo.image_height > unsigned(kMaxImageSide)) {
+    std::snprintf(msg, JMSG_LENGTH_MAX, "JPEG size %ux%u out of range", cinfo.image_width,
+                  cinfo.image_height);
     jpeg_destroy_decompress(&cinfo);
     return false;
   }
@@ -144,14 +146,16 @@ Result<ImageRgba8> read_image(const std::string& path) {
 }
 
 // One PNG writer for the project: video's (png_image API, frees its state on every path).
-core::Status write_png(const std::string& path, const ImageRgba8& image) { return video::write_png(path, image); }
+core::Status write_png(const std::string& path, const ImageRgba8& image) {
+  return video::write_png(path, image);
+}
 
 namespace {
 
 /// Encodes into a buffer that libjpeg allocates (freed by the caller with free()); false on a
 /// libjpeg error. As with decoding, no C++ object lives across the setjmp.
-bool encode_jpeg(const ImageRgba8* image, int quality, const std::vector<std::uint8_t>* rgb, unsigned char** out,
-                 unsigned long* out_size, char* msg) {
+bool encode_jpeg(const ImageRgba8* image, int quality, const std::vector<std::uint8_t>* rgb,
+                 unsigned char** out, unsigned long* out_size, char* msg) {
   jpeg_compress_struct cinfo;
   JpegErrorMgr err;
   cinfo.err = jpeg_std_error(&err.base);
@@ -172,7 +176,8 @@ bool encode_jpeg(const ImageRgba8* image, int quality, const std::vector<std::ui
   jpeg_set_quality(&cinfo, quality, TRUE);
   jpeg_start_compress(&cinfo, TRUE);
   while (cinfo.next_scanline < cinfo.image_height) {
-    JSAMPROW row[1] = {const_cast<JSAMPLE*>(rgb->data() + std::size_t(cinfo.next_scanline) * std::size_t(image->width) * 3)};
+    JSAMPROW row[1] = {const_cast<JSAMPLE*>(rgb->data() + std::size_t(cinfo.next_scanline) *
+                                                              std::size_t(image->width) * 3)};
     jpeg_write_scanlines(&cinfo, row, 1);
   }
   jpeg_finish_compress(&cinfo);

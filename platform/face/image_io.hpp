@@ -19,7 +19,8 @@ inline constexpr int kMaxImageSide = 16384;
 
 /// Decodes a PNG or JPEG held in memory (the format is told by its signature, not by a file
 /// name). `name` only labels error messages. The result is RGBA8 with alpha 255 for JPEG.
-core::Result<core::ImageRgba8> decode_image(std::span<const std::uint8_t> bytes, const std::string& name);
+core::Result<core::ImageRgba8> decode_image(std::span<const std::uint8_t> bytes,
+                                            const std::string& name);
 
 /// Reads and decodes the image file at `path` (PNG or JPEG).
 core::Result<core::ImageRgba8> read_image(const std::string& path);

@@ -116,17 +116,20 @@ std::optional<nlohmann::json> parse_json_strict(std::string_view text, const std
       bool end_object() override { return true; }
       bool start_array(std::size_t) override { return true; }
       bool end_array() override { return true; }
-      bool parse_error(std::size_t p, const std::string&, const nlohmann::detail::exception& ex) override {
+      bool parse_error(std::size_t p, const std::string&,
+                       const nlohmann::detail::exception& ex) override {
         pos = p;
         what = ex.what();
         return false;
       }
     } locator;
-    nlohmann::json::sax_parse(text.begin(), text.end(), &locator, nlohmann::json::input_format_t::json,
+    nlohmann::json::sax_parse(text.begin(), text.end(), &locator,
+                              nlohmann::json::input_format_t::json,
                               /*strict=*/true);
     std::string reason = "invalid JSON";
     if (!locator.what.empty()) {
-      // nlohmann's message is "[json.exception.parse_error.101] parse error at line 3, column 5: ..."
+      // nlohmann's message is "[json.exception.parse_error.101] parse error at line 3, column 5:
+      // ..."
       auto at = locator.what.find("parse error");
       reason += ": " + (at == std::string::npos ? locator.what : locator.what.substr(at));
     }
@@ -134,7 +137,8 @@ std::optional<nlohmann::json> parse_json_strict(std::string_view text, const std
     return std::nullopt;
   }
   for (const auto& d : duplicates)
-    errors.push_back({FaceIssue::DuplicateField, file, key, d, "field given more than once in one object"});
+    errors.push_back(
+        {FaceIssue::DuplicateField, file, key, d, "field given more than once in one object"});
   return doc;
 }
 

@@ -9,18 +9,21 @@ namespace talkface::platform::face {
 using nlohmann::json;
 
 std::optional<LabelMeDocument> parse_labelme(std::string_view text, const std::string& file,
-                                             const std::string& key, std::vector<FaceError>& errors) {
+                                             const std::string& key,
+                                             std::vector<FaceError>& errors) {
   auto doc = detail::parse_json_strict(text, file, key, errors);
   if (!doc) return std::nullopt;
   auto err = [&](FaceIssue issue, std::string field, std::string reason) {
     errors.push_back({issue, file, key, std::move(field), std::move(reason)});
   };
   if (!doc->is_object()) {
-    err(FaceIssue::FieldType, "", "a LabelMe file must be a JSON object, not " + detail::json_type_name(*doc));
+    err(FaceIssue::FieldType, "",
+        "a LabelMe file must be a JSON object, not " + detail::json_type_name(*doc));
     return std::nullopt;
   }
   LabelMeDocument out;
-  if (auto it = doc->find("imagePath"); it != doc->end() && it->is_string()) out.image_path = it->get<std::string>();
+  if (auto it = doc->find("imagePath"); it != doc->end() && it->is_string())
+    out.image_path = it->get<std::string>();
   for (const char* name : {"imageWidth", "imageHeight"}) {
     auto it = doc->find(name);
     if (it == doc->end() || it->is_null()) continue;
@@ -54,10 +57,13 @@ std::optional<LabelMeDocument> parse_labelme(std::string_view text, const std::s
     const std::string label = label_it->get<std::string>();
     const bool feature_label = core::parse_feature_point(label).has_value();
     std::string type = "polygon";  // LabelMe's own default when shape_type is absent
-    if (auto t = shape.find("shape_type"); t != shape.end() && t->is_string()) type = t->get<std::string>();
+    if (auto t = shape.find("shape_type"); t != shape.end() && t->is_string())
+      type = t->get<std::string>();
     if (type != "point") {
       if (feature_label)
-        err(FaceIssue::ShapeType, field, "label \"" + label + "\" is on a " + type + " shape; feature points must be shapes of type point");
+        err(FaceIssue::ShapeType, field,
+            "label \"" + label + "\" is on a " + type +
+                " shape; feature points must be shapes of type point");
       continue;  // other annotations in the same file are not ours to judge
     }
     auto pts = shape.find("points");
@@ -77,8 +83,8 @@ std::optional<LabelMeDocument> parse_labelme(std::string_view text, const std::s
   return out;
 }
 
-std::string write_labelme(const core::FeaturePoints& points, const std::string& image_path, int width,
-                          int height) {
+std::string write_labelme(const core::FeaturePoints& points, const std::string& image_path,
+                          int width, int height) {
   json shapes = json::array();
   for (int i = 0; i < core::kFeaturePointCount; ++i) {
     const auto& p = points[std::size_t(i)];
@@ -89,7 +95,7 @@ std::string write_labelme(const core::FeaturePoints& points, const std::string& 
                       {"shape_type", "point"},
                       {"flags", json::object()}});
   }
-  json doc = {{"version", "5.2.1"},     {"flags", json::object()}, {"shapes", shapes},
+  json doc = {{"version", "5.2.1"},      {"flags", json::object()}, {"shapes", shapes},
               {"imagePath", image_path}, {"imageData", nullptr},    {"imageHeight", height},
               {"imageWidth", width}};
   return doc.dump(2) + "\n";

@@ -35,10 +35,11 @@ struct LabelMeDocument {
 /// Parses a LabelMe JSON document. Problems are appended to `errors` with `file` and `key` filled
 /// in; returns nullopt when the document is unusable (syntax error, no "shapes" array).
 std::optional<LabelMeDocument> parse_labelme(std::string_view text, const std::string& file,
-                                             const std::string& key, std::vector<FaceError>& errors);
+                                             const std::string& key,
+                                             std::vector<FaceError>& errors);
 
 /// Writes a LabelMe 5 document (shape_type "point", imageData null) for the 17 points of a key.
-std::string write_labelme(const core::FeaturePoints& points, const std::string& image_path, int width,
-                          int height);
+std::string write_labelme(const core::FeaturePoints& points, const std::string& image_path,
+                          int width, int height);
 
 }  // namespace talkface::platform::face

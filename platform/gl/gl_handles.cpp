@@ -53,7 +53,8 @@ std::string program_log(GLuint program) {
 
 core::Result<Shader> compile(std::string_view what, GLenum type, std::string_view source) {
   Shader shader(glCreateShader(type));
-  if (!shader) return core::Error{std::string(what) + ": glCreateShader failed: " + take_gl_errors()};
+  if (!shader)
+    return core::Error{std::string(what) + ": glCreateShader failed: " + take_gl_errors()};
   const char* text = source.data();
   const auto len = static_cast<GLint>(source.size());
   glShaderSource(shader.get(), 1, &text, &len);
@@ -90,7 +91,8 @@ core::Result<Program> link_program(std::string_view what, std::string_view verte
   glDetachShader(program.get(), vs.value().get());
   glDetachShader(program.get(), fs.value().get());
   if (ok != GL_TRUE)
-    return core::Error{std::string(what) + ": program does not link: " + program_log(program.get())};
+    return core::Error{std::string(what) +
+                       ": program does not link: " + program_log(program.get())};
   return program;
 }
 

@@ -102,7 +102,9 @@ struct GlObjectCensus {
   int shaders = 0;
   int programs = 0;
   bool operator==(const GlObjectCensus&) const = default;
-  int total() const { return textures + buffers + framebuffers + renderbuffers + shaders + programs; }
+  int total() const {
+    return textures + buffers + framebuffers + renderbuffers + shaders + programs;
+  }
 };
 GlObjectCensus count_gl_objects(GLuint max_name = 4096);
 

@@ -64,18 +64,22 @@ Placement place(FitMode fit, int iw, int ih, int tw, int th) {
   return p;
 }
 
-core::Result<Gles2Renderer> Gles2Renderer::create(const core::FaceModel& face, const core::FaceMesh& mesh,
+core::Result<Gles2Renderer> Gles2Renderer::create(const core::FaceModel& face,
+                                                  const core::FaceMesh& mesh,
                                                   const core::DisplacementBank& bank,
                                                   const RendererOptions& options) {
   if (face.keys.empty()) return gl_failure("face", "no keys");
   if (bank.key_count() != int(face.keys.size()) || bank.node_count() != mesh.node_count())
-    return gl_failure("displacement bank", "made for " + std::to_string(bank.key_count()) + " keys and " +
-                                               std::to_string(bank.node_count()) + " nodes, the face has " +
+    return gl_failure("displacement bank", "made for " + std::to_string(bank.key_count()) +
+                                               " keys and " + std::to_string(bank.node_count()) +
+                                               " nodes, the face has " +
                                                std::to_string(face.keys.size()) + " and the mesh " +
                                                std::to_string(mesh.node_count()));
   if (mesh.width != face.width() || mesh.height != face.height())
-    return gl_failure("mesh", "built for " + std::to_string(mesh.width) + "x" + std::to_string(mesh.height) +
-                                  ", face is " + std::to_string(face.width()) + "x" + std::to_string(face.height()));
+    return gl_failure("mesh", "built for " + std::to_string(mesh.width) + "x" +
+                                  std::to_string(mesh.height) + ", face is " +
+                                  std::to_string(face.width()) + "x" +
+                                  std::to_string(face.height()));
   take_gl_errors();  // errors of earlier callers are not ours
   Gles2Renderer r;
   r.options_ = options;
@@ -90,8 +94,8 @@ core::Result<Gles2Renderer> Gles2Renderer::create(const core::FaceModel& face, c
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_texture);
   if (r.image_width_ > max_texture || r.image_height_ > max_texture)
     return gl_failure("textures", "key images of " + std::to_string(r.image_width_) + "x" +
-                                      std::to_string(r.image_height_) + " exceed GL_MAX_TEXTURE_SIZE " +
-                                      std::to_string(max_texture));
+                                      std::to_string(r.image_height_) +
+                                      " exceed GL_MAX_TEXTURE_SIZE " + std::to_string(max_texture));
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   for (const core::FaceKey& key : face.keys) {
     if (key.image.width != r.image_width_ || key.image.height != r.image_height_)
@@ -104,8 +108,8 @@ core::Result<Gles2Renderer> Gles2Renderer::create(const core::FaceModel& face, c
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, r.image_width_, r.image_height_, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                 key.image.pixels.data());
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, r.image_width_, r.image_height_, 0, GL_RGBA,
+                 GL_UNSIGNED_BYTE, key.image.pixels.data());
     r.textures_.push_back(std::move(t));
   }
   glBindTexture(GL_TEXTURE_2D, 0);
@@ -120,7 +124,8 @@ core::Result<Gles2Renderer> Gles2Renderer::create(const core::FaceModel& face, c
     return b;
   };
   r.rest_ = upload(GL_ARRAY_BUFFER, bank.rest().data(), bank.rest().size_bytes(), GL_STATIC_DRAW);
-  r.indices_ = upload(GL_ELEMENT_ARRAY_BUFFER, mesh.triangles.data(), mesh.triangles.size() * 6, GL_STATIC_DRAW);
+  r.indices_ = upload(GL_ELEMENT_ARRAY_BUFFER, mesh.triangles.data(), mesh.triangles.size() * 6,
+                      GL_STATIC_DRAW);
   if (options.path == VertexPath::Static) {
     // The bank's blocks as they are: each is a GL_SHORT vec2 array over the nodes, so a pass
     // points an attribute at block `pair` by offset. About 0.66 MB for 27 keys.
@@ -128,14 +133,18 @@ core::Result<Gles2Renderer> Gles2Renderer::create(const core::FaceModel& face, c
   } else {
     r.sampler_.emplace(bank);
     r.geometry_ = core::FrameGeometry(r.node_count_);
-    for (Buffer& b : r.streamed_) b = upload(GL_ARRAY_BUFFER, nullptr, std::size_t(r.node_count_) * 4, GL_STREAM_DRAW);
+    for (Buffer& b : r.streamed_)
+      b = upload(GL_ARRAY_BUFFER, nullptr, std::size_t(r.node_count_) * 4, GL_STREAM_DRAW);
   }
   glBindBuffer(GL_ARRAY_BUFFER, 0);
   if (auto e = take_gl_errors(); !e.empty()) return gl_failure("vertex upload", e);
 
-  const std::string vs = std::string(options.path == VertexPath::Streamed ? "#define STREAMED\n" : "") + kVertexShader;
-  auto program = link_program("Gles2Renderer", vs, kFragmentShader, {"a_rest", "a_d0", "a_d1", "a_d2"});
-  if (!program) return core::Error{"talkface::platform::gl::Gles2Renderer::create: " + program.error().message};
+  const std::string vs =
+      std::string(options.path == VertexPath::Streamed ? "#define STREAMED\n" : "") + kVertexShader;
+  auto program =
+      link_program("Gles2Renderer", vs, kFragmentShader, {"a_rest", "a_d0", "a_d1", "a_d2"});
+  if (!program)
+    return core::Error{"talkface::platform::gl::Gles2Renderer::create: " + program.error().message};
   r.program_ = std::move(program.value());
   r.u_xform_ = glGetUniformLocation(r.program_.get(), "u_xform");
   r.u_uv_scale_ = glGetUniformLocation(r.program_.get(), "u_uv_scale");
@@ -152,7 +161,8 @@ void Gles2Renderer::set_transform(int width, int height) {
   // Q12.4 image pixels (y down) -> normalised device coordinates (y up).
   glUniform4f(u_xform_, 2.0f * s / (16.0f * float(width)), -2.0f * s / (16.0f * float(height)),
               2.0f * ox / float(width) - 1.0f, 1.0f - 2.0f * oy / float(height));
-  glUniform2f(u_uv_scale_, 1.0f / (16.0f * float(image_width_)), 1.0f / (16.0f * float(image_height_)));
+  glUniform2f(u_uv_scale_, 1.0f / (16.0f * float(image_width_)),
+              1.0f / (16.0f * float(image_height_)));
 }
 
 void Gles2Renderer::draw(const core::FrameDescription& d, int x, int y, int width, int height) {
@@ -182,7 +192,8 @@ void Gles2Renderer::draw(const core::FrameDescription& d, int x, int y, int widt
   for (int k = 0; k < passes; ++k) {
     const core::PassDescription& pass = d.passes[std::size_t(k)];
     bool ok = pass.key < key_count_ && pass.term_count < core::kMaxBlendKeys;
-    for (int t = 0; ok && t < pass.term_count; ++t) ok = pass.terms[std::size_t(t)].pair < pair_count_;
+    for (int t = 0; ok && t < pass.term_count; ++t)
+      ok = pass.terms[std::size_t(t)].pair < pair_count_;
     if (!ok) {
       ++skipped_;
       continue;
@@ -199,8 +210,9 @@ void Gles2Renderer::draw(const core::FrameDescription& d, int x, int y, int widt
         const GLuint attr = kD0 + GLuint(t);
         if (t < pass.term_count) {
           const core::PassTerm& term = pass.terms[std::size_t(t)];
-          glVertexAttribPointer(attr, 2, GL_SHORT, GL_FALSE, 0,
-                                reinterpret_cast<const void*>(std::size_t(term.pair) * block_bytes));
+          glVertexAttribPointer(
+              attr, 2, GL_SHORT, GL_FALSE, 0,
+              reinterpret_cast<const void*>(std::size_t(term.pair) * block_bytes));
           glEnableVertexAttribArray(attr);
           move[t] = float(term.weight_q15) / 32768.0f;
         } else {

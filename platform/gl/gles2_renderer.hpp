@@ -22,11 +22,11 @@
 #include <vector>
 
 #include "gl/gl_handles.hpp"
+#include "talkface/core/result.hpp"
 #include "talkface/core/warp/displacement_bank.hpp"
 #include "talkface/core/warp/face_mesh.hpp"
 #include "talkface/core/warp/face_model.hpp"
 #include "talkface/core/warp/frame_sampler.hpp"
-#include "talkface/core/result.hpp"
 
 namespace talkface::platform::gl {
 
@@ -70,7 +70,9 @@ class Gles2Renderer {
   /// the background first. Passes with a key or pair out of range are skipped and counted.
   /// Leaves blending off and no program bound.
   void draw(const core::FrameDescription& d, int x, int y, int width, int height);
-  void draw(const core::FrameDescription& d, int width, int height) { draw(d, 0, 0, width, height); }
+  void draw(const core::FrameDescription& d, int width, int height) {
+    draw(d, 0, 0, width, height);
+  }
 
   int key_count() const { return key_count_; }
   const RendererOptions& options() const { return options_; }
@@ -94,9 +96,9 @@ class Gles2Renderer {
   std::uint32_t skipped_ = 0;
 
   std::vector<Texture> textures_;
-  Buffer rest_;       ///< node rest positions, GL_SHORT Q12.4
-  Buffer indices_;    ///< triangles, GL_UNSIGNED_SHORT
-  Buffer maps_;       ///< static path: the bank's blocks, in pair_index order
+  Buffer rest_;     ///< node rest positions, GL_SHORT Q12.4
+  Buffer indices_;  ///< triangles, GL_UNSIGNED_SHORT
+  Buffer maps_;     ///< static path: the bank's blocks, in pair_index order
   /// Streamed path: positions of pass k in buffer k, so that writing pass 2 never waits for
   /// the GPU to finish reading pass 1's buffer.
   std::array<Buffer, core::kMaxBlendKeys> streamed_;

@@ -74,7 +74,8 @@ struct EglState {
   EglState& operator=(const EglState&) = delete;
   ~EglState() {
     if (display == EGL_NO_DISPLAY) return;
-    if (eglGetCurrentContext() == context) eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    if (eglGetCurrentContext() == context)
+      eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     if (context != EGL_NO_CONTEXT) eglDestroyContext(display, context);
     release_display(display);
   }
@@ -95,14 +96,25 @@ std::string setup_context(detail::EglState& st, EGLDisplay display) {
   const char* ext = eglQueryString(display, EGL_EXTENSIONS);
   if (!has_word(ext, "EGL_KHR_surfaceless_context"))
     return "display lacks EGL_KHR_surfaceless_context (needed to render into an FBO only)";
-  if (eglBindAPI(EGL_OPENGL_ES_API) != EGL_TRUE) return egl_failure("eglBindAPI(EGL_OPENGL_ES_API)");
+  if (eglBindAPI(EGL_OPENGL_ES_API) != EGL_TRUE)
+    return egl_failure("eglBindAPI(EGL_OPENGL_ES_API)");
 
   EGLConfig config = nullptr;  // EGL_NO_CONFIG_KHR
   if (!has_word(ext, "EGL_KHR_no_config_context")) {
-    const EGLint want[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_ES2_BIT, EGL_SURFACE_TYPE, 0,
-                           EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_NONE};
+    const EGLint want[] = {EGL_RENDERABLE_TYPE,
+                           EGL_OPENGL_ES2_BIT,
+                           EGL_SURFACE_TYPE,
+                           0,
+                           EGL_RED_SIZE,
+                           8,
+                           EGL_GREEN_SIZE,
+                           8,
+                           EGL_BLUE_SIZE,
+                           8,
+                           EGL_NONE};
     EGLint n = 0;
-    if (eglChooseConfig(display, want, &config, 1, &n) != EGL_TRUE) return egl_failure("eglChooseConfig");
+    if (eglChooseConfig(display, want, &config, 1, &n) != EGL_TRUE)
+      return egl_failure("eglChooseConfig");
     if (n < 1) return "eglChooseConfig: no GLES2 config without surface";
   }
   const EGLint attribs[] = {EGL_CONTEXT_CLIENT_VERSION, 2, EGL_NONE};
@@ -129,18 +141,23 @@ using GetPlatformDisplay = PFNEGLGETPLATFORMDISPLAYEXTPROC;
 std::string try_surfaceless(detail::EglState& st, const char* client_ext) {
   if (!has_word(client_ext, "EGL_MESA_platform_surfaceless"))
     return "client extensions lack EGL_MESA_platform_surfaceless";
-  auto get_display = reinterpret_cast<GetPlatformDisplay>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+  auto get_display =
+      reinterpret_cast<GetPlatformDisplay>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
   if (get_display == nullptr) return "eglGetPlatformDisplayEXT not found";
   EGLDisplay d = get_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
-  if (d == EGL_NO_DISPLAY) return egl_failure("eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA)");
+  if (d == EGL_NO_DISPLAY)
+    return egl_failure("eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA)");
   return setup_context(st, d);
 }
 
 std::string try_devices(std::unique_ptr<detail::EglState>& st, const char* client_ext) {
-  if (!has_word(client_ext, "EGL_EXT_platform_device") || !has_word(client_ext, "EGL_EXT_device_enumeration"))
+  if (!has_word(client_ext, "EGL_EXT_platform_device") ||
+      !has_word(client_ext, "EGL_EXT_device_enumeration"))
     return "client extensions lack EGL_EXT_platform_device / EGL_EXT_device_enumeration";
-  auto get_display = reinterpret_cast<GetPlatformDisplay>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
-  auto query_devices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
+  auto get_display =
+      reinterpret_cast<GetPlatformDisplay>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+  auto query_devices =
+      reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
   if (get_display == nullptr || query_devices == nullptr) return "eglQueryDevicesEXT not found";
   EGLDeviceEXT devices[16];
   EGLint count = 0;
@@ -151,8 +168,9 @@ std::string try_devices(std::unique_ptr<detail::EglState>& st, const char* clien
     st = std::make_unique<detail::EglState>();
     st->platform = EglPlatform::Device;
     EGLDisplay d = get_display(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr);
-    std::string r = d == EGL_NO_DISPLAY ? egl_failure("eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT)")
-                                        : setup_context(*st, d);
+    std::string r = d == EGL_NO_DISPLAY
+                        ? egl_failure("eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT)")
+                        : setup_context(*st, d);
     if (r.empty()) {
       st->description += " (device " + std::to_string(i) + " of " + std::to_string(count) + ")";
       return "";
@@ -199,22 +217,26 @@ core::Result<HeadlessContext> HeadlessContext::create(const HeadlessOptions& opt
   for (EglPlatform p : options.order) {
     auto st = std::make_unique<detail::EglState>();
     st->platform = p;
-    std::string why = p == EglPlatform::Surfaceless ? try_surfaceless(*st, client_ext) : try_devices(st, client_ext);
+    std::string why = p == EglPlatform::Surfaceless ? try_surfaceless(*st, client_ext)
+                                                    : try_devices(st, client_ext);
     if (why.empty()) return HeadlessContext(std::move(st));
     tried += std::string("\n  ") + egl_platform_name(p) + " platform: " + why;
   }
   if (options.order.empty()) tried = "\n  (no platform was asked for)";
-  return core::Error{"talkface::platform::gl::HeadlessContext::create: no headless GLES2 context. Tried:" + tried};
+  return core::Error{
+      "talkface::platform::gl::HeadlessContext::create: no headless GLES2 context. Tried:" + tried};
 }
 
-HeadlessContext::HeadlessContext(std::unique_ptr<detail::EglState> state) : state_(std::move(state)) {}
+HeadlessContext::HeadlessContext(std::unique_ptr<detail::EglState> state)
+    : state_(std::move(state)) {}
 HeadlessContext::HeadlessContext(HeadlessContext&&) noexcept = default;
 HeadlessContext& HeadlessContext::operator=(HeadlessContext&&) noexcept = default;
 HeadlessContext::~HeadlessContext() = default;
 
 core::Status HeadlessContext::make_current() {
   if (eglMakeCurrent(state_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, state_->context) != EGL_TRUE)
-    return core::Error{"talkface::platform::gl::HeadlessContext::make_current: " + egl_failure("eglMakeCurrent")};
+    return core::Error{"talkface::platform::gl::HeadlessContext::make_current: " +
+                       egl_failure("eglMakeCurrent")};
   return {};
 }
 

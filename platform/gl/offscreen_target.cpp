@@ -11,8 +11,8 @@
 namespace talkface::platform::gl {
 
 core::Result<OffscreenTarget> OffscreenTarget::create(int width, int height) {
-  const std::string what = "talkface::platform::gl::OffscreenTarget::create(" + std::to_string(width) + "x" +
-                           std::to_string(height) + ")";
+  const std::string what = "talkface::platform::gl::OffscreenTarget::create(" +
+                           std::to_string(width) + "x" + std::to_string(height) + ")";
   GLint max_size = 0;
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
   if (width <= 0 || height <= 0 || width > max_size || height > max_size)

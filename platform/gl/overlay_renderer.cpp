@@ -42,7 +42,8 @@ core::Result<OverlayRenderer> OverlayRenderer::create() {
   glBindBuffer(GL_ARRAY_BUFFER, o.quad_.get());
   glBufferData(GL_ARRAY_BUFFER, sizeof quad, quad, GL_STATIC_DRAW);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
-  if (const std::string err = take_gl_errors(); !err.empty()) return core::Error{"overlay: setup: " + err};
+  if (const std::string err = take_gl_errors(); !err.empty())
+    return core::Error{"overlay: setup: " + err};
   return o;
 }
 
@@ -50,9 +51,11 @@ void OverlayRenderer::upload(const core::ImageRgba8& image) {
   glBindTexture(GL_TEXTURE_2D, texture_.get());
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   if (image.width == width_ && image.height == height_)
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE,
+                    image.pixels.data());
   else
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                 image.pixels.data());
   glBindTexture(GL_TEXTURE_2D, 0);
   width_ = image.width;
   height_ = image.height;

@@ -10,7 +10,10 @@ constexpr double kEpsilon = 1e-9;
 }  // namespace
 
 ButtonDebouncer::ButtonDebouncer(ButtonConfig config, bool pressed_at_start)
-    : config_(config), stable_(pressed_at_start), raw_(pressed_at_start), press_known_(!pressed_at_start) {}
+    : config_(config),
+      stable_(pressed_at_start),
+      raw_(pressed_at_start),
+      press_known_(!pressed_at_start) {}
 
 std::optional<ButtonPress> ButtonDebouncer::confirm(double t) {
   if (raw_ == stable_ || t - raw_since_ < config_.debounce - kEpsilon) return std::nullopt;

@@ -18,8 +18,8 @@
 namespace talkface::platform::input {
 
 struct ButtonConfig {
-  double debounce = 0.020;   ///< seconds a level must hold to count
-  double long_press = 0.800; ///< seconds held from which a press is long
+  double debounce = 0.020;    ///< seconds a level must hold to count
+  double long_press = 0.800;  ///< seconds held from which a press is long
 };
 
 /// A press that ended: how long it was held, and when it was released (seconds).

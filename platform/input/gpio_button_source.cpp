@@ -38,7 +38,9 @@ bool all_digits(const std::string& s) {
   return true;
 }
 
-double seconds_of(const timespec& ts) { return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9; }
+double seconds_of(const timespec& ts) {
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+}
 
 double clock_seconds(clockid_t id) {
   timespec ts{};
@@ -69,15 +71,21 @@ int bias_flag(GpioBias b) {
 }  // namespace
 
 bool parse_gpio_bias(const std::string& text, GpioBias* out) {
-  if (text == "as-is") *out = GpioBias::AsIs;
-  else if (text == "pull-up") *out = GpioBias::PullUp;
-  else if (text == "pull-down") *out = GpioBias::PullDown;
-  else if (text == "disable") *out = GpioBias::Disable;
-  else return false;
+  if (text == "as-is")
+    *out = GpioBias::AsIs;
+  else if (text == "pull-up")
+    *out = GpioBias::PullUp;
+  else if (text == "pull-down")
+    *out = GpioBias::PullDown;
+  else if (text == "disable")
+    *out = GpioBias::Disable;
+  else
+    return false;
   return true;
 }
 
-core::Result<std::unique_ptr<GpioButtonSource>> GpioButtonSource::open(const GpioConfig& config, LogFn log) {
+core::Result<std::unique_ptr<GpioButtonSource>> GpioButtonSource::open(const GpioConfig& config,
+                                                                       LogFn log) {
   auto s = std::make_unique<detail::GpioState>();
   s->config = config;
   s->log = log ? std::move(log) : LogFn(log_to_stderr);
@@ -85,19 +93,23 @@ core::Result<std::unique_ptr<GpioButtonSource>> GpioButtonSource::open(const Gpi
   const std::string chip_name = config.chip.empty() ? "any chip" : "'" + config.chip + "'";
 
   if (config.chip.empty()) {
-    if (all_digits(config.line)) return core::Error{"gpio: line offset " + config.line + " needs a chip"};
+    if (all_digits(config.line))
+      return core::Error{"gpio: line offset " + config.line + " needs a chip"};
     errno = 0;
     s->line = gpiod_line_find(config.line.c_str());
     if (s->line == nullptr)
-      return core::Error{"gpio: line '" + config.line + "' not found on any chip" +
-                         (errno != 0 && errno != ENOENT ? std::string(" (") + std::strerror(errno) + ")" : "")};
+      return core::Error{
+          "gpio: line '" + config.line + "' not found on any chip" +
+          (errno != 0 && errno != ENOENT ? std::string(" (") + std::strerror(errno) + ")" : "")};
     s->chip = gpiod_line_get_chip(s->line);  // owned: gpiod_line_find opens it for us
   } else {
     errno = 0;
     s->chip = gpiod_chip_open_lookup(config.chip.c_str());
     if (s->chip == nullptr)
-      return core::Error{"gpio: chip " + chip_name + " not found (" + std::strerror(errno != 0 ? errno : ENOENT) + ")"};
-    const std::string where = std::string(gpiod_chip_name(s->chip)) + " [" + gpiod_chip_label(s->chip) + "]";
+      return core::Error{"gpio: chip " + chip_name + " not found (" +
+                         std::strerror(errno != 0 ? errno : ENOENT) + ")"};
+    const std::string where =
+        std::string(gpiod_chip_name(s->chip)) + " [" + gpiod_chip_label(s->chip) + "]";
     if (all_digits(config.line)) {
       const unsigned long offset = std::stoul(config.line);
       if (offset >= gpiod_chip_num_lines(s->chip))
@@ -107,24 +119,29 @@ core::Result<std::unique_ptr<GpioButtonSource>> GpioButtonSource::open(const Gpi
     } else {
       s->line = gpiod_chip_find_line(s->chip, config.line.c_str());
     }
-    if (s->line == nullptr) return core::Error{"gpio: line '" + config.line + "' not found on " + where};
+    if (s->line == nullptr)
+      return core::Error{"gpio: line '" + config.line + "' not found on " + where};
   }
 
-  const std::string chip_desc = std::string(gpiod_chip_name(s->chip)) + " [" + gpiod_chip_label(s->chip) + "]";
+  const std::string chip_desc =
+      std::string(gpiod_chip_name(s->chip)) + " [" + gpiod_chip_label(s->chip) + "]";
   const char* line_name = gpiod_line_name(s->line);
   s->description = chip_desc + " line " + std::to_string(gpiod_line_offset(s->line)) +
                    (line_name != nullptr ? std::string(" (") + line_name + ")" : std::string()) +
                    (config.active_low ? ", active-low" : ", active-high");
-  if (gpiod_line_request_both_edges_events_flags(s->line, "talkface", bias_flag(config.bias)) != 0) {
+  if (gpiod_line_request_both_edges_events_flags(s->line, "talkface", bias_flag(config.bias)) !=
+      0) {
     const int err = errno;
     s->line = nullptr;  // not requested: nothing to release
-    return core::Error{"gpio: " + s->description + ": cannot request edge events (" + std::strerror(err) + ")"};
+    return core::Error{"gpio: " + s->description + ": cannot request edge events (" +
+                       std::strerror(err) + ")"};
   }
   const int raw = gpiod_line_get_value(s->line);
   const bool pressed = raw >= 0 && ((raw != 0) != config.active_low);
   s->debouncer = ButtonDebouncer(config.button, pressed);
   s->log("gpio: button on " + s->description + ", debounce " +
-         std::to_string(static_cast<int>(config.button.debounce * 1000 + 0.5)) + " ms, long press " +
+         std::to_string(static_cast<int>(config.button.debounce * 1000 + 0.5)) +
+         " ms, long press " +
          std::to_string(static_cast<int>(config.button.long_press * 1000 + 0.5)) + " ms" +
          (pressed ? " (held now: ignored until released)" : ""));
   return std::unique_ptr<GpioButtonSource>(new GpioButtonSource(std::move(s)));

@@ -27,7 +27,8 @@ HidKeyDecoder::HidKeyDecoder(std::vector<KeyboardReportFormat> formats, bool use
     for (const auto& bit : entry.format.bits) entry.covered.set(bit.usage);
     for (const auto& a : entry.format.arrays)
       for (std::uint32_t u : a.usages)
-        if ((u >> 16) == kUsagePageKeyboard && (u & 0xFFFF) >= kFirstKeyUsage && (u & 0xFFFF) <= 0xFF)
+        if ((u >> 16) == kUsagePageKeyboard && (u & 0xFFFF) >= kFirstKeyUsage &&
+            (u & 0xFFFF) <= 0xFF)
           entry.covered.set(u & 0xFF);
     formats_.push_back(std::move(entry));
   }

@@ -8,7 +8,8 @@ namespace {
 bool repeatable(const KeyOutput& o) {
   if (o.kind == KeyOutput::Kind::Text) return true;
   if (o.kind != KeyOutput::Kind::Key) return false;
-  return o.key == Key::Backspace || o.key == Key::Delete || o.key == Key::Left || o.key == Key::Right;
+  return o.key == Key::Backspace || o.key == Key::Delete || o.key == Key::Left ||
+         o.key == Key::Right;
 }
 
 std::string summarize(const std::vector<KeyboardReportFormat>& formats, bool ids) {

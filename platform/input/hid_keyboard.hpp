@@ -41,15 +41,19 @@ class HidKeyboard {
   /// The next time tick() has something to do; +infinity when no key repeats.
   double next_wakeup() const { return repeat_.next_time(); }
   const std::string& name() const { return name_; }
-  /// "boot keyboard, report 8 bytes" / "report 1: 8 modifiers, 6-key array; report 2: 120-key bitmap".
+  /// "boot keyboard, report 8 bytes" / "report 1: 8 modifiers, 6-key array; report 2: 120-key
+  /// bitmap".
   const std::string& format_summary() const { return summary_; }
   std::size_t malformed_reports() const { return decoder_.malformed(); }
 
  private:
   HidKeyboard(HidKeyDecoder decoder, KeyboardState state, RepeatConfig repeat, std::string name,
               std::string summary)
-      : decoder_(std::move(decoder)), state_(std::move(state)), repeat_(repeat),
-        name_(std::move(name)), summary_(std::move(summary)) {}
+      : decoder_(std::move(decoder)),
+        state_(std::move(state)),
+        repeat_(repeat),
+        name_(std::move(name)),
+        summary_(std::move(summary)) {}
   void emit(const KeyOutput& o, double time, EventQueue& out) const;
 
   HidKeyDecoder decoder_;

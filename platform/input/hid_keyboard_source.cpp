@@ -20,7 +20,7 @@
 namespace talkface::platform::input {
 namespace {
 
-constexpr double kReadInterval = 0.008;     // seconds: a USB keyboard's report interval
+constexpr double kReadInterval = 0.008;         // seconds: a USB keyboard's report interval
 constexpr std::size_t kMaxReportsPerPoll = 64;  // so that one chatty device cannot starve the app
 
 std::string utf8_of(const wchar_t* w) {
@@ -64,7 +64,8 @@ struct OpenKeyboard {
 NodeStamp stamp_of(const std::string& path) {
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) return {};
-  return {std::uint64_t(st.st_ino), std::int64_t(st.st_ctim.tv_sec) * 1000000000LL + st.st_ctim.tv_nsec};
+  return {std::uint64_t(st.st_ino),
+          std::int64_t(st.st_ctim.tv_sec) * 1000000000LL + st.st_ctim.tv_nsec};
 }
 
 std::string basename_of(const std::string& path) {
@@ -84,7 +85,8 @@ struct HidState {
   double next_scan = -std::numeric_limits<double>::infinity();
   bool first_scan = true;
   bool initialised = false;
-  HidState(HidConfig c, LogFn l, KeyboardLayout k) : config(std::move(c)), log(std::move(l)), layout(std::move(k)) {}
+  HidState(HidConfig c, LogFn l, KeyboardLayout k)
+      : config(std::move(c)), log(std::move(l)), layout(std::move(k)) {}
   HidState(const HidState&) = delete;
   HidState& operator=(const HidState&) = delete;
   ~HidState() {
@@ -113,11 +115,13 @@ core::Result<std::vector<std::uint8_t>> read_report_descriptor(const std::string
   std::ifstream sys("/sys/class/hidraw/" + basename_of(path) + "/device/report_descriptor",
                     std::ios::binary);
   if (sys) {
-    std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(sys)), std::istreambuf_iterator<char>());
+    std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(sys)),
+                                    std::istreambuf_iterator<char>());
     if (!bytes.empty()) return bytes;
   }
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
-  if (fd < 0) return core::Error{"hid: " + path + ": cannot read report descriptor: " + std::strerror(errno)};
+  if (fd < 0)
+    return core::Error{"hid: " + path + ": cannot read report descriptor: " + std::strerror(errno)};
   int size = 0;
   hidraw_report_descriptor desc{};
   std::string failure;
@@ -125,27 +129,33 @@ core::Result<std::vector<std::uint8_t>> read_report_descriptor(const std::string
     failure = std::string("HIDIOCGRDESCSIZE: ") + std::strerror(errno);
   } else {
     desc.size = static_cast<std::uint32_t>(size);
-    if (::ioctl(fd, HIDIOCGRDESC, &desc) < 0) failure = std::string("HIDIOCGRDESC: ") + std::strerror(errno);
+    if (::ioctl(fd, HIDIOCGRDESC, &desc) < 0)
+      failure = std::string("HIDIOCGRDESC: ") + std::strerror(errno);
   }
   ::close(fd);
-  if (!failure.empty()) return core::Error{"hid: " + path + ": cannot read report descriptor: " + failure};
+  if (!failure.empty())
+    return core::Error{"hid: " + path + ": cannot read report descriptor: " + failure};
   return std::vector<std::uint8_t>(desc.value, desc.value + desc.size);
 }
 
-core::Result<std::unique_ptr<HidKeyboardSource>> HidKeyboardSource::create(const HidConfig& config, LogFn log) {
+core::Result<std::unique_ptr<HidKeyboardSource>> HidKeyboardSource::create(const HidConfig& config,
+                                                                           LogFn log) {
   auto layout = KeyboardLayout::create(config.layout);
   if (!layout) return layout.error();
   return create(config, std::move(layout).value(), std::move(log));
 }
 
 core::Result<std::unique_ptr<HidKeyboardSource>> HidKeyboardSource::create(const HidConfig& config,
-                                                                           KeyboardLayout layout, LogFn log) {
+                                                                           KeyboardLayout layout,
+                                                                           LogFn log) {
   if (hid_init() != 0)
     return core::Error{"hid: cannot initialise hidapi: " + utf8_of(hid_error(nullptr))};
-  auto s = std::make_unique<detail::HidState>(config, log ? std::move(log) : LogFn(log_to_stderr), std::move(layout));
+  auto s = std::make_unique<detail::HidState>(config, log ? std::move(log) : LogFn(log_to_stderr),
+                                              std::move(layout));
   s->initialised = true;
-  s->log("hid: layout " + s->layout.name() + (s->layout.composes() ? ", dead keys compose" : ", dead keys off") +
-         ", repeat after " + std::to_string(static_cast<int>(config.repeat.delay * 1000 + 0.5)) + " ms at " +
+  s->log("hid: layout " + s->layout.name() +
+         (s->layout.composes() ? ", dead keys compose" : ", dead keys off") + ", repeat after " +
+         std::to_string(static_cast<int>(config.repeat.delay * 1000 + 0.5)) + " ms at " +
          std::to_string(static_cast<int>(config.repeat.rate + 0.5)) + " Hz");
   return std::unique_ptr<HidKeyboardSource>(new HidKeyboardSource(std::move(s)));
 }
@@ -157,8 +167,9 @@ core::Status HidKeyboardSource::open_path(const std::string& path, double now, E
   return open_named(path, stamp_of(path), std::string(), now, out);
 }
 
-core::Status HidKeyboardSource::open_named(const std::string& path, NodeStamp stamp, const std::string& product,
-                                           double now, EventQueue& out) {
+core::Status HidKeyboardSource::open_named(const std::string& path, NodeStamp stamp,
+                                           const std::string& product, double now,
+                                           EventQueue& out) {
   for (const auto& k : s_->keyboards)
     if (k.path == path) return {};
   auto descriptor = read_report_descriptor(path);
@@ -177,7 +188,8 @@ core::Status HidKeyboardSource::open_named(const std::string& path, NodeStamp st
   hid_set_nonblocking(dev.get(), 1);
   s_->keyboards.push_back({path, stamp, std::move(dev), std::move(keyboard).value()});
   const HidKeyboard& kb = s_->keyboards.back().keyboard;
-  s_->log("hid: keyboard \"" + name + "\" (" + path + "): " + kb.format_summary() + (s_->first_scan ? "" : ", added"));
+  s_->log("hid: keyboard \"" + name + "\" (" + path + "): " + kb.format_summary() +
+          (s_->first_scan ? "" : ", added"));
   InputEvent e;
   e.kind = InputEvent::Kind::DeviceAdded;
   e.time = now;
@@ -199,7 +211,8 @@ void HidKeyboardSource::rescan(double now, EventQueue& out) {
   for (std::size_t i = s_->keyboards.size(); i-- > 0;)
     if (!same(s_->keyboards[i].path, s_->keyboards[i].stamp)) drop(i, now, out);
   for (auto it = s_->skipped.begin(); it != s_->skipped.end();)
-    it = same(it->first, it->second) ? std::next(it) : s_->skipped.erase(it);  // retry when replugged
+    it = same(it->first, it->second) ? std::next(it)
+                                     : s_->skipped.erase(it);  // retry when replugged
 
   std::vector<std::pair<std::string, NodeStamp>> fresh;
   for (const auto& [path, stamp] : nodes) {
@@ -208,7 +221,8 @@ void HidKeyboardSource::rescan(double now, EventQueue& out) {
     if (!known) fresh.emplace_back(path, stamp);
   }
   if (!fresh.empty()) {
-    std::map<std::string, std::string> product;  // path -> product; a device lists once per collection
+    std::map<std::string, std::string>
+        product;  // path -> product; a device lists once per collection
     hid_device_info* list = hid_enumerate(0, 0);
     for (hid_device_info* d = list; d != nullptr; d = d->next) {
       if (d->path == nullptr) continue;
@@ -223,15 +237,15 @@ void HidKeyboardSource::rescan(double now, EventQueue& out) {
     hid_free_enumeration(list);
     for (const auto& [path, stamp] : fresh) {
       const auto p = product.find(path);
-      core::Status st = open_named(path, stamp, p == product.end() ? std::string() : p->second, now, out);
+      core::Status st =
+          open_named(path, stamp, p == product.end() ? std::string() : p->second, now, out);
       if (!st) {
         s_->log(st.error.message + ", skipped");
         s_->skipped.emplace(path, stamp);
       }
     }
   }
-  if (s_->first_scan && s_->keyboards.empty())
-    s_->log("hid: no keyboard found; watching for one");
+  if (s_->first_scan && s_->keyboards.empty()) s_->log("hid: no keyboard found; watching for one");
   s_->first_scan = false;
 }
 

@@ -13,8 +13,9 @@
 /// was replaced is dropped with one line "hid: NAME (PATH) removed" and a DeviceRemoved event;
 /// a node that is no keyboard (or failed to open) is said once and passed over until it goes
 /// or is replaced. hidapi's enumeration (sysfs, for product names) runs only when a node is
-/// new. Reads are non-blocking; hidapi keeps the hidraw fds to itself, so fd() is -1 and next_wakeup() asks
-/// to be polled every 8 ms (a USB keyboard's report interval) while a keyboard is open.
+/// new. Reads are non-blocking; hidapi keeps the hidraw fds to itself, so fd() is -1 and
+/// next_wakeup() asks to be polled every 8 ms (a USB keyboard's report interval) while a keyboard
+/// is open.
 ///
 /// Log lines begin "hid:". The first scan says which keyboards were chosen.
 /// No hidapi type leaves hid_keyboard_source.cpp.
@@ -33,10 +34,10 @@
 namespace talkface::platform::input {
 
 struct HidConfig {
-  std::string layout = "us";    ///< XKB layout, see KeyboardLayout::create
+  std::string layout = "us";  ///< XKB layout, see KeyboardLayout::create
   RepeatConfig repeat;
-  double rescan_interval = 1.0; ///< seconds between hot-plug scans
-  std::string dev_dir = "/dev"; ///< where the hidraw* nodes are (tests point it elsewhere)
+  double rescan_interval = 1.0;  ///< seconds between hot-plug scans
+  std::string dev_dir = "/dev";  ///< where the hidraw* nodes are (tests point it elsewhere)
 };
 
 /// What tells one device node from another made later at the same path.
@@ -63,7 +64,8 @@ class HidKeyboardSource final : public InputSource {
  public:
   /// Initialises hidapi and compiles the layout; fails for a layout XKB does not know or when
   /// hidapi cannot start. Finding no keyboard is no error: one may be plugged in later.
-  static core::Result<std::unique_ptr<HidKeyboardSource>> create(const HidConfig& config, LogFn log);
+  static core::Result<std::unique_ptr<HidKeyboardSource>> create(const HidConfig& config,
+                                                                 LogFn log);
   /// As above with the layout already compiled (config.layout is then only its name).
   static core::Result<std::unique_ptr<HidKeyboardSource>> create(const HidConfig& config,
                                                                  KeyboardLayout layout, LogFn log);
@@ -84,8 +86,8 @@ class HidKeyboardSource final : public InputSource {
   explicit HidKeyboardSource(std::unique_ptr<detail::HidState> s);
   void rescan(double now, EventQueue& out);
   void drop(std::size_t index, double now, EventQueue& out);
-  core::Status open_named(const std::string& path, NodeStamp stamp, const std::string& product, double now,
-                          EventQueue& out);
+  core::Status open_named(const std::string& path, NodeStamp stamp, const std::string& product,
+                          double now, EventQueue& out);
   std::unique_ptr<detail::HidState> s_;
 };
 

@@ -7,10 +7,22 @@ namespace talkface::platform::input {
 namespace {
 
 // Item tags (HID 1.11 section 6.2.2.4-6.2.2.8), by type.
-enum MainTag : std::uint8_t { kInput = 0x8, kOutput = 0x9, kCollection = 0xA, kFeature = 0xB, kEndCollection = 0xC };
+enum MainTag : std::uint8_t {
+  kInput = 0x8,
+  kOutput = 0x9,
+  kCollection = 0xA,
+  kFeature = 0xB,
+  kEndCollection = 0xC
+};
 enum GlobalTag : std::uint8_t {
-  kUsagePage = 0x0, kLogicalMin = 0x1, kLogicalMax = 0x2, kReportSize = 0x7, kReportId = 0x8,
-  kReportCount = 0x9, kPush = 0xA, kPop = 0xB,
+  kUsagePage = 0x0,
+  kLogicalMin = 0x1,
+  kLogicalMax = 0x2,
+  kReportSize = 0x7,
+  kReportId = 0x8,
+  kReportCount = 0x9,
+  kPush = 0xA,
+  kPop = 0xB,
 };
 enum LocalTag : std::uint8_t { kUsage = 0x0, kUsageMin = 0x1, kUsageMax = 0x2 };
 constexpr std::uint8_t kCollectionApplication = 0x01;
@@ -99,7 +111,8 @@ core::Result<HidReportDescriptor> parse_report_descriptor(std::span<const std::u
           f.logical_min = g.logical_min;
           f.logical_max = g.logical_max;
           f.application = collections.empty() ? -1 : collections.back();
-          for (const LocalUsage& lu : locals.usages) f.usages.push_back(full_usage(lu, g.usage_page));
+          for (const LocalUsage& lu : locals.usages)
+            f.usages.push_back(full_usage(lu, g.usage_page));
           out.input_report_bits[g.report_id] += g.report_size * g.report_count;
           out.inputs.push_back(std::move(f));
           locals.clear();
@@ -130,8 +143,7 @@ core::Result<HidReportDescriptor> parse_report_descriptor(std::span<const std::u
           collections.pop_back();
           locals.clear();
           break;
-        default:
-          return item_error(at, "unknown main item");
+        default: return item_error(at, "unknown main item");
       }
     } else if (type == 1) {  // global
       switch (tag) {
@@ -139,7 +151,9 @@ core::Result<HidReportDescriptor> parse_report_descriptor(std::span<const std::u
         case kLogicalMin: g.logical_min = s; break;
         // Logical Maximum is read unsigned when Logical Minimum is not negative, as the kernel
         // does: 0x26 0xFF 0x00 and 0x25 0xFF both occur in the wild and both mean 255.
-        case kLogicalMax: g.logical_max = g.logical_min >= 0 ? static_cast<std::int32_t>(u) : s; break;
+        case kLogicalMax:
+          g.logical_max = g.logical_min >= 0 ? static_cast<std::int32_t>(u) : s;
+          break;
         case kReportSize: g.report_size = u; break;
         case kReportId:
           if (u == 0 || u > 255) return item_error(at, "Report ID must be 1..255");
@@ -202,14 +216,16 @@ std::vector<KeyboardReportFormat> find_keyboards(const HidReportDescriptor& d) {
       for (std::uint32_t slot = 0; slot < f.count; ++slot) {
         const std::uint32_t usage = f.usages[std::min<std::size_t>(slot, f.usages.size() - 1)];
         if ((usage >> 16) != kUsagePageKeyboard || (usage & 0xFFFF) > 0xFF) continue;
-        format_for(f.report_id).bits.push_back(
-            {f.bit_offset + slot, static_cast<std::uint8_t>(usage & 0xFFFF)});
+        format_for(f.report_id)
+            .bits.push_back({f.bit_offset + slot, static_cast<std::uint8_t>(usage & 0xFFFF)});
       }
     } else {
-      const bool has_keys = std::any_of(f.usages.begin(), f.usages.end(),
-                                        [](std::uint32_t u) { return (u >> 16) == kUsagePageKeyboard; });
+      const bool has_keys = std::any_of(f.usages.begin(), f.usages.end(), [](std::uint32_t u) {
+        return (u >> 16) == kUsagePageKeyboard;
+      });
       if (!has_keys || f.bit_size == 0) continue;
-      format_for(f.report_id).arrays.push_back({f.bit_offset, f.bit_size, f.count, f.logical_min, f.usages});
+      format_for(f.report_id)
+          .arrays.push_back({f.bit_offset, f.bit_size, f.count, f.logical_min, f.usages});
     }
   }
   return formats;

@@ -26,18 +26,18 @@ namespace talkface::platform::input {
 inline constexpr std::uint16_t kUsagePageGenericDesktop = 0x01;
 inline constexpr std::uint16_t kUsagePageKeyboard = 0x07;  ///< "Keyboard/Keypad"
 inline constexpr std::uint16_t kUsagePageConsumer = 0x0C;
-inline constexpr std::uint16_t kUsageKeyboard = 0x06;      ///< on page 0x01
+inline constexpr std::uint16_t kUsageKeyboard = 0x06;  ///< on page 0x01
 
 /// One Input main item: `count` slots of `bit_size` bits from `bit_offset` in its report (bit
 /// offsets count from the first byte after the report ID, if any).
 struct HidField {
-  std::uint8_t report_id = 0;   ///< 0 when the descriptor uses no report IDs
+  std::uint8_t report_id = 0;  ///< 0 when the descriptor uses no report IDs
   std::uint32_t bit_offset = 0;
   std::uint32_t bit_size = 0;
   std::uint32_t count = 0;
-  bool constant = false;        ///< Input flag bit 0: padding or fixed data
-  bool variable = false;        ///< Input flag bit 1: one value per usage (else an array)
-  std::uint16_t usage_page = 0; ///< the page in force when the item was read
+  bool constant = false;         ///< Input flag bit 0: padding or fixed data
+  bool variable = false;         ///< Input flag bit 1: one value per usage (else an array)
+  std::uint16_t usage_page = 0;  ///< the page in force when the item was read
   /// Usages of the item, each as (page << 16) | id. For a variable field slot i has usages[i]
   /// (the last usage repeats when there are fewer); for an array field a slot's value v means
   /// usages[v - logical_min]. Usage Minimum/Maximum ranges are expanded here.
@@ -70,7 +70,7 @@ core::Result<HidReportDescriptor> parse_report_descriptor(std::span<const std::u
 
 /// Where the keys are in one input report of a keyboard collection.
 struct KeyboardReportFormat {
-  std::uint8_t report_id = 0;   ///< 0: the device uses no report IDs
+  std::uint8_t report_id = 0;       ///< 0: the device uses no report IDs
   std::uint32_t payload_bytes = 0;  ///< report length without the report ID byte
   /// One bit per key usage (modifier byte, NKRO bitmaps): the bit at bit_offset + i is usage
   /// first_usage... listed here one by one, since gaps are allowed.

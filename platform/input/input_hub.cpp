@@ -50,7 +50,9 @@ InputHub::InputHub(InputHub&&) noexcept = default;
 InputHub& InputHub::operator=(InputHub&&) noexcept = default;
 InputHub::~InputHub() = default;
 
-void InputHub::add_source(std::unique_ptr<InputSource> source) { s_->sources.push_back(std::move(source)); }
+void InputHub::add_source(std::unique_ptr<InputSource> source) {
+  s_->sources.push_back(std::move(source));
+}
 
 std::size_t InputHub::poll(double now, InputEvent* out, std::size_t max) {
   for (auto& src : s_->sources) src->poll(now, s_->queue);

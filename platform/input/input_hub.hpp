@@ -35,9 +35,9 @@
 namespace talkface::platform::input {
 
 struct InputConfig {
-  bool hid = true;          ///< HID keyboards through hidraw
-  bool gpio = false;        ///< the GPIO button (needs gpio.line)
-  bool stdin_lines = false; ///< lines of standard input as typed text
+  bool hid = true;           ///< HID keyboards through hidraw
+  bool gpio = false;         ///< the GPIO button (needs gpio.line)
+  bool stdin_lines = false;  ///< lines of standard input as typed text
   HidConfig hid_config;
   GpioConfig gpio_config;
   std::size_t queue_capacity = 64;  ///< events; fixed at creation

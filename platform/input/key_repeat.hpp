@@ -40,7 +40,9 @@ class KeyRepeat {
   double next_time() const;
 
  private:
-  double time_of(std::uint64_t k) const { return t0_ + config_.delay + static_cast<double>(k) / config_.rate; }
+  double time_of(std::uint64_t k) const {
+    return t0_ + config_.delay + static_cast<double>(k) / config_.rate;
+  }
   RepeatConfig config_;
   bool active_ = false;
   std::uint8_t usage_ = 0;

@@ -66,15 +66,23 @@ KeyOutput output_for(xkb_keysym_t sym, std::uint32_t utf32) {
     return o;
   };
   switch (sym) {
-    case XKB_KEY_Return: case XKB_KEY_KP_Enter: return key(Key::Enter);
+    case XKB_KEY_Return:
+    case XKB_KEY_KP_Enter: return key(Key::Enter);
     case XKB_KEY_BackSpace: return key(Key::Backspace);
     case XKB_KEY_Escape: return key(Key::Escape);
-    case XKB_KEY_Delete: case XKB_KEY_KP_Delete: return key(Key::Delete);
-    case XKB_KEY_Left: case XKB_KEY_KP_Left: return key(Key::Left);
-    case XKB_KEY_Right: case XKB_KEY_KP_Right: return key(Key::Right);
-    case XKB_KEY_Home: case XKB_KEY_KP_Home: return key(Key::Home);
-    case XKB_KEY_End: case XKB_KEY_KP_End: return key(Key::End);
-    case XKB_KEY_Tab: case XKB_KEY_ISO_Left_Tab: case XKB_KEY_KP_Tab: return key(Key::Tab);
+    case XKB_KEY_Delete:
+    case XKB_KEY_KP_Delete: return key(Key::Delete);
+    case XKB_KEY_Left:
+    case XKB_KEY_KP_Left: return key(Key::Left);
+    case XKB_KEY_Right:
+    case XKB_KEY_KP_Right: return key(Key::Right);
+    case XKB_KEY_Home:
+    case XKB_KEY_KP_Home: return key(Key::Home);
+    case XKB_KEY_End:
+    case XKB_KEY_KP_End: return key(Key::End);
+    case XKB_KEY_Tab:
+    case XKB_KEY_ISO_Left_Tab:
+    case XKB_KEY_KP_Tab: return key(Key::Tab);
     default: break;
   }
   // Control characters (Ctrl+letter gives 0x01..0x1a) and DEL are no text.
@@ -111,7 +119,8 @@ core::Result<KeyboardLayout> KeyboardLayout::create(std::string_view name) {
   if (const auto open = layout.find('('); open != std::string::npos) {
     const auto close = layout.find(')', open);
     if (close == std::string::npos || close != layout.size() - 1)
-      return core::Error{"hid: layout '" + std::string(name) + "': expected LAYOUT or LAYOUT(VARIANT)"};
+      return core::Error{"hid: layout '" + std::string(name) +
+                         "': expected LAYOUT or LAYOUT(VARIANT)"};
     variant = layout.substr(open + 1, close - open - 1);
     layout.resize(open);
   }
@@ -133,7 +142,8 @@ core::Result<KeyboardLayout> KeyboardLayout::create(std::string_view name) {
                        (log.empty() ? std::string() : " (" + log + ")")};
   }
   // A fixed locale, not the environment's: a kiosk's service often runs with LANG=C.
-  km->compose = xkb_compose_table_new_from_locale(km->context, "en_US.UTF-8", XKB_COMPOSE_COMPILE_NO_FLAGS);
+  km->compose =
+      xkb_compose_table_new_from_locale(km->context, "en_US.UTF-8", XKB_COMPOSE_COMPILE_NO_FLAGS);
   g_xkb_log = nullptr;
   return KeyboardLayout(std::move(km), std::string(name));
 }
@@ -195,7 +205,8 @@ void KeyboardState::release(std::uint8_t usage) {
 KeyOutput KeyboardState::repeat(std::uint8_t usage) const {
   const xkb_keycode_t code = keycode(usage);
   if (code == XKB_KEYCODE_INVALID) return {};
-  return output_for(xkb_state_key_get_one_sym(s_->state, code), xkb_state_key_get_utf32(s_->state, code));
+  return output_for(xkb_state_key_get_one_sym(s_->state, code),
+                    xkb_state_key_get_utf32(s_->state, code));
 }
 
 bool KeyboardState::repeats(std::uint8_t usage) const {

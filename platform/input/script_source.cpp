@@ -13,7 +13,8 @@ namespace {
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
+    s.remove_suffix(1);
   return s;
 }
 
@@ -36,9 +37,11 @@ struct KeyName {
   Key key;
 };
 constexpr KeyName kKeys[] = {
-    {"enter", Key::Enter}, {"backspace", Key::Backspace}, {"escape", Key::Escape},
-    {"delete", Key::Delete}, {"left", Key::Left}, {"right", Key::Right},
-    {"home", Key::Home}, {"end", Key::End}, {"tab", Key::Tab},
+    {"enter", Key::Enter},   {"backspace", Key::Backspace},
+    {"escape", Key::Escape}, {"delete", Key::Delete},
+    {"left", Key::Left},     {"right", Key::Right},
+    {"home", Key::Home},     {"end", Key::End},
+    {"tab", Key::Tab},
 };
 
 }  // namespace
@@ -61,11 +64,13 @@ core::Result<InputScript> parse_input_script(std::string_view text, std::string_
     std::string_view rest = line;
     const std::string_view first = next_word(rest);
     if (first == "pace") {
-      if (!parse_seconds(trim(rest), &pace)) return fail("pace needs seconds, got '" + std::string(trim(rest)) + "'");
+      if (!parse_seconds(trim(rest), &pace))
+        return fail("pace needs seconds, got '" + std::string(trim(rest)) + "'");
       continue;
     }
     double t = 0;
-    if (!parse_seconds(first, &t)) return fail("expected a time in seconds, got '" + std::string(first) + "'");
+    if (!parse_seconds(first, &t))
+      return fail("expected a time in seconds, got '" + std::string(first) + "'");
     if (t < last) return fail("time " + std::string(first) + " goes backwards");
     const std::string_view action = next_word(rest);
     const std::string_view arg = trim(rest);
@@ -73,12 +78,13 @@ core::Result<InputScript> parse_input_script(std::string_view text, std::string_
       const bool burst = action == "burst";
       if (arg.empty()) return fail(std::string(action) + " needs text");
       if (script.end) return fail("events after 'end'");  // as for every other action
-      EventQueue q(arg.size() + 1);  // at most one event per byte
+      EventQueue q(arg.size() + 1);                       // at most one event per byte
       Utf8KeyDecoder decoder;
       decoder.feed(arg.data(), arg.size(), 0, q);
       InputEvent e;
       for (std::size_t k = 0; q.pop(&e); ++k) {
-        if (events.size() >= kMaxScriptEvents) return fail("more than " + std::to_string(kMaxScriptEvents) + " events");
+        if (events.size() >= kMaxScriptEvents)
+          return fail("more than " + std::to_string(kMaxScriptEvents) + " events");
         e.time = burst ? t : t + static_cast<double>(k) * pace;
         last = e.time;
         events.push_back(e);
@@ -99,9 +105,12 @@ core::Result<InputScript> parse_input_script(std::string_view text, std::string_
       if (!found) return fail("unknown key '" + std::string(arg) + "'");
     } else if (action == "button") {
       e.kind = InputEvent::Kind::Button;
-      if (arg == "short") e.press = Press::Short;
-      else if (arg == "long") e.press = Press::Long;
-      else return fail("button needs short or long, got '" + std::string(arg) + "'");
+      if (arg == "short")
+        e.press = Press::Short;
+      else if (arg == "long")
+        e.press = Press::Long;
+      else
+        return fail("button needs short or long, got '" + std::string(arg) + "'");
     } else if (action == "unplug" || action == "plug") {
       e.kind = action == "unplug" ? InputEvent::Kind::DeviceRemoved : InputEvent::Kind::DeviceAdded;
       std::strncpy(e.device, "script keyboard", sizeof e.device - 1);
@@ -110,10 +119,12 @@ core::Result<InputScript> parse_input_script(std::string_view text, std::string_
       last = t;
       continue;
     } else {
-      return fail("unknown action '" + std::string(action) + "' (type, burst, key, button, unplug, plug, end)");
+      return fail("unknown action '" + std::string(action) +
+                  "' (type, burst, key, button, unplug, plug, end)");
     }
     if (script.end) return fail("events after 'end'");
-    if (events.size() >= kMaxScriptEvents) return fail("more than " + std::to_string(kMaxScriptEvents) + " events");
+    if (events.size() >= kMaxScriptEvents)
+      return fail("more than " + std::to_string(kMaxScriptEvents) + " events");
     last = t;
     events.push_back(e);
     script.burst.push_back(false);
@@ -126,7 +137,8 @@ ScriptSource::ScriptSource(std::vector<InputEvent> events, double start)
   for (InputEvent& e : events_) e.time += start_;
 }
 
-ScriptSource::ScriptSource(InputScript script, double start) : ScriptSource(std::move(script.events), start) {
+ScriptSource::ScriptSource(InputScript script, double start)
+    : ScriptSource(std::move(script.events), start) {
   burst_ = std::move(script.burst);
   burst_.resize(events_.size(), false);
 }

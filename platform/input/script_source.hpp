@@ -14,7 +14,8 @@
 ///     2.0  button short                     short | long
 ///     3.0  unplug                           a keyboard goes away (the typed text must survive)
 ///     3.5  plug                             a keyboard comes back
-///     9.0  end                              the run stops here (else when idle after the last event)
+///     9.0  end                              the run stops here (else when idle after the last
+///     event)
 ///
 /// Times are seconds from the start of the run and must not go backwards (a `type` line's
 /// last character counts as its time).
@@ -37,12 +38,13 @@ struct InputScript {
   /// Parallel to events: true for a `burst` line's events, which are delivered like a device's
   /// (pushed whether or not the queue has room) instead of waiting for room.
   std::vector<bool> burst;
-  std::optional<double> end;       ///< the `end` line's time, if any
+  std::optional<double> end;  ///< the `end` line's time, if any
 };
 
 /// Parses a script; errors name the script (`name`, a file name), the line number and what is
 /// wrong ("hello.script line 3: unknown key 'entr'").
-core::Result<InputScript> parse_input_script(std::string_view text, std::string_view name = "script");
+core::Result<InputScript> parse_input_script(std::string_view text,
+                                             std::string_view name = "script");
 
 class ScriptSource final : public InputSource {
  public:

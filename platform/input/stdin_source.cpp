@@ -26,7 +26,8 @@ void Utf8KeyDecoder::feed(const char* bytes, std::size_t n, double now, EventQue
         partial_ = (partial_ << 6) | (b & 0x3F);
         if (--need_ == 0) {
           // Overlong forms and surrogates are invalid UTF-8; skip them.
-          if (partial_ >= 0x80 && (partial_ < 0xD800 || partial_ > 0xDFFF) && partial_ <= 0x10FFFF) {
+          if (partial_ >= 0x80 && (partial_ < 0xD800 || partial_ > 0xDFFF) &&
+              partial_ <= 0x10FFFF) {
             InputEvent e;
             e.kind = InputEvent::Kind::Text;
             e.text = partial_;

@@ -1,10 +1,10 @@
 #include "io/file_io.hpp"
 
-#include <cerrno>
-#include <cstring>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <cerrno>
+#include <cstring>
 
 namespace talkface::platform {
 namespace {
@@ -16,7 +16,9 @@ core::Error os_error(const std::string& path, const char* what) {
 // Closes an fd on every path out.
 struct Fd {
   int fd = -1;
-  ~Fd() { if (fd >= 0) ::close(fd); }
+  ~Fd() {
+    if (fd >= 0) ::close(fd);
+  }
 };
 
 template <class Buffer>
@@ -49,7 +51,9 @@ core::Result<std::vector<std::uint8_t>> read_file(const std::string& path) {
   return read_all<std::vector<std::uint8_t>>(path);
 }
 
-core::Result<std::string> read_text_file(const std::string& path) { return read_all<std::string>(path); }
+core::Result<std::string> read_text_file(const std::string& path) {
+  return read_all<std::string>(path);
+}
 
 core::Status write_file_atomic(const std::string& path, std::string_view bytes) {
   const std::string tmp = path + ".tmp";

@@ -21,7 +21,9 @@ core::Result<RenderFace> prepare_face(core::FaceModel face) {
   return RenderFace{std::move(face), std::move(mesh.value()), std::move(bank.value())};
 }
 
-int key_of(const core::FaceModel& face, core::Viseme v) { return face.find_key(core::viseme_name(v)); }
+int key_of(const core::FaceModel& face, core::Viseme v) {
+  return face.find_key(core::viseme_name(v));
+}
 
 namespace {
 
@@ -30,7 +32,9 @@ int or_face(int requested, int face_size) { return requested > 0 ? requested : f
 class GlSource final : public FrameSource {
  public:
   GlSource(gl::HeadlessContext ctx, gl::OffscreenTarget target, gl::Gles2Renderer renderer)
-      : ctx_(std::move(ctx)), target_(std::move(target)), renderer_(std::move(renderer)),
+      : ctx_(std::move(ctx)),
+        target_(std::move(target)),
+        renderer_(std::move(renderer)),
         description_("gles2: " + ctx_.description()) {}
   // Members die in reverse order: renderer and target (GL objects) before the context.
 
@@ -56,8 +60,14 @@ class GlSource final : public FrameSource {
 class CpuSource final : public FrameSource {
  public:
   CpuSource(const RenderFace& face, const SourceOptions& o, int w, int h)
-      : face_(face), options_(o), width_(w), height_(h), sampler_(face.bank), geometry_(face.bank.node_count()),
-        renderer_(face.face.width(), face.face.height()), native_(face.face.width(), face.face.height()),
+      : face_(face),
+        options_(o),
+        width_(w),
+        height_(h),
+        sampler_(face.bank),
+        geometry_(face.bank.node_count()),
+        renderer_(face.face.width(), face.face.height()),
+        native_(face.face.width(), face.face.height()),
         description_("cpu: core reference renderer at " + std::to_string(face.face.width()) + "x" +
                      std::to_string(face.face.height()) +
                      (w == face.face.width() && h == face.face.height() ? "" : ", resampled")) {}
@@ -101,14 +111,18 @@ void place_image(const core::ImageRgba8& src, FitMode fit, std::array<std::uint8
     for (int x = 0; x < dst.width; ++x) {
       const float sx = (float(x) + 0.5f - pl.offset_x) * inv - 0.5f;
       std::uint8_t* o = dst.at(x, y);
-      if (sx < -0.5f || sy < -0.5f || sx > float(src.width) - 0.5f || sy > float(src.height) - 0.5f) {
+      if (sx < -0.5f || sy < -0.5f || sx > float(src.width) - 0.5f ||
+          sy > float(src.height) - 0.5f) {
         o[0] = background[0], o[1] = background[1], o[2] = background[2], o[3] = 255;
         continue;
       }
-      const int x0 = std::clamp(int(std::floor(sx)), 0, src.width - 1), y0 = std::clamp(int(std::floor(sy)), 0, src.height - 1);
+      const int x0 = std::clamp(int(std::floor(sx)), 0, src.width - 1),
+                y0 = std::clamp(int(std::floor(sy)), 0, src.height - 1);
       const int x1 = std::min(x0 + 1, src.width - 1), y1 = std::min(y0 + 1, src.height - 1);
-      const float fx = std::clamp(sx - float(x0), 0.0f, 1.0f), fy = std::clamp(sy - float(y0), 0.0f, 1.0f);
-      const std::uint8_t *a = src.at(x0, y0), *b = src.at(x1, y0), *c = src.at(x0, y1), *e = src.at(x1, y1);
+      const float fx = std::clamp(sx - float(x0), 0.0f, 1.0f),
+                  fy = std::clamp(sy - float(y0), 0.0f, 1.0f);
+      const std::uint8_t *a = src.at(x0, y0), *b = src.at(x1, y0), *c = src.at(x0, y1),
+                         *e = src.at(x1, y1);
       for (int ch = 0; ch < 4; ++ch) {
         const float top = float(a[ch]) + (float(b[ch]) - float(a[ch])) * fx;
         const float bottom = float(c[ch]) + (float(e[ch]) - float(c[ch])) * fx;
@@ -118,22 +132,27 @@ void place_image(const core::ImageRgba8& src, FitMode fit, std::array<std::uint8
   }
 }
 
-core::Result<std::unique_ptr<FrameSource>> make_cpu_source(const RenderFace& face, const SourceOptions& options) {
+core::Result<std::unique_ptr<FrameSource>> make_cpu_source(const RenderFace& face,
+                                                           const SourceOptions& options) {
   if (face.face.keys.empty()) return core::Error{"cpu: face has no keys"};
-  const int w = or_face(options.width, face.face.width()), h = or_face(options.height, face.face.height());
+  const int w = or_face(options.width, face.face.width()),
+            h = or_face(options.height, face.face.height());
   return std::unique_ptr<FrameSource>(new CpuSource(face, options, w, h));
 }
 
-core::Result<std::unique_ptr<FrameSource>> make_gl_source(const RenderFace& face, const SourceOptions& options) {
+core::Result<std::unique_ptr<FrameSource>> make_gl_source(const RenderFace& face,
+                                                          const SourceOptions& options) {
   auto ctx = gl::HeadlessContext::create();
   if (!ctx) return ctx.error();
-  const int w = or_face(options.width, face.face.width()), h = or_face(options.height, face.face.height());
+  const int w = or_face(options.width, face.face.width()),
+            h = or_face(options.height, face.face.height());
   auto target = gl::OffscreenTarget::create(w, h);
   if (!target) return target.error();
   gl::RendererOptions ro;
   ro.fit = options.fit;
   ro.path = options.path;
-  for (int i = 0; i < 3; ++i) ro.background[std::size_t(i)] = float(options.background[std::size_t(i)]) / 255.0f;
+  for (int i = 0; i < 3; ++i)
+    ro.background[std::size_t(i)] = float(options.background[std::size_t(i)]) / 255.0f;
   auto renderer = gl::Gles2Renderer::create(face.face, face.mesh, face.bank, ro);
   if (!renderer) return renderer.error();
   return std::unique_ptr<FrameSource>(

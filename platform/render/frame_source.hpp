@@ -12,13 +12,13 @@
 #include <string>
 
 #include "gl/gles2_renderer.hpp"
+#include "talkface/core/image.hpp"
+#include "talkface/core/result.hpp"
+#include "talkface/core/viseme.hpp"
 #include "talkface/core/warp/displacement_bank.hpp"
 #include "talkface/core/warp/face_mesh.hpp"
 #include "talkface/core/warp/face_model.hpp"
 #include "talkface/core/warp/frame_sampler.hpp"
-#include "talkface/core/image.hpp"
-#include "talkface/core/result.hpp"
-#include "talkface/core/viseme.hpp"
 
 namespace talkface::platform::render {
 
@@ -57,7 +57,7 @@ class FrameSource {
 };
 
 struct SourceOptions {
-  int width = 0;   ///< output size; 0 = the face's size
+  int width = 0;  ///< output size; 0 = the face's size
   int height = 0;
   FitMode fit = FitMode::Fit;
   gl::VertexPath path = gl::VertexPath::Static;  ///< GL only
@@ -66,11 +66,13 @@ struct SourceOptions {
 
 /// A headless EGL context, an FBO of the output size and a Gles2Renderer of `face`, which must
 /// outlive the source. The error says what EGL tried (HeadlessContext::create).
-core::Result<std::unique_ptr<FrameSource>> make_gl_source(const RenderFace& face, const SourceOptions& options);
+core::Result<std::unique_ptr<FrameSource>> make_gl_source(const RenderFace& face,
+                                                          const SourceOptions& options);
 
 /// The CPU reference renderer at the face's size, then fitted or filled into the output size
 /// (bilinear, so a second resampling the GL path does not have) when that differs. `face`
 /// must outlive the source.
-core::Result<std::unique_ptr<FrameSource>> make_cpu_source(const RenderFace& face, const SourceOptions& options);
+core::Result<std::unique_ptr<FrameSource>> make_cpu_source(const RenderFace& face,
+                                                           const SourceOptions& options);
 
 }  // namespace talkface::platform::render

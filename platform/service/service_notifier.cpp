@@ -16,7 +16,9 @@ namespace {
 socklen_t notify_address(const std::string& socket, sockaddr_un& a) {
   a = sockaddr_un{};
   a.sun_family = AF_UNIX;
-  if (socket.empty() || (socket[0] != '/' && socket[0] != '@') || socket.size() >= sizeof a.sun_path) return 0;
+  if (socket.empty() || (socket[0] != '/' && socket[0] != '@') ||
+      socket.size() >= sizeof a.sun_path)
+    return 0;
   std::memcpy(a.sun_path, socket.data(), socket.size());
   if (socket[0] == '@') a.sun_path[0] = '\0';
   return socklen_t(offsetof(sockaddr_un, sun_path) + socket.size() + (socket[0] == '/' ? 1 : 0));
@@ -39,7 +41,8 @@ ServiceNotifier ServiceNotifier::from_environment(LogFn log) {
     watchdog_s = double(usec) * 1e-6;
   } else if (r < 0 && log) {
     // WATCHDOG_USEC or WATCHDOG_PID that do not parse: a broken unit, not a reason to stop.
-    log(std::string("service: WATCHDOG_USEC/WATCHDOG_PID: cannot read: ") + std::strerror(-r) + "; no watchdog");
+    log(std::string("service: WATCHDOG_USEC/WATCHDOG_PID: cannot read: ") + std::strerror(-r) +
+        "; no watchdog");
   }
   return ServiceNotifier(std::move(log), socket != nullptr ? socket : "", watchdog_s);
 }

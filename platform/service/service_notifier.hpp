@@ -2,9 +2,10 @@
 /// \file service_notifier.hpp
 /// ServiceNotifier: what the service manager is told about the kiosk, in systemd's sd_notify
 /// protocol (a datagram a message to NOTIFY_SOCKET; libsystemd reads the watchdog's settings).
-/// The unit (packaging/talkface.service) is Type=notify with WatchdogSec: systemd counts the kiosk started when it says READY=1 (its first frame is on
-/// the screen), and kills and restarts it when the frame loop stops sending WATCHDOG=1 for a
-/// whole watchdog interval, whatever it hangs in. STOPPING=1 on the way out.
+/// The unit (packaging/talkface.service) is Type=notify with WatchdogSec: systemd counts the kiosk
+/// started when it says READY=1 (its first frame is on the screen), and kills and restarts it when
+/// the frame loop stops sending WATCHDOG=1 for a whole watchdog interval, whatever it hangs in.
+/// STOPPING=1 on the way out.
 ///
 /// Started by anything else (no NOTIFY_SOCKET in the environment) every call does nothing.
 /// Sends never block (sd_notify's would while the manager's queue is full): a message that

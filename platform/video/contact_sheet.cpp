@@ -39,9 +39,9 @@ core::Status ContactSheet::add(const core::ImageRgba8& frame, const std::string&
     frame_width_ = frame.width;
     frame_height_ = frame.height;
   } else if (frame.width != frame_width_ || frame.height != frame_height_) {
-    return core::Error{"contact sheet: frame \"" + label + "\" is " + std::to_string(frame.width) + "x" +
-                       std::to_string(frame.height) + ", the sheet's are " + std::to_string(frame_width_) + "x" +
-                       std::to_string(frame_height_)};
+    return core::Error{"contact sheet: frame \"" + label + "\" is " + std::to_string(frame.width) +
+                       "x" + std::to_string(frame.height) + ", the sheet's are " +
+                       std::to_string(frame_width_) + "x" + std::to_string(frame_height_)};
   }
   const int th = std::max(1, int(std::int64_t(tile_width_) * frame.height / frame.width));
   tiles_.push_back({resize_area(frame, tile_width_, th), label});
@@ -57,7 +57,8 @@ core::Result<core::ImageRgba8> ContactSheet::compose() const {
   const int rows = (static_cast<int>(tiles_.size()) + cols - 1) / cols;
   core::ImageRgba8 sheet(gap + cols * (tile_width_ + gap), gap + rows * (tile_h + label_h + gap));
   for (std::size_t i = 0; i < sheet.pixels.size(); i += 4) {
-    sheet.pixels[i] = 32, sheet.pixels[i + 1] = 32, sheet.pixels[i + 2] = 36, sheet.pixels[i + 3] = 255;
+    sheet.pixels[i] = 32, sheet.pixels[i + 1] = 32, sheet.pixels[i + 2] = 36,
+    sheet.pixels[i + 3] = 255;
   }
   for (std::size_t i = 0; i < tiles_.size(); ++i) {
     const int col = static_cast<int>(i) % cols, row = static_cast<int>(i) / cols;
@@ -66,8 +67,8 @@ core::Result<core::ImageRgba8> ContactSheet::compose() const {
     const core::ImageRgba8& t = tiles_[i].image;
     for (int y = 0; y < t.height; ++y) std::copy_n(t.at(0, y), 4 * t.width, sheet.at(x0, y0 + y));
     const int text_w = painter_->text_width(tiles_[i].label);
-    painter_->draw(sheet, x0 + std::max(0, (tile_width_ - text_w) / 2), y0 + tile_h + 2 + painter_->ascent(),
-                   tiles_[i].label, 0xE8E8E8);
+    painter_->draw(sheet, x0 + std::max(0, (tile_width_ - text_w) / 2),
+                   y0 + tile_h + 2 + painter_->ascent(), tiles_[i].label, 0xE8E8E8);
   }
   return sheet;
 }

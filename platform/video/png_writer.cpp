@@ -18,7 +18,8 @@ core::Status write_png(const std::string& path, const core::ImageRgba8& image) {
   png.width = static_cast<png_uint_32>(image.width);
   png.height = static_cast<png_uint_32>(image.height);
   png.format = PNG_FORMAT_RGBA;
-  const bool ok = png_image_write_to_file(&png, path.c_str(), 0, image.pixels.data(), 4 * image.width, nullptr) != 0;
+  const bool ok = png_image_write_to_file(&png, path.c_str(), 0, image.pixels.data(),
+                                          4 * image.width, nullptr) != 0;
   const std::string message = png.message;
   png_image_free(&png);
   if (!ok) return core::Error{path + ": cannot write PNG: " + message};
@@ -33,7 +34,8 @@ core::Result<core::ImageRgba8> read_png_rgba(const std::string& path) {
     return core::Error{path + ": cannot read PNG: " + std::string(png.message)};
   png.format = PNG_FORMAT_RGBA;
   core::ImageRgba8 image(static_cast<int>(png.width), static_cast<int>(png.height));
-  const bool ok = png_image_finish_read(&png, nullptr, image.pixels.data(), 4 * image.width, nullptr) != 0;
+  const bool ok =
+      png_image_finish_read(&png, nullptr, image.pixels.data(), 4 * image.width, nullptr) != 0;
   const std::string message = png.message;
   png_image_free(&png);
   if (!ok) return core::Error{path + ": cannot decode PNG: " + message};

@@ -28,7 +28,8 @@ struct TextPainter::Impl {
   FT_GlyphSlot load(char32_t c) const {
     // A code point the font lacks draws as '?', not as the font's empty "missing" box.
     const FT_UInt index = FT_Get_Char_Index(face, c);
-    if (FT_Load_Glyph(face, index != 0 ? index : FT_Get_Char_Index(face, '?'), FT_LOAD_RENDER) != 0) return nullptr;
+    if (FT_Load_Glyph(face, index != 0 ? index : FT_Get_Char_Index(face, '?'), FT_LOAD_RENDER) != 0)
+      return nullptr;
     return face->glyph;
   }
 };
@@ -40,7 +41,8 @@ TextPainter::~TextPainter() = default;
 
 core::Result<TextPainter> TextPainter::open(const std::string& font_path, int pixel_height) {
   auto impl = std::make_unique<Impl>();
-  if (FT_Init_FreeType(&impl->library) != 0) return core::Error{"freetype: FT_Init_FreeType failed"};
+  if (FT_Init_FreeType(&impl->library) != 0)
+    return core::Error{"freetype: FT_Init_FreeType failed"};
   if (FT_New_Face(impl->library, font_path.c_str(), 0, &impl->face) != 0)
     return core::Error{font_path + ": cannot open font"};
   if (FT_Set_Pixel_Sizes(impl->face, 0, static_cast<FT_UInt>(pixel_height)) != 0)
@@ -55,10 +57,15 @@ int TextPainter::text_width(std::string_view text) const {
   return static_cast<int>(w >> 6);
 }
 
-int TextPainter::ascent() const { return static_cast<int>(impl_->face->size->metrics.ascender >> 6); }
-int TextPainter::line_height() const { return static_cast<int>(impl_->face->size->metrics.height >> 6); }
+int TextPainter::ascent() const {
+  return static_cast<int>(impl_->face->size->metrics.ascender >> 6);
+}
+int TextPainter::line_height() const {
+  return static_cast<int>(impl_->face->size->metrics.height >> 6);
+}
 
-void TextPainter::draw(core::ImageRgba8& image, int x, int baseline, std::string_view text, std::uint32_t rgb) const {
+void TextPainter::draw(core::ImageRgba8& image, int x, int baseline, std::string_view text,
+                       std::uint32_t rgb) const {
   const int cr = int(rgb >> 16) & 255, cg = int(rgb >> 8) & 255, cb = int(rgb) & 255;
   long pen = long(x) << 6;
   for (char32_t c : core::decode_utf8_lossy(text)) {

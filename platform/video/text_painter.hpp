@@ -35,7 +35,8 @@ class TextPainter {
 
   /// Draws `text` with its baseline at y = baseline, starting at x, blending `rgb` over the
   /// image by glyph coverage; clipped to the image.
-  void draw(core::ImageRgba8& image, int x, int baseline, std::string_view text, std::uint32_t rgb) const;
+  void draw(core::ImageRgba8& image, int x, int baseline, std::string_view text,
+            std::uint32_t rgb) const;
 
  private:
   struct Impl;

@@ -15,7 +15,9 @@ namespace {
 
 // BT.601 limited range in 8.8 fixed point (the classic integer form of the matrix); the
 // rounding term keeps the error within half a code value.
-inline std::uint8_t luma(int r, int g, int b) { return std::uint8_t(((66 * r + 129 * g + 25 * b + 128) >> 8) + 16); }
+inline std::uint8_t luma(int r, int g, int b) {
+  return std::uint8_t(((66 * r + 129 * g + 25 * b + 128) >> 8) + 16);
+}
 inline std::uint8_t chroma_u(int r, int g, int b) {
   return std::uint8_t(((-38 * r - 74 * g + 112 * b + 128) >> 8) + 128);
 }
@@ -61,10 +63,12 @@ void rgba_to_yuv420(const core::ImageRgba8& rgba, std::vector<std::uint8_t>& yuv
   }
 }
 
-core::Result<Y4mWriter> Y4mWriter::open(const std::string& path, int width, int height, int fps_num, int fps_den) {
+core::Result<Y4mWriter> Y4mWriter::open(const std::string& path, int width, int height, int fps_num,
+                                        int fps_den) {
   if (width <= 0 || height <= 0 || fps_num <= 0 || fps_den <= 0)
-    return core::Error{path + ": bad Y4M parameters " + std::to_string(width) + "x" + std::to_string(height) +
-                       " at " + std::to_string(fps_num) + "/" + std::to_string(fps_den) + " fps"};
+    return core::Error{path + ": bad Y4M parameters " + std::to_string(width) + "x" +
+                       std::to_string(height) + " at " + std::to_string(fps_num) + "/" +
+                       std::to_string(fps_den) + " fps"};
   Y4mWriter w;
   w.file_.reset(std::fopen(path.c_str(), "wb"));
   if (!w.file_) return core::Error{path + ": cannot create: " + os_error()};
@@ -73,7 +77,8 @@ core::Result<Y4mWriter> Y4mWriter::open(const std::string& path, int width, int 
   w.height_ = height;
   // XYSCSS and XCOLORRANGE are the extensions ffmpeg writes and reads; Ip = progressive,
   // A1:1 = square pixels.
-  if (std::fprintf(w.file_.get(), "YUV4MPEG2 W%d H%d F%d:%d Ip A1:1 C420jpeg XYSCSS=420JPEG XCOLORRANGE=LIMITED\n",
+  if (std::fprintf(w.file_.get(),
+                   "YUV4MPEG2 W%d H%d F%d:%d Ip A1:1 C420jpeg XYSCSS=420JPEG XCOLORRANGE=LIMITED\n",
                    width, height, fps_num, fps_den) < 0)
     return core::Error{path + ": cannot write header: " + os_error()};
   return w;
@@ -82,11 +87,14 @@ core::Result<Y4mWriter> Y4mWriter::open(const std::string& path, int width, int 
 core::Status Y4mWriter::write_frame(const core::ImageRgba8& frame) {
   if (!file_) return core::Error{path_ + ": write after close"};
   if (frame.width != width_ || frame.height != height_)
-    return core::Error{path_ + ": frame is " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
-                       ", stream is " + std::to_string(width_) + "x" + std::to_string(height_)};
+    return core::Error{path_ + ": frame is " + std::to_string(frame.width) + "x" +
+                       std::to_string(frame.height) + ", stream is " + std::to_string(width_) +
+                       "x" + std::to_string(height_)};
   rgba_to_yuv420(frame, yuv_);
-  if (std::fputs("FRAME\n", file_.get()) < 0 || std::fwrite(yuv_.data(), 1, yuv_.size(), file_.get()) != yuv_.size())
-    return core::Error{path_ + ": write failed at frame " + std::to_string(frames_) + ": " + os_error()};
+  if (std::fputs("FRAME\n", file_.get()) < 0 ||
+      std::fwrite(yuv_.data(), 1, yuv_.size(), file_.get()) != yuv_.size())
+    return core::Error{path_ + ": write failed at frame " + std::to_string(frames_) + ": " +
+                       os_error()};
   ++frames_;
   return {};
 }
@@ -117,9 +125,12 @@ core::Result<Y4mVideo> read_y4m(const std::string& path) {
   while (header >> field) {
     const char tag = field[0];
     const std::string value = field.substr(1);
-    if (tag == 'W') v.width = std::atoi(value.c_str());
-    else if (tag == 'H') v.height = std::atoi(value.c_str());
-    else if (tag == 'C') v.colorspace = value;
+    if (tag == 'W')
+      v.width = std::atoi(value.c_str());
+    else if (tag == 'H')
+      v.height = std::atoi(value.c_str());
+    else if (tag == 'C')
+      v.colorspace = value;
     else if (tag == 'F') {
       const auto colon = value.find(':');
       if (colon == std::string::npos) return core::Error{path + ": bad frame rate field " + field};
@@ -137,11 +148,13 @@ core::Result<Y4mVideo> read_y4m(const std::string& path) {
   while (pos < data.size()) {
     const std::size_t line_end = data.find('\n', pos);
     if (data.compare(pos, 5, "FRAME") != 0 || line_end == std::string::npos)
-      return core::Error{path + ": frame " + std::to_string(v.frames.size()) + " lacks its FRAME header"};
+      return core::Error{path + ": frame " + std::to_string(v.frames.size()) +
+                         " lacks its FRAME header"};
     pos = line_end + 1;
     if (data.size() - pos < frame_bytes)
       return core::Error{path + ": frame " + std::to_string(v.frames.size()) + " is truncated"};
-    v.frames.emplace_back(data.begin() + std::ptrdiff_t(pos), data.begin() + std::ptrdiff_t(pos + frame_bytes));
+    v.frames.emplace_back(data.begin() + std::ptrdiff_t(pos),
+                          data.begin() + std::ptrdiff_t(pos + frame_bytes));
     pos += frame_bytes;
   }
   return v;

@@ -59,7 +59,7 @@ struct Y4mVideo {
   int height = 0;
   int fps_num = 0;
   int fps_den = 0;
-  std::string colorspace;  ///< the C parameter, e.g. "420jpeg"
+  std::string colorspace;                         ///< the C parameter, e.g. "420jpeg"
   std::vector<std::vector<std::uint8_t>> frames;  ///< each Y then U then V
 };
 

@@ -24,7 +24,8 @@ std::string_view strip_variant(std::string_view w) {
     const auto open = w.rfind('(');
     if (open != std::string_view::npos && open > 0) {
       bool digits = open + 1 < w.size() - 1;
-      for (std::size_t k = open + 1; k + 1 < w.size(); ++k) digits = digits && w[k] >= '0' && w[k] <= '9';
+      for (std::size_t k = open + 1; k + 1 < w.size(); ++k)
+        digits = digits && w[k] >= '0' && w[k] <= '9';
       if (digits) return w.substr(0, open);
     }
   }
@@ -50,7 +51,9 @@ Result<CmudictContents> read_cmudict(std::string_view text, std::string_view nam
     for (std::string_view f = next_field(line); !f.empty(); f = next_field(line)) {
       if (f[0] == '#') break;  // trailing comment, as in newer CMUdict releases
       const auto ph = parse_phoneme(f);
-      if (!ph) return Error{where() + "unknown phoneme '" + std::string(f) + "' for '" + std::string(word) + "'"};
+      if (!ph)
+        return Error{where() + "unknown phoneme '" + std::string(f) + "' for '" +
+                     std::string(word) + "'"};
       pron.push_back(*ph);
     }
     if (pron.empty()) return Error{where() + "no pronunciation for '" + std::string(word) + "'"};

@@ -17,7 +17,8 @@ namespace fmt = lts_format;
 /// trie node instead of one per array.
 struct LetterToSound::Model {
   struct Node {
-    std::uint32_t child_begin;  // first child; children are [child_begin, child_begin + child_count)
+    std::uint32_t
+        child_begin;  // first child; children are [child_begin, child_begin + child_count)
     /// For a node with children: its suffix link (the history minus its oldest graphone), the
     /// backoff target. For a leaf: the longest suffix that has children, i.e. the decoder state
     /// after this n-gram (a leaf is never a history).
@@ -63,7 +64,9 @@ struct LetterToSound::Model {
     return c < p.child_begin + p.child_count && nodes[c].token == tok ? c : 0;
   }
   /// The decoder state after reaching node `c`.
-  std::uint32_t state_after(std::uint32_t c) const { return nodes[c].child_count != 0 ? c : nodes[c].link; }
+  std::uint32_t state_after(std::uint32_t c) const {
+    return nodes[c].child_count != 0 ? c : nodes[c].link;
+  }
 };
 
 namespace {
@@ -73,7 +76,8 @@ class Reader {
   explicit Reader(const std::vector<std::uint8_t>& b) : b_(b) {}
   std::uint32_t u32(std::size_t at) const {
     return static_cast<std::uint32_t>(b_[at]) | static_cast<std::uint32_t>(b_[at + 1]) << 8 |
-           static_cast<std::uint32_t>(b_[at + 2]) << 16 | static_cast<std::uint32_t>(b_[at + 3]) << 24;
+           static_cast<std::uint32_t>(b_[at + 2]) << 16 |
+           static_cast<std::uint32_t>(b_[at + 3]) << 24;
   }
   std::uint16_t u16(std::size_t at) const {
     return static_cast<std::uint16_t>(b_[at] | b_[at + 1] << 8);
@@ -98,11 +102,11 @@ struct Hyp {
   std::int32_t parent;
   std::uint16_t graphone;
 };
-constexpr std::uint16_t kSkip = 0xFFFF;     // a letter no graphone covers: read as silent
+constexpr std::uint16_t kSkip = 0xFFFF;  // a letter no graphone covers: read as silent
 constexpr std::uint32_t kSkipCost = 8 * 4096;
-constexpr std::uint32_t kBeam = 16;         // hypotheses kept per letter position
-constexpr std::size_t kShortWord = 32;      // letters decoded without touching the heap
-constexpr std::uint32_t kMaxChunk = 64;     // graphones of one letter chunk: one bit each in a u64
+constexpr std::uint32_t kBeam = 16;      // hypotheses kept per letter position
+constexpr std::size_t kShortWord = 32;   // letters decoded without touching the heap
+constexpr std::uint32_t kMaxChunk = 64;  // graphones of one letter chunk: one bit each in a u64
 
 /// The kBeam cheapest distinct states reaching one letter position, filled as hypotheses
 /// arrive. Keeping only the best per state and the kBeam best states is the same as keeping
@@ -146,13 +150,15 @@ class Beam {
 
 }  // namespace
 
-Result<LetterToSound> LetterToSound::from_bytes(std::vector<std::uint8_t> bytes, std::string_view name) {
+Result<LetterToSound> LetterToSound::from_bytes(std::vector<std::uint8_t> bytes,
+                                                std::string_view name) {
   if (bytes.empty()) return fail(name, "empty letter-to-sound model");
   if (bytes.size() < fmt::kHeaderSize + 4) return fail(name, "truncated header");
   if (std::memcmp(bytes.data(), fmt::kMagic, sizeof fmt::kMagic) != 0)
     return fail(name, "bad magic (not a letter-to-sound model)");
   const Reader r(bytes);
-  if (r.u32(8) != fmt::kVersion) return fail(name, "unsupported version " + std::to_string(r.u32(8)));
+  if (r.u32(8) != fmt::kVersion)
+    return fail(name, "unsupported version " + std::to_string(r.u32(8)));
   const std::uint32_t order = r.u32(12), g_count = r.u32(16), n_count = r.u32(20);
   if (order < 1 || order > fmt::kMaxOrder) return fail(name, "order out of range");
   if (g_count < 3 || g_count > 0xFFFF) return fail(name, "graphone count out of range");
@@ -162,8 +168,9 @@ Result<LetterToSound> LetterToSound::from_bytes(std::vector<std::uint8_t> bytes,
   const std::size_t cost_at = tok_at + 2ull * n_count, bow_at = cost_at + 2ull * n_count;
   const std::size_t cb_at = bow_at + 2ull * n_count, sum_at = cb_at + 4ull * (n_count + 1);
   if (bytes.size() != sum_at + 4)
-    return fail(name, "size " + std::to_string(bytes.size()) + " does not match its header (expected " +
-                          std::to_string(sum_at + 4) + ")");
+    return fail(name, "size " + std::to_string(bytes.size()) +
+                          " does not match its header (expected " + std::to_string(sum_at + 4) +
+                          ")");
   if (fmt::fnv1a32(bytes.data(), sum_at) != r.u32(sum_at)) return fail(name, "checksum mismatch");
 
   auto m = std::make_unique<Model>();
@@ -173,17 +180,20 @@ Result<LetterToSound> LetterToSound::from_bytes(std::vector<std::uint8_t> bytes,
     auto& x = m->graphones[g];
     for (int i = 0; i < 4; ++i) x[i] = bytes[g_at + 4 * g + i];
     const bool special = g < 2;
-    const bool letters_ok = special ? (x[0] == 0 && x[1] == 0)
-                                    : (x[0] >= 1 && x[0] <= fmt::kLetterCount && x[1] <= fmt::kLetterCount);
-    const bool phones_ok = x[2] <= kPhonemeCount && x[3] <= kPhonemeCount && (x[3] == 0 || x[2] != 0) &&
-                           (!special || x[2] == 0);
-    if (!letters_ok || !phones_ok) return fail(name, "graphone " + std::to_string(g) + " out of range");
+    const bool letters_ok =
+        special ? (x[0] == 0 && x[1] == 0)
+                : (x[0] >= 1 && x[0] <= fmt::kLetterCount && x[1] <= fmt::kLetterCount);
+    const bool phones_ok = x[2] <= kPhonemeCount && x[3] <= kPhonemeCount &&
+                           (x[3] == 0 || x[2] != 0) && (!special || x[2] == 0);
+    if (!letters_ok || !phones_ok)
+      return fail(name, "graphone " + std::to_string(g) + " out of range");
   }
   std::vector<std::uint32_t> child_begin(n_count + 1);
   for (std::uint32_t i = 0; i <= n_count; ++i) child_begin[i] = r.u32(cb_at + 4ull * i);
   m->nodes.resize(n_count);
   for (std::uint32_t i = 0; i < n_count; ++i)
-    m->nodes[i] = {0, 0, r.u16(tok_at + 2ull * i), r.u16(cost_at + 2ull * i), r.u16(bow_at + 2ull * i), 0};
+    m->nodes[i] = {
+        0, 0, r.u16(tok_at + 2ull * i), r.u16(cost_at + 2ull * i), r.u16(bow_at + 2ull * i), 0};
 
   // The children ranges must tile nodes 1..N-1 in order, each after its parent, so that the
   // trie is a tree walked by increasing index (no loops, no reads out of bounds).
@@ -198,8 +208,10 @@ Result<LetterToSound> LetterToSound::from_bytes(std::vector<std::uint8_t> bytes,
     if (b <= i) return fail(name, "trie node " + std::to_string(i) + " has children before it");
     if (depth[i] >= order) return fail(name, "trie deeper than the model order");
     for (std::uint32_t c = b; c < e; ++c) {
-      if (m->nodes[c].token >= g_count) return fail(name, "trie token out of range at node " + std::to_string(c));
-      if (c > b && m->nodes[c].token <= m->nodes[c - 1].token) return fail(name, "trie children not sorted");
+      if (m->nodes[c].token >= g_count)
+        return fail(name, "trie token out of range at node " + std::to_string(c));
+      if (c > b && m->nodes[c].token <= m->nodes[c - 1].token)
+        return fail(name, "trie children not sorted");
       parent[c] = i;
       depth[c] = static_cast<std::uint8_t>(depth[i] + 1);
     }
@@ -208,7 +220,8 @@ Result<LetterToSound> LetterToSound::from_bytes(std::vector<std::uint8_t> bytes,
     m->nodes[i].child_count = static_cast<std::uint16_t>(e - b);
   }
   m->root_child.assign(g_count, 0);
-  for (std::uint32_t c = child_begin[0]; c < child_begin[1]; ++c) m->root_child[m->nodes[c].token] = c;
+  for (std::uint32_t c = child_begin[0]; c < child_begin[1]; ++c)
+    m->root_child[m->nodes[c].token] = c;
   // Suffix links: the node of "t2..tk" for the node of "t1..tk". A backoff model without them
   // cannot back off, so a missing one is an error, not a silent zero. Nodes are breadth first,
   // so a suffix (one graphone shorter) comes before its node and its own link is final.
@@ -231,16 +244,20 @@ Result<LetterToSound> LetterToSound::from_bytes(std::vector<std::uint8_t> bytes,
   // Graphones by letter chunk, for the search to expand.
   constexpr std::uint32_t kChunks = 28 * 28;
   m->chunk_begin.assign(kChunks + 1, static_cast<std::uint16_t>(g_count));
-  for (std::uint32_t g = g_count; g-- > 2;) m->chunk_begin[m->graphones[g][0] * 28u + m->graphones[g][1]] = static_cast<std::uint16_t>(g);
-  for (std::uint32_t c = kChunks; c-- > 0;) m->chunk_begin[c] = std::min(m->chunk_begin[c], m->chunk_begin[c + 1]);
+  for (std::uint32_t g = g_count; g-- > 2;)
+    m->chunk_begin[m->graphones[g][0] * 28u + m->graphones[g][1]] = static_cast<std::uint16_t>(g);
+  for (std::uint32_t c = kChunks; c-- > 0;)
+    m->chunk_begin[c] = std::min(m->chunk_begin[c], m->chunk_begin[c + 1]);
   for (std::uint32_t g = 3; g < g_count; ++g) {
     const auto& x = m->graphones[g - 1];
     const auto& y = m->graphones[g];
-    if (x[0] * 28u + x[1] > y[0] * 28u + y[1]) return fail(name, "graphones not sorted by their letters");
+    if (x[0] * 28u + x[1] > y[0] * 28u + y[1])
+      return fail(name, "graphones not sorted by their letters");
   }
   for (std::uint32_t c = 0; c < kChunks; ++c)
     if (static_cast<std::uint32_t>(m->chunk_begin[c + 1] - m->chunk_begin[c]) > kMaxChunk)
-      return fail(name, "more than " + std::to_string(kMaxChunk) + " graphones share their letters");
+      return fail(name,
+                  "more than " + std::to_string(kMaxChunk) + " graphones share their letters");
   return LetterToSound(std::move(m));
 }
 
@@ -285,7 +302,8 @@ std::vector<Phoneme> LetterToSound::pronounce(std::string_view word) const {
   for (std::size_t i = 0; i < n; ++i) {
     Hyp* here = hyps + i * kBeam;
     // Cheapest first: they set the bounds of the next positions early.
-    std::sort(here, here + beams[i].size(), [](const Hyp& a, const Hyp& b) { return a.cost < b.cost; });
+    std::sort(here, here + beams[i].size(),
+              [](const Hyp& a, const Hyp& b) { return a.cost < b.cost; });
     for (std::uint32_t j = 0; j < beams[i].size(); ++j) {
       const Hyp h = here[j];
       const auto from = static_cast<std::int32_t>(i * kBeam + j);
@@ -309,18 +327,21 @@ std::vector<Phoneme> LetterToSound::pronounce(std::string_view word) const {
         // as a child: walk down the path, taking at each history its children in [lo, hi) not
         // taken before. Backing off only adds cost, so the walk stops once the beam is out of
         // reach.
-        std::uint64_t open = hi - lo == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << (hi - lo)) - 1;
+        std::uint64_t open =
+            hi - lo == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << (hi - lo)) - 1;
         for (std::size_t l = 0; l < levels && open != 0; ++l) {
           const std::uint32_t base = h.cost + path[l].backoff;
           if (base >= to.bound()) break;
           const std::uint32_t node = path[l].node;
           if (node == 0) {
             for (; open != 0; open &= open - 1) {
-              const auto g = static_cast<std::uint16_t>(lo + static_cast<std::uint32_t>(std::countr_zero(open)));
+              const auto g = static_cast<std::uint16_t>(
+                  lo + static_cast<std::uint32_t>(std::countr_zero(open)));
               const std::uint32_t c = root_child[g];
               // A graphone that is not even a unigram (the trie lacks it) gets the maximum cost.
               const std::uint32_t cost = base + (c != 0 ? nodes[c].cost : fmt::kMaxCost);
-              if (cost < to.bound()) to.offer(to_slots, {c != 0 ? m.state_after(c) : 0, cost, from, g});
+              if (cost < to.bound())
+                to.offer(to_slots, {c != 0 ? m.state_after(c) : 0, cost, from, g});
             }
             break;
           }
@@ -331,7 +352,8 @@ std::vector<Phoneme> LetterToSound::pronounce(std::string_view word) const {
             if ((open & bit) == 0) continue;
             open &= ~bit;
             const std::uint32_t cost = base + nodes[c].cost;
-            if (cost < to.bound()) to.offer(to_slots, {m.state_after(c), cost, from, nodes[c].token});
+            if (cost < to.bound())
+              to.offer(to_slots, {m.state_after(c), cost, from, nodes[c].token});
           }
         }
       }

@@ -41,11 +41,13 @@ Error bad(std::string_view name, const std::string& why) {
 
 Result<Lexicon> Lexicon::from_bytes(std::vector<std::uint8_t> bytes, std::string_view name) {
   if (bytes.size() < kHeaderWords * 4) return bad(name, "file too short for its header");
-  if (std::memcmp(bytes.data(), kMagic, 4) != 0) return bad(name, "bad magic (not a talkface lexicon)");
+  if (std::memcmp(bytes.data(), kMagic, 4) != 0)
+    return bad(name, "bad magic (not a talkface lexicon)");
   const std::uint8_t* p = bytes.data();
   const std::uint32_t version = read_u32(p + 4);
   if (version != kVersion)
-    return bad(name, "version " + std::to_string(version) + ", expected " + std::to_string(kVersion));
+    return bad(name,
+               "version " + std::to_string(version) + ", expected " + std::to_string(kVersion));
   const std::uint64_t w = read_u32(p + 8), np = read_u32(p + 12), s = read_u32(p + 16),
                       f = read_u32(p + 20);
   if (w == 0 || np < w) return bad(name, "no words, or fewer pronunciations than words");
@@ -75,9 +77,12 @@ Result<Lexicon> Lexicon::from_bytes(std::vector<std::uint8_t> bytes, std::string
     }
     return true;
   };
-  if (!monotone(lex.word_offset_at_, w, s, true)) return bad(name, "word offsets out of order or out of range");
-  if (!monotone(lex.pron_first_at_, w, np, true)) return bad(name, "pronunciation index out of order or out of range");
-  if (!monotone(lex.pron_offset_at_, np, f, true)) return bad(name, "phone offsets out of order or out of range");
+  if (!monotone(lex.word_offset_at_, w, s, true))
+    return bad(name, "word offsets out of order or out of range");
+  if (!monotone(lex.pron_first_at_, w, np, true))
+    return bad(name, "pronunciation index out of order or out of range");
+  if (!monotone(lex.pron_offset_at_, np, f, true))
+    return bad(name, "phone offsets out of order or out of range");
   for (std::uint64_t i = 0; i < f; ++i)
     if (p[lex.phones_at_ + i] >= kPhonemeCount) return bad(name, "phone byte out of range");
   lex.bytes_ = std::move(bytes);
@@ -126,13 +131,15 @@ std::vector<std::uint8_t> Lexicon::compile(
 
 std::string_view Lexicon::word_at(std::size_t i) const {
   const auto* p = bytes_.data();
-  const auto a = read_u32(p + word_offset_at_ + 4 * i), b = read_u32(p + word_offset_at_ + 4 * (i + 1));
+  const auto a = read_u32(p + word_offset_at_ + 4 * i),
+             b = read_u32(p + word_offset_at_ + 4 * (i + 1));
   return {reinterpret_cast<const char*>(p + strings_at_ + a), std::size_t(b - a)};
 }
 
 Pronunciation Lexicon::pron_at(std::size_t k) const {
   const auto* p = bytes_.data();
-  const auto a = read_u32(p + pron_offset_at_ + 4 * k), b = read_u32(p + pron_offset_at_ + 4 * (k + 1));
+  const auto a = read_u32(p + pron_offset_at_ + 4 * k),
+             b = read_u32(p + pron_offset_at_ + 4 * (k + 1));
   return {reinterpret_cast<const Phoneme*>(p + phones_at_ + a), std::size_t(b - a)};
 }
 
@@ -143,7 +150,10 @@ long Lexicon::find(std::string_view word) const {
     const std::size_t mid = lo + (hi - lo) / 2;
     const int c = compare_folded(word_at(mid), word);
     if (c == 0) return long(mid);
-    if (c < 0) lo = mid + 1; else hi = mid;
+    if (c < 0)
+      lo = mid + 1;
+    else
+      hi = mid;
   }
   return -1;
 }

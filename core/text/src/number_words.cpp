@@ -6,15 +6,14 @@ namespace talkface::core {
 namespace {
 
 constexpr std::array<const char*, 20> kSmall{
-    "zero",    "one",     "two",       "three",    "four",     "five",    "six",
-    "seven",   "eight",   "nine",      "ten",      "eleven",   "twelve",  "thirteen",
-    "fourteen", "fifteen", "sixteen",  "seventeen", "eighteen", "nineteen"};
+    "zero",     "one",     "two",     "three",     "four",     "five",    "six",
+    "seven",    "eight",   "nine",    "ten",       "eleven",   "twelve",  "thirteen",
+    "fourteen", "fifteen", "sixteen", "seventeen", "eighteen", "nineteen"};
 constexpr std::array<const char*, 10> kTens{"",      "",      "twenty",  "thirty", "forty",
                                             "fifty", "sixty", "seventy", "eighty", "ninety"};
 // Short scale; uint64 tops out at about 1.8 * 10^19, in the quintillions.
-constexpr std::array<const char*, 7> kScales{"",         "thousand",    "million",
-                                             "billion",  "trillion",    "quadrillion",
-                                             "quintillion"};
+constexpr std::array<const char*, 7> kScales{"",         "thousand",    "million",    "billion",
+                                             "trillion", "quadrillion", "quintillion"};
 
 // 1..999, no "and".
 void append_below_thousand(unsigned n, Words& out) {

@@ -11,11 +11,31 @@ using P = Phoneme;
 // Letter names as a speaker spells them (American English).
 const std::array<std::vector<Phoneme>, 26>& letter_names() {
   static const std::array<std::vector<Phoneme>, 26> names{{
-      {P::EY}, {P::B, P::IY}, {P::S, P::IY}, {P::D, P::IY}, {P::IY}, {P::EH, P::F},
-      {P::JH, P::IY}, {P::EY, P::CH}, {P::AY}, {P::JH, P::EY}, {P::K, P::EY}, {P::EH, P::L},
-      {P::EH, P::M}, {P::EH, P::N}, {P::OW}, {P::P, P::IY}, {P::K, P::Y, P::UW}, {P::AA, P::R},
-      {P::EH, P::S}, {P::T, P::IY}, {P::Y, P::UW}, {P::V, P::IY},
-      {P::D, P::AH, P::B, P::AH, P::L, P::Y, P::UW}, {P::EH, P::K, P::S}, {P::W, P::AY},
+      {P::EY},
+      {P::B, P::IY},
+      {P::S, P::IY},
+      {P::D, P::IY},
+      {P::IY},
+      {P::EH, P::F},
+      {P::JH, P::IY},
+      {P::EY, P::CH},
+      {P::AY},
+      {P::JH, P::EY},
+      {P::K, P::EY},
+      {P::EH, P::L},
+      {P::EH, P::M},
+      {P::EH, P::N},
+      {P::OW},
+      {P::P, P::IY},
+      {P::K, P::Y, P::UW},
+      {P::AA, P::R},
+      {P::EH, P::S},
+      {P::T, P::IY},
+      {P::Y, P::UW},
+      {P::V, P::IY},
+      {P::D, P::AH, P::B, P::AH, P::L, P::Y, P::UW},
+      {P::EH, P::K, P::S},
+      {P::W, P::AY},
       {P::Z, P::IY},
   }};
   return names;
@@ -24,10 +44,10 @@ const std::array<std::vector<Phoneme>, 26>& letter_names() {
 // Function words carry no lexical stress in running speech; the timing model shortens them.
 bool is_function_word(std::string_view w) {
   static constexpr std::array<std::string_view, 40> kWords{
-      "a",    "an",   "the",  "of",   "to",   "in",   "on",    "at",    "for",  "by",
-      "and",  "or",   "but",  "as",   "is",   "are",  "was",   "were",  "be",   "been",
-      "it",   "its",  "it's", "that", "this", "with", "from",  "he",    "she",  "we",
-      "they", "you",  "i",    "me",   "my",   "his",  "her",   "them",  "our",  "your"};
+      "a",    "an",  "the",  "of",   "to",   "in",   "on",   "at",   "for", "by",
+      "and",  "or",  "but",  "as",   "is",   "are",  "was",  "were", "be",  "been",
+      "it",   "its", "it's", "that", "this", "with", "from", "he",   "she", "we",
+      "they", "you", "i",    "me",   "my",   "his",  "her",  "them", "our", "your"};
   for (auto k : kWords)
     if (k == w) return true;
   return false;
@@ -54,11 +74,17 @@ void append_word(Utterance& u, UtteranceWord word) {
   const auto& ph = word.phonemes;
   int vowels = 0, last_vowel = -1;
   for (std::size_t i = 0; i < ph.size(); ++i)
-    if (is_vowel(ph[i])) { ++vowels; last_vowel = int(i); }
+    if (is_vowel(ph[i])) {
+      ++vowels;
+      last_vowel = int(i);
+    }
   const int stress = stressed_vowel(ph, word.text, word.source);
   // The final syllable starts after the consonant cluster before the last vowel's onset; take
   // the last vowel and everything after it, plus one onset consonant.
-  const int final_start = last_vowel < 0 ? 0 : (last_vowel > 0 && !is_vowel(ph[last_vowel - 1]) ? last_vowel - 1 : last_vowel);
+  const int final_start =
+      last_vowel < 0
+          ? 0
+          : (last_vowel > 0 && !is_vowel(ph[last_vowel - 1]) ? last_vowel - 1 : last_vowel);
   for (std::size_t i = 0; i < ph.size(); ++i) {
     UtteranceItem item;
     item.kind = UtteranceItem::Kind::Phoneme;
@@ -109,7 +135,8 @@ Utterance phonemize(const NormalizedText& text, const Lexicon& lexicon, const Le
     if (!known.empty()) {
       word.phonemes.assign(known.begin(), known.end());
       word.source = PronunciationSource::Dictionary;
-    } else if (!tok.all_caps && lts != nullptr && !(word.phonemes = lts->pronounce(tok.text)).empty()) {
+    } else if (!tok.all_caps && lts != nullptr &&
+               !(word.phonemes = lts->pronounce(tok.text)).empty()) {
       word.source = PronunciationSource::LetterToSound;
     } else {
       // Spell it: an acronym such as "XYZ", or any word when no model is loaded. Every

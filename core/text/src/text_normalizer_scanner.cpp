@@ -72,17 +72,26 @@ constexpr std::array<Abbreviation, 25> kAbbreviations{{
 
 // Month abbreviations are read only with a period and before a day number ("Jan. 5th"): "Jan."
 // alone may be a name, "Mar." or "May." a word.
-constexpr std::array<std::pair<std::string_view, std::string_view>, 12> kMonths{{
-    {"jan", "january"},   {"feb", "february"}, {"mar", "march"},    {"apr", "april"},
-    {"jun", "june"},      {"jul", "july"},     {"aug", "august"},   {"sep", "september"},
-    {"sept", "september"}, {"oct", "october"},  {"nov", "november"}, {"dec", "december"}}};
+constexpr std::array<std::pair<std::string_view, std::string_view>, 12> kMonths{
+    {{"jan", "january"},
+     {"feb", "february"},
+     {"mar", "march"},
+     {"apr", "april"},
+     {"jun", "june"},
+     {"jul", "july"},
+     {"aug", "august"},
+     {"sep", "september"},
+     {"sept", "september"},
+     {"oct", "october"},
+     {"nov", "november"},
+     {"dec", "december"}}};
 
 struct Dotted {
   std::string_view key;  ///< lower-case parts joined by '.', without a final period
   std::string_view expansion;
 };
-constexpr std::array<Dotted, 3> kDotted{{
-    {"e.g", "for example"}, {"i.e", "that is"}, {"ph.d", "p h d"}}};
+constexpr std::array<Dotted, 3> kDotted{
+    {{"e.g", "for example"}, {"i.e", "that is"}, {"ph.d", "p h d"}}};
 
 struct Currency {
   char32_t symbol;
@@ -237,9 +246,9 @@ std::size_t TextScanner::scan_time(std::size_t j, unsigned hours) {
   if (minutes == 0) {
     std::size_t end = 0;
     const std::string next = peek_word(j, &end);
-    const bool am_pm = next == "am" || next == "pm" ||
-                       ((next == "a" || next == "p") && at(end) == '.' &&
-                        ascii_lower(at(end + 1)) == 'm');
+    const bool am_pm =
+        next == "am" || next == "pm" ||
+        ((next == "a" || next == "p") && at(end) == '.' && ascii_lower(at(end + 1)) == 'm');
     if (!am_pm) w.emplace_back("o'clock");
   } else if (minutes < 10) {
     w.emplace_back("oh");
@@ -337,10 +346,10 @@ std::size_t TextScanner::scan_number(std::size_t i) {
     // Money. A scale word after the amount takes the unit after it: "$5 million".
     std::size_t scale_end = 0;
     const std::string scale = peek_word(j, &scale_end);
-    const bool has_scale = scale == "thousand" || scale == "million" || scale == "billion" ||
-                           scale == "trillion";
-    const bool sub_units = cur->sub_one != nullptr && fractions.size() == 1 &&
-                           fractions[0].size() <= 2 && !has_scale;
+    const bool has_scale =
+        scale == "thousand" || scale == "million" || scale == "billion" || scale == "trillion";
+    const bool sub_units =
+        cur->sub_one != nullptr && fractions.size() == 1 && fractions[0].size() <= 2 && !has_scale;
     if (sub_units) {
       const std::string& f = fractions[0];
       const unsigned cents =
@@ -492,9 +501,7 @@ std::size_t TextScanner::scan_symbol(std::size_t i) {
   switch (c) {
     case ',':
     case ';':
-    case ':':
-      emit_pause(PauseKind::Short);
-      return i + 1;
+    case ':': emit_pause(PauseKind::Short); return i + 1;
     case '.':
       if (is_word_char(prev) && is_letter(at(i + 1))) {
         emit_word("dot", false, false);  // example.com
@@ -528,9 +535,7 @@ std::size_t TextScanner::scan_symbol(std::size_t i) {
       return i + 1;
     case 0x2012:
     case 0x2014:
-    case 0x2015:
-      emit_pause(PauseKind::Short);
-      return i + 1;
+    case 0x2015: emit_pause(PauseKind::Short); return i + 1;
     case '&': emit_word("and", false, false); return i + 1;
     case '+': emit_word("plus", false, false); return i + 1;
     case '@': emit_word("at", false, false); return i + 1;
@@ -542,8 +547,7 @@ std::size_t TextScanner::scan_symbol(std::size_t i) {
     case '#':
       if (is_digit(at(i + 1))) emit_word("number", false, false);
       return i + 1;
-    default:
-      return i + 1;  // quotes, brackets, emoji, other scripts: dropped
+    default: return i + 1;  // quotes, brackets, emoji, other scripts: dropped
   }
 }
 

@@ -57,7 +57,8 @@ constexpr std::array<Durations, kPhonemeCount> kDur{{
 bool is_voiceless_stop(Phoneme p) { return p == Phoneme::P || p == Phoneme::T || p == Phoneme::K; }
 bool is_voiced_stop(Phoneme p) { return p == Phoneme::B || p == Phoneme::D || p == Phoneme::G; }
 bool is_voiced_fricative(Phoneme p) {
-  return p == Phoneme::V || p == Phoneme::DH || p == Phoneme::Z || p == Phoneme::ZH || p == Phoneme::JH;
+  return p == Phoneme::V || p == Phoneme::DH || p == Phoneme::Z || p == Phoneme::ZH ||
+         p == Phoneme::JH;
 }
 bool is_sonorant(Phoneme p) {
   const Manner m = phoneme_manner(p);
@@ -88,10 +89,14 @@ double klatt_duration_ms(const UtterancePhoneme& p, const UtterancePhoneme* prev
     // Rule 9: post-vocalic context, full strength phrase-finally, half elsewhere.
     if (next != nullptr && next->word == p.word && !is_vowel(next->phoneme)) {
       double f = 1.0;
-      if (is_voiceless_stop(next->phoneme)) f = 0.7;
-      else if (is_voiced_fricative(next->phoneme)) f = 1.6;
-      else if (is_voiced_stop(next->phoneme)) f = 1.2;
-      else if (phoneme_manner(next->phoneme) == Manner::Nasal) f = 0.85;
+      if (is_voiceless_stop(next->phoneme))
+        f = 0.7;
+      else if (is_voiced_fricative(next->phoneme))
+        f = 1.6;
+      else if (is_voiced_stop(next->phoneme))
+        f = 1.2;
+      else if (phoneme_manner(next->phoneme) == Manner::Nasal)
+        f = 0.85;
       prcnt *= phrase_final_syllable ? f : 1.0 + (f - 1.0) * 0.5;
     }
     // Rule 10: vowels in vowel clusters.
@@ -103,13 +108,17 @@ double klatt_duration_ms(const UtterancePhoneme& p, const UtterancePhoneme* prev
     // Rule 10: consonant clusters.
     const bool cons_before = prev != nullptr && !is_vowel(prev->phoneme);
     const bool cons_after = next != nullptr && !is_vowel(next->phoneme);
-    if (cons_before && cons_after) prcnt *= 0.5;
-    else if (cons_after) prcnt *= 0.7;
-    else if (cons_before) prcnt *= 0.7;
+    if (cons_before && cons_after)
+      prcnt *= 0.5;
+    else if (cons_after)
+      prcnt *= 0.7;
+    else if (cons_before)
+      prcnt *= 0.7;
   }
   double ms = (inherent - minimum) * prcnt + minimum;
   // Rule 11: aspiration of a voiceless stop lengthens the stressed sonorant after it.
-  if (prev != nullptr && is_voiceless_stop(prev->phoneme) && is_sonorant(p.phoneme) && p.stressed) ms += 25;
+  if (prev != nullptr && is_voiceless_stop(prev->phoneme) && is_sonorant(p.phoneme) && p.stressed)
+    ms += 25;
   return ms;
 }
 
@@ -127,17 +136,22 @@ TimedUtterance time_utterance(const Utterance& u, const TimingOptions& options) 
       // A trailing pause adds nothing to the tail: the rest after speech is the tail.
       if (i + 1 == items.size()) break;
       seg.kind = TimedSegment::Kind::Pause;
-      seg.end = t + scale * (it.pause == PauseKind::Long ? options.long_pause : options.short_pause);
+      seg.end =
+          t + scale * (it.pause == PauseKind::Long ? options.long_pause : options.short_pause);
     } else {
       const bool prev_ok = i > 0 && items[i - 1].kind == UtteranceItem::Kind::Phoneme;
-      const bool next_ok = i + 1 < items.size() && items[i + 1].kind == UtteranceItem::Kind::Phoneme;
+      const bool next_ok =
+          i + 1 < items.size() && items[i + 1].kind == UtteranceItem::Kind::Phoneme;
       const UtterancePhoneme* prev = prev_ok ? &items[i - 1].phoneme : nullptr;
       const UtterancePhoneme* next = next_ok ? &items[i + 1].phoneme : nullptr;
       // The word is phrase-final when no later phoneme of another word comes before a pause.
       bool phrase_final = true;
       for (std::size_t j = i + 1; j < items.size(); ++j) {
         if (items[j].kind == UtteranceItem::Kind::Pause) break;
-        if (items[j].phoneme.word != it.phoneme.word) { phrase_final = false; break; }
+        if (items[j].phoneme.word != it.phoneme.word) {
+          phrase_final = false;
+          break;
+        }
       }
       seg.kind = TimedSegment::Kind::Phoneme;
       seg.phoneme = it.phoneme.phoneme;

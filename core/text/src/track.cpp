@@ -34,7 +34,8 @@ Track::Track(const TimedUtterance& timed) : duration_(timed.duration) {
   if (!segs.empty()) {
     // Back at rest a short while after the last phoneme, then held for the tail.
     keys_.push_back({Viseme::CM, std::min(duration_, speech_end + 0.12)});
-    if (duration_ > speech_end) cues_.push_back({speech_end, duration_, Viseme::CM, std::nullopt, -1});
+    if (duration_ > speech_end)
+      cues_.push_back({speech_end, duration_, Viseme::CM, std::nullopt, -1});
   }
   if (keys_.back().time < duration_) keys_.push_back({Viseme::CM, duration_});
   if (cues_.empty()) cues_.push_back({0.0, duration_, Viseme::CM, std::nullopt, -1});

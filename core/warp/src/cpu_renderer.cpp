@@ -63,7 +63,9 @@ void raster_triangle(Pt a, Pt b, Pt c, int width, int height, Fn&& fn) {
 
 // The edge bias (-1) only shifts E by one unit of Q4^2, far below a texel; barycentrics use it
 // as is.
-inline Pt pt(std::span<const std::int16_t> p, int n) { return {p[std::size_t(2 * n)], p[std::size_t(2 * n + 1)]}; }
+inline Pt pt(std::span<const std::int16_t> p, int n) {
+  return {p[std::size_t(2 * n)], p[std::size_t(2 * n + 1)]};
+}
 
 }  // namespace
 
@@ -83,7 +85,8 @@ bool CpuRenderer::render(const FaceModel& face, const FaceMesh& mesh,
     const std::uint32_t bw = pass.blend_q15;
     const std::span<const std::int16_t> pos = g.positions[std::size_t(p)];
     const std::span<const std::int16_t> rest_k =
-        rest.subspan(std::size_t(pass.key) * std::size_t(2 * mesh.node_count()), std::size_t(2 * mesh.node_count()));
+        rest.subspan(std::size_t(pass.key) * std::size_t(2 * mesh.node_count()),
+                     std::size_t(2 * mesh.node_count()));
     for (const auto& t : mesh.triangles) {
       const Pt a = pt(pos, t[0]), b = pt(pos, t[1]), c = pt(pos, t[2]);
       const std::int64_t area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
@@ -96,11 +99,12 @@ bool CpuRenderer::render(const FaceModel& face, const FaceMesh& mesh,
       const double inv = 1.0 / double(area);
       const double e1x = double(b.x - a.x), e1y = double(b.y - a.y);
       const double e2x = double(c.x - a.x), e2y = double(c.y - a.y);
-      // d(l1)/dX = e2y / area, d(l1)/dY = -e2x / area, d(l2)/dX = -e1y / area, d(l2)/dY = e1x / area
-      // (X, Y in Q4); per pixel step that is * 16.
+      // d(l1)/dX = e2y / area, d(l1)/dY = -e2x / area, d(l2)/dX = -e1y / area, d(l2)/dY = e1x /
+      // area (X, Y in Q4); per pixel step that is * 16.
       const double du1 = double(tb.x - ta.x) * 16, du2 = double(tc.x - ta.x) * 16;
       const double dv1 = double(tb.y - ta.y) * 16, dv2 = double(tc.y - ta.y) * 16;
-      const double l1x = e2y * inv * 16, l1y = -e2x * inv * 16, l2x = -e1y * inv * 16, l2y = e1x * inv * 16;
+      const double l1x = e2y * inv * 16, l1y = -e2x * inv * 16, l2x = -e1y * inv * 16,
+                   l2y = e1x * inv * 16;
       const double au = du1 * l1x + du2 * l2x, bu = du1 * l1y + du2 * l2y;
       const double av = dv1 * l1x + dv2 * l2x, bv = dv1 * l1y + dv2 * l2y;
       // Value at pixel (0, 0)'s centre: (8, 8) in Q4.
@@ -125,7 +129,8 @@ bool CpuRenderer::render(const FaceModel& face, const FaceMesh& mesh,
         next_x = x + 1;
         const std::int64_t u = (fu + 32768) >> 16, v = (fv + 32768) >> 16;
         const std::int64_t ix = u >> 8, iy = v >> 8;
-        const std::uint32_t fx = static_cast<std::uint32_t>(u & 255), fy = static_cast<std::uint32_t>(v & 255);
+        const std::uint32_t fx = static_cast<std::uint32_t>(u & 255),
+                            fy = static_cast<std::uint32_t>(v & 255);
         const int x0 = static_cast<int>(std::clamp<std::int64_t>(ix, 0, w - 1));
         const int y0 = static_cast<int>(std::clamp<std::int64_t>(iy, 0, h - 1));
         const int x1 = static_cast<int>(std::clamp<std::int64_t>(ix + 1, 0, w - 1));
@@ -164,7 +169,8 @@ void rasterize_coverage(const FaceMesh& mesh, std::span<const std::int16_t> posi
   for (const auto& t : mesh.triangles)
     raster_triangle(pt(positions, t[0]), pt(positions, t[1]), pt(positions, t[2]), width, height,
                     [&](int x, int y, std::int64_t, std::int64_t, std::int64_t) {
-                      std::uint8_t& c = counts[std::size_t(y) * std::size_t(width) + std::size_t(x)];
+                      std::uint8_t& c =
+                          counts[std::size_t(y) * std::size_t(width) + std::size_t(x)];
                       if (c < 255) ++c;
                     });
 }

@@ -27,14 +27,16 @@ Result<DisplacementBank> DisplacementBank::build(const FaceModel& face, const Fa
   bank.nodes_ = n;
   bank.data_.assign(bytes_for(k, n) / sizeof(std::int16_t), 0);
   if (mesh.feature_aware() && mesh.key_nodes.size() != face.keys.size())
-    return Error{"displacement bank: mesh has layouts for " + std::to_string(mesh.key_nodes.size()) +
-                 " keys but face '" + face.name + "' has " + std::to_string(face.keys.size())};
+    return Error{"displacement bank: mesh has layouts for " +
+                 std::to_string(mesh.key_nodes.size()) + " keys but face '" + face.name + "' has " +
+                 std::to_string(face.keys.size())};
   bank.rest_.resize(std::size_t(2 * n) * std::size_t(k));
   for (int key = 0; key < k; ++key) {
     const auto rest = mesh.rest(key);
     std::int16_t* out = bank.rest_.data() + std::size_t(2 * n) * std::size_t(key);
     for (int i = 0; i < n; ++i)
-      if (!to_q4(rest[std::size_t(i)].x, out[2 * i]) || !to_q4(rest[std::size_t(i)].y, out[2 * i + 1]))
+      if (!to_q4(rest[std::size_t(i)].x, out[2 * i]) ||
+          !to_q4(rest[std::size_t(i)].y, out[2 * i + 1]))
         return Error{"displacement bank: node " + std::to_string(i) + " of key '" +
                      face.keys[std::size_t(key)].name + "' is outside the Q12.4 range"};
   }
@@ -64,17 +66,20 @@ Result<DisplacementBank> DisplacementBank::build(const FaceModel& face, const Fa
     for (int b = 0, col = 0; b < k; ++b) {
       if (b == a) continue;
       for (int i = 0; i < n; ++i)
-        d[std::size_t(i)] = {static_cast<float>(disp(i, col)), static_cast<float>(disp(i, col + 1))};
+        d[std::size_t(i)] = {static_cast<float>(disp(i, col)),
+                             static_cast<float>(disp(i, col + 1))};
       col += 2;
       apply_locks(mesh, d);
       if (s.repair_folds) repair_folds(mesh, rest, d, s.repair_iterations);  // counts first
-      std::int16_t* out = bank.data_.data() + std::size_t(bank.pair_index(a, b)) * std::size_t(2 * n);
+      std::int16_t* out =
+          bank.data_.data() + std::size_t(bank.pair_index(a, b)) * std::size_t(2 * n);
       // Rounding to 1/16 px can tip a thin triangle over: then repair the rounded map and round
       // again (rare; a few rounds at most).
       int folds = 0;
       for (int round = 0; round < 4; ++round) {
         for (int i = 0; i < n; ++i) {
-          if (!to_q4(d[std::size_t(i)].x, out[2 * i]) || !to_q4(d[std::size_t(i)].y, out[2 * i + 1]))
+          if (!to_q4(d[std::size_t(i)].x, out[2 * i]) ||
+              !to_q4(d[std::size_t(i)].y, out[2 * i + 1]))
             return Error{"displacement bank: key '" + ka.name + "' -> '" +
                          face.keys[std::size_t(b)].name + "': node " + std::to_string(i) +
                          " moves outside the Q12.4 range (" + std::to_string(d[std::size_t(i)].x) +

@@ -42,8 +42,8 @@ struct Builder {
 // triangles: each triangle takes two neighbours of one chain and one node of the other, so the
 // strip between the lines is tiled exactly. Advances by the normalised position along each chain
 // to keep the triangles well shaped.
-void zip(Builder& b, const std::vector<std::uint16_t>& outer, const std::vector<std::uint16_t>& inner,
-         bool along_x) {
+void zip(Builder& b, const std::vector<std::uint16_t>& outer,
+         const std::vector<std::uint16_t>& inner, bool along_x) {
   auto coord = [&](std::uint16_t n) { return along_x ? b.mesh.nodes[n].x : b.mesh.nodes[n].y; };
   auto param = [&](const std::vector<std::uint16_t>& ch, std::size_t k) {
     const float a = coord(ch.front()), e = coord(ch.back());
@@ -149,17 +149,23 @@ Result<FaceMesh> build_face_mesh(const FaceModel& face, const GridSettings& g) {
 
   std::vector<float> xs(g.face_cols + 1), ys(g.face_rows + 1);
   for (int i = 0; i <= g.face_cols; ++i)
-    xs[i] = static_cast<float>(mesh.width) * static_cast<float>(i) / static_cast<float>(g.face_cols);
+    xs[i] =
+        static_cast<float>(mesh.width) * static_cast<float>(i) / static_cast<float>(g.face_cols);
   for (int j = 0; j <= g.face_rows; ++j)
-    ys[j] = static_cast<float>(mesh.height) * static_cast<float>(j) / static_cast<float>(g.face_rows);
+    ys[j] =
+        static_cast<float>(mesh.height) * static_cast<float>(j) / static_cast<float>(g.face_rows);
   // The block U: whole face cells, R strictly inside with at least a mouth cell of clearance
   // (or the image border), so that the frame's triangles are not slivers.
   const float clear = std::max(cw, ch);
   int i0 = 0, i1 = g.face_cols, j0 = 0, j1 = g.face_rows;
-  for (int i = 0; i <= g.face_cols; ++i) if (xs[i] <= R.x0 - clear) i0 = i;
-  for (int i = g.face_cols; i >= 0; --i) if (xs[i] >= R.x1 + clear) i1 = i;
-  for (int j = 0; j <= g.face_rows; ++j) if (ys[j] <= R.y0 - clear) j0 = j;
-  for (int j = g.face_rows; j >= 0; --j) if (ys[j] >= R.y1 + clear) j1 = j;
+  for (int i = 0; i <= g.face_cols; ++i)
+    if (xs[i] <= R.x0 - clear) i0 = i;
+  for (int i = g.face_cols; i >= 0; --i)
+    if (xs[i] >= R.x1 + clear) i1 = i;
+  for (int j = 0; j <= g.face_rows; ++j)
+    if (ys[j] <= R.y0 - clear) j0 = j;
+  for (int j = g.face_rows; j >= 0; --j)
+    if (ys[j] >= R.y1 + clear) j1 = j;
   mesh.face_hole = {xs[i0], ys[j0], xs[i1], ys[j1]};
 
   Builder b{mesh, {}};
@@ -182,12 +188,17 @@ Result<FaceMesh> build_face_mesh(const FaceModel& face, const GridSettings& g) {
   // U's border nodes (some exist already from the cells around U), on the sides where R is
   // not on the image border (there U's side and R's side coincide: no trapezoid).
   const float fw = static_cast<float>(mesh.width), fh = static_cast<float>(mesh.height);
-  const bool open_top = R.y0 > 0, open_bottom = R.y1 < fh, open_left = R.x0 > 0, open_right = R.x1 < fw;
+  const bool open_top = R.y0 > 0, open_bottom = R.y1<fh, open_left = R.x0> 0,
+             open_right = R.x1 < fw;
   std::vector<std::uint16_t> top, bottom, left, right;
-  if (open_top) for (int i = i0; i <= i1; ++i) top.push_back(face_node(i, j0));
-  if (open_bottom) for (int i = i0; i <= i1; ++i) bottom.push_back(face_node(i, j1));
-  if (open_left) for (int j = j0; j <= j1; ++j) left.push_back(face_node(i0, j));
-  if (open_right) for (int j = j0; j <= j1; ++j) right.push_back(face_node(i1, j));
+  if (open_top)
+    for (int i = i0; i <= i1; ++i) top.push_back(face_node(i, j0));
+  if (open_bottom)
+    for (int i = i0; i <= i1; ++i) bottom.push_back(face_node(i, j1));
+  if (open_left)
+    for (int j = j0; j <= j1; ++j) left.push_back(face_node(i0, j));
+  if (open_right)
+    for (int j = j0; j <= j1; ++j) right.push_back(face_node(i1, j));
 
   mesh.mouth_node_begin = mesh.node_count();
   const int mc = g.mouth_cols, mr = g.mouth_rows;
@@ -214,7 +225,8 @@ Result<FaceMesh> build_face_mesh(const FaceModel& face, const GridSettings& g) {
   if (plan && detail::layout_mouth(face, R, *plan, mouth_layouts)) {
     keys.assign(face.keys.size(), mesh.nodes);
     for (std::size_t k = 0; k < keys.size(); ++k)
-      for (int n = 0; n < (mc + 1) * (mr + 1); ++n) keys[k][std::size_t(mesh.mouth_node_begin + n)] = snap(mouth_layouts[k][std::size_t(n)]);
+      for (int n = 0; n < (mc + 1) * (mr + 1); ++n)
+        keys[k][std::size_t(mesh.mouth_node_begin + n)] = snap(mouth_layouts[k][std::size_t(n)]);
   }
   // Each cell is split along the diagonal that keeps the smaller triangle largest over the keys
   // (a curvilinear cell near a mouth corner may be far from square).
@@ -225,7 +237,8 @@ Result<FaceMesh> build_face_mesh(const FaceModel& face, const GridSettings& g) {
   };
   for (int j = 0; j < mr; ++j)
     for (int i = 0; i < mc; ++i) {
-      const auto n00 = mouth_id(i, j), n10 = mouth_id(i + 1, j), n01 = mouth_id(i, j + 1), n11 = mouth_id(i + 1, j + 1);
+      const auto n00 = mouth_id(i, j), n10 = mouth_id(i + 1, j), n01 = mouth_id(i, j + 1),
+                 n11 = mouth_id(i + 1, j + 1);
       const float da = std::min(worst_area(n00, n11, n10), worst_area(n00, n01, n11));
       const float db = std::min(worst_area(n00, n01, n10), worst_area(n10, n01, n11));
       // (y down: (n00, n01, n11) is counter-clockwise on screen, as b.tri orders them anyway.)
@@ -257,7 +270,9 @@ Result<FaceMesh> build_face_mesh(const FaceModel& face, const GridSettings& g) {
     mesh.key_nodes = std::move(keys);
     const auto slots = detail::feature_slots(*plan);
     for (int f = 0; f < kFeaturePointCount; ++f)
-      if (slots[std::size_t(f)][0] >= 0) mesh.feature_nodes[std::size_t(f)] = mouth_id(slots[std::size_t(f)][0], slots[std::size_t(f)][1]);
+      if (slots[std::size_t(f)][0] >= 0)
+        mesh.feature_nodes[std::size_t(f)] =
+            mouth_id(slots[std::size_t(f)][0], slots[std::size_t(f)][1]);
     // The points outside the mouth grid (forehead, temples, cheeks, nose) get nodes too.
     if (g.face_point_nodes) detail::insert_feature_point_nodes(face, mesh);
   }
@@ -270,8 +285,12 @@ void build_adjacency(FaceMesh& mesh) {
   for (const auto& t : mesh.triangles)
     for (int e = 0; e < 3; ++e) {
       const int a = t[std::size_t(e)], c = t[std::size_t((e + 1) % 3)];
-      if (std::find(nb[std::size_t(a)].begin(), nb[std::size_t(a)].end(), c) == nb[std::size_t(a)].end()) nb[std::size_t(a)].push_back(c);
-      if (std::find(nb[std::size_t(c)].begin(), nb[std::size_t(c)].end(), a) == nb[std::size_t(c)].end()) nb[std::size_t(c)].push_back(a);
+      if (std::find(nb[std::size_t(a)].begin(), nb[std::size_t(a)].end(), c) ==
+          nb[std::size_t(a)].end())
+        nb[std::size_t(a)].push_back(c);
+      if (std::find(nb[std::size_t(c)].begin(), nb[std::size_t(c)].end(), a) ==
+          nb[std::size_t(c)].end())
+        nb[std::size_t(c)].push_back(a);
     }
   mesh.neighbour_begin.assign(1, 0);
   mesh.neighbours.clear();

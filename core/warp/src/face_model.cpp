@@ -4,10 +4,11 @@ namespace talkface::core {
 namespace {
 
 constexpr std::array<std::string_view, kFeaturePointCount> kLabels{
-    "mouth_left",  "mouth_right",  "upper_lip_top", "upper_lip_bottom", "lower_lip_top",
-    "lower_lip_bottom", "lower_lip_left", "lower_lip_right", "forehead", "temple_right",
-    "cheek_right", "jaw_right",    "chin",          "jaw_left",         "cheek_left",
-    "temple_left", "nose_tip"};
+    "mouth_left",    "mouth_right",      "upper_lip_top",  "upper_lip_bottom",
+    "lower_lip_top", "lower_lip_bottom", "lower_lip_left", "lower_lip_right",
+    "forehead",      "temple_right",     "cheek_right",    "jaw_right",
+    "chin",          "jaw_left",         "cheek_left",     "temple_left",
+    "nose_tip"};
 
 }  // namespace
 

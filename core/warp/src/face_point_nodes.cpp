@@ -33,7 +33,8 @@ float shape(Vec2 a, Vec2 b, Vec2 c) {
 // The worst quality of triangle (a, b, c) over the reference layout and every key's layout.
 float quality(const FaceMesh& m, int a, int b, int c) {
   float q = shape(m.nodes[std::size_t(a)], m.nodes[std::size_t(b)], m.nodes[std::size_t(c)]);
-  for (const auto& kn : m.key_nodes) q = std::min(q, shape(kn[std::size_t(a)], kn[std::size_t(b)], kn[std::size_t(c)]));
+  for (const auto& kn : m.key_nodes)
+    q = std::min(q, shape(kn[std::size_t(a)], kn[std::size_t(b)], kn[std::size_t(c)]));
   return q;
 }
 
@@ -105,7 +106,8 @@ float star_quality(const FaceMesh& m, int n) {
 bool split(FaceMesh& m, int t, int n, int split) {
   const Tri tr = m.triangles[std::size_t(t)];
   const int e = split < 0 ? 0 : split;
-  const int x = tr[std::size_t(e)], u = tr[std::size_t((e + 1) % 3)], v = tr[std::size_t((e + 2) % 3)];
+  const int x = tr[std::size_t(e)], u = tr[std::size_t((e + 1) % 3)],
+            v = tr[std::size_t((e + 2) % 3)];
   const MeshRegion r = m.regions[std::size_t(t)];
   if (split < 0) {  // inside: three triangles
     m.triangles[std::size_t(t)] = tri(x, u, n);
@@ -135,12 +137,14 @@ bool insert_one(const FaceModel& face, FaceMesh& m, int f) {
   Vec2 mean;
   for (const FaceKey& k : face.keys) {
     const Vec2 p = k.points[std::size_t(f)];
-    if (p.x < kBorderClearance || p.y < kBorderClearance || p.x > w - kBorderClearance || p.y > h - kBorderClearance)
+    if (p.x < kBorderClearance || p.y < kBorderClearance || p.x > w - kBorderClearance ||
+        p.y > h - kBorderClearance)
       return false;
     mean.x += p.x;
     mean.y += p.y;
   }
-  mean = snap({mean.x / static_cast<float>(face.keys.size()), mean.y / static_cast<float>(face.keys.size())});
+  mean = snap({mean.x / static_cast<float>(face.keys.size()),
+               mean.y / static_cast<float>(face.keys.size())});
   const MeshLocation at = locate(m, m.nodes, mean);
   if (at.triangle < 0 || m.node_count() >= 65535) return false;
   FaceMesh base = m;  // small: a few hundred nodes per layout

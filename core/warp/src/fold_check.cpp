@@ -5,14 +5,16 @@
 
 namespace talkface::core {
 
-int count_inverted_triangles(const FaceMesh& mesh, std::span<const Vec2> rest, std::span<const Vec2> d) {
+int count_inverted_triangles(const FaceMesh& mesh, std::span<const Vec2> rest,
+                             std::span<const Vec2> d) {
   int folded = 0;
   for (const auto& t : mesh.triangles)
     folded += min_area_ratio(rest[t[0]], rest[t[1]], rest[t[2]], d[t[0]], d[t[1]], d[t[2]]) <= 0.0f;
   return folded;
 }
 
-int repair_folds(const FaceMesh& mesh, std::span<const Vec2> rest, std::span<Vec2> d, int iterations) {
+int repair_folds(const FaceMesh& mesh, std::span<const Vec2> rest, std::span<Vec2> d,
+                 int iterations) {
   FaceMesh local;  // adjacency for meshes built by hand without it
   const FaceMesh* adj = &mesh;
   if (mesh.neighbour_begin.size() != mesh.nodes.size() + 1) {
@@ -68,8 +70,8 @@ int repair_folds(const FaceMesh& mesh, std::span<const Vec2> rest, std::span<Vec
   return left;
 }
 
-Result<std::vector<Vec2>> pair_displacements(const FaceModel& face, const FaceMesh& mesh,
-                                             int key_a, int key_b, const WarpSettings& s) {
+Result<std::vector<Vec2>> pair_displacements(const FaceModel& face, const FaceMesh& mesh, int key_a,
+                                             int key_b, const WarpSettings& s) {
   std::vector<Vec2> d(mesh.nodes.size());
   if (key_a == key_b) return d;  // identity: exactly nothing moves
   auto warp = RbfWarp::solve(face, key_a, key_b, s);
@@ -118,8 +120,10 @@ Result<FoldSummary> check_fold_overs(const FaceModel& face, const WarpSettings& 
 
 std::string FoldSummary::message(const FaceModel& face) const {
   std::string m = "face '" + face.name + "': ";
-  if (folded.empty()) return m + "no fold-overs in " + std::to_string(pairs_checked) + " ordered pairs";
-  m += std::to_string(pairs_folded) + " of " + std::to_string(pairs_checked) + " ordered pairs fold (";
+  if (folded.empty())
+    return m + "no fold-overs in " + std::to_string(pairs_checked) + " ordered pairs";
+  m += std::to_string(pairs_folded) + " of " + std::to_string(pairs_checked) +
+       " ordered pairs fold (";
   for (std::size_t i = 0; i < folded.size(); ++i) {
     if (i) m += ", ";
     m += face.keys[static_cast<std::size_t>(folded[i].key_a)].name + "->" +

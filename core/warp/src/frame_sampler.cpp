@@ -65,8 +65,9 @@ bool FrameSampler::describe(const BlendState& s, FrameDescription& out) const {
     p.term_count = 0;
     for (int m = 0; m < n; ++m) {
       if (m == i || w[m] <= 0) continue;
-      p.terms[p.term_count++] = {static_cast<std::uint16_t>(bank_->pair_index(keys[i].key, keys[m].key)),
-                                 static_cast<std::uint16_t>(w[m])};
+      p.terms[p.term_count++] = {
+          static_cast<std::uint16_t>(bank_->pair_index(keys[i].key, keys[m].key)),
+          static_cast<std::uint16_t>(w[m])};
     }
   }
   return true;
@@ -78,7 +79,8 @@ void FrameSampler::positions(const FrameDescription& d, FrameGeometry& out) cons
   const std::size_t block = std::size_t(2 * n);
   for (int p = 0; p < d.pass_count; ++p) {
     const PassDescription& pass = d.passes[p];
-    const std::int16_t* rest = bank_->rest().data() + std::size_t(pass.key) * block;  // its key's layout
+    const std::int16_t* rest =
+        bank_->rest().data() + std::size_t(pass.key) * block;  // its key's layout
     std::int16_t* pos = out.positions[std::size_t(p)].data();
     const std::int16_t* blocks[kMaxBlendKeys - 1] = {};
     std::int32_t weights[kMaxBlendKeys - 1] = {};

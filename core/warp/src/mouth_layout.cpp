@@ -14,7 +14,17 @@ Vec2 pt(const FeaturePoints& p, FP f) { return p[static_cast<int>(f)]; }
 Vec2 lerp(Vec2 a, Vec2 b, float t) { return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)}; }
 
 // Indices into MouthLayoutPlan::col / ::row.
-enum Col { kColRingL, kColJawL, kColCornerL, kColLowerL, kColMid, kColLowerR, kColCornerR, kColJawR, kColRingR };
+enum Col {
+  kColRingL,
+  kColJawL,
+  kColCornerL,
+  kColLowerL,
+  kColMid,
+  kColLowerR,
+  kColCornerR,
+  kColJawR,
+  kColRingR
+};
 enum Row { kRowRingT, kRowUT, kRowUB, kRowSeam, kRowLT, kRowLB, kRowJaw, kRowChin, kRowRingB };
 
 // The mid-line x and y of anchor row r (kRowUT .. kRowLB) of one key.
@@ -31,7 +41,8 @@ Vec2 mid_point(const FeaturePoints& p, int r) {
 // Splits `cells` cells among gaps of these lengths (weighted), at least one each, the rest to
 // where cells would otherwise be longest. Returns the line index of every anchor (0 .. cells).
 template <std::size_t N>
-std::array<int, N + 1> allocate(const std::array<float, N>& len, const std::array<float, N>& weight, int cells) {
+std::array<int, N + 1> allocate(const std::array<float, N>& len, const std::array<float, N>& weight,
+                                int cells) {
   std::array<int, N> n{};
   n.fill(1);
   for (int extra = cells - static_cast<int>(N); extra > 0; --extra) {
@@ -64,18 +75,22 @@ float piecewise(const Vec2* p, int n, float x) {
 
 }  // namespace
 
-std::optional<MouthLayoutPlan> plan_mouth_layout(const FaceModel& face, RectF R, int cols, int rows) {
+std::optional<MouthLayoutPlan> plan_mouth_layout(const FaceModel& face, RectF R, int cols,
+                                                 int rows) {
   if (cols < kMinFeatureCells || rows < kMinFeatureCells || face.keys.empty()) return std::nullopt;
   // Mean anchor positions over the keys.
   std::array<float, 9> cx{}, ry{};
   for (const FaceKey& k : face.keys) {
     const FeaturePoints& p = k.points;
-    const float xs[7] = {pt(p, FP::JawLeft).x, pt(p, FP::MouthLeft).x, pt(p, FP::LowerLipLeft).x,
-                         pt(p, FP::LowerLipBottom).x, pt(p, FP::LowerLipRight).x, pt(p, FP::MouthRight).x,
+    const float xs[7] = {pt(p, FP::JawLeft).x,       pt(p, FP::MouthLeft).x,
+                         pt(p, FP::LowerLipLeft).x,  pt(p, FP::LowerLipBottom).x,
+                         pt(p, FP::LowerLipRight).x, pt(p, FP::MouthRight).x,
                          pt(p, FP::JawRight).x};
-    const float ys[7] = {mid_point(p, kRowUT).y, mid_point(p, kRowUB).y, mid_point(p, kRowSeam).y,
-                         mid_point(p, kRowLT).y, mid_point(p, kRowLB).y,
-                         0.5f * (pt(p, FP::JawLeft).y + pt(p, FP::JawRight).y), pt(p, FP::Chin).y};
+    const float ys[7] = {
+        mid_point(p, kRowUT).y,   mid_point(p, kRowUB).y,
+        mid_point(p, kRowSeam).y, mid_point(p, kRowLT).y,
+        mid_point(p, kRowLB).y,   0.5f * (pt(p, FP::JawLeft).y + pt(p, FP::JawRight).y),
+        pt(p, FP::Chin).y};
     for (int i = 0; i < 7; ++i) {
       cx[std::size_t(i + 1)] += xs[i];
       ry[std::size_t(i + 1)] += ys[i];
@@ -115,7 +130,9 @@ std::optional<MouthLayoutPlan> plan_mouth_layout(const FaceModel& face, RectF R,
     if (!ordered) return out;
     for (std::size_t a = 0; a + 1 < 9; ++a)
       for (int i = at[a]; i <= at[a + 1]; ++i)
-        out[std::size_t(i)] = pos[a] + static_cast<float>(i - at[a]) / static_cast<float>(at[a + 1] - at[a]) * (pos[a + 1] - pos[a]);
+        out[std::size_t(i)] = pos[a] + static_cast<float>(i - at[a]) /
+                                           static_cast<float>(at[a + 1] - at[a]) *
+                                           (pos[a + 1] - pos[a]);
     return out;
   };
   plan.line_x = lines(plan.col, cx, cols);
@@ -128,7 +145,9 @@ std::optional<MouthLayoutPlan> plan_mouth_layout(const FaceModel& face, RectF R,
 std::array<std::array<int, 2>, kFeaturePointCount> feature_slots(const MouthLayoutPlan& pl) {
   std::array<std::array<int, 2>, kFeaturePointCount> s{};
   for (auto& v : s) v = {-1, -1};
-  auto set = [&](FP f, int c, int r) { s[static_cast<std::size_t>(f)] = {pl.col[std::size_t(c)], pl.row[std::size_t(r)]}; };
+  auto set = [&](FP f, int c, int r) {
+    s[static_cast<std::size_t>(f)] = {pl.col[std::size_t(c)], pl.row[std::size_t(r)]};
+  };
   set(FP::MouthLeft, kColCornerL, kRowSeam);
   set(FP::MouthRight, kColCornerR, kRowSeam);
   set(FP::UpperLipTop, kColMid, kRowUT);
@@ -143,7 +162,8 @@ std::array<std::array<int, 2>, kFeaturePointCount> feature_slots(const MouthLayo
   return s;
 }
 
-bool layout_mouth(const FaceModel& face, RectF /*region: the ring is in the plan*/, const MouthLayoutPlan& pl, std::vector<std::vector<Vec2>>& out) {
+bool layout_mouth(const FaceModel& face, RectF /*region: the ring is in the plan*/,
+                  const MouthLayoutPlan& pl, std::vector<std::vector<Vec2>>& out) {
   const int mc = pl.cols, mr = pl.rows, stride = mc + 1;
   const int count = (mc + 1) * (mr + 1);
   auto id = [&](int i, int j) { return j * stride + i; };
@@ -198,16 +218,20 @@ bool layout_mouth(const FaceModel& face, RectF /*region: the ring is in the plan
       const Vec2 mid = mid_point(p, r);
       const float off = eps * static_cast<float>(r - kRowSeam);
       // x along the row: piecewise linear in the column index through the anchor columns.
-      const int ac[5] = {pl.col[kColCornerL], pl.col[kColLowerL], pl.col[kColMid], pl.col[kColLowerR], pl.col[kColCornerR]};
+      const int ac[5] = {pl.col[kColCornerL], pl.col[kColLowerL], pl.col[kColMid],
+                         pl.col[kColLowerR], pl.col[kColCornerR]};
       const float ax[5] = {cl.x, ll.x, mid.x, lr.x, cr.x};
       // y along the row: through the corners and the mid-line point; the outer lower lip also
       // through its two side points.
-      const Vec2 ys[5] = {{cl.x, cl.y + off}, {ll.x, ll.y}, {mid.x, mid.y}, {lr.x, lr.y}, {cr.x, cr.y + off}};
+      const Vec2 ys[5] = {
+          {cl.x, cl.y + off}, {ll.x, ll.y}, {mid.x, mid.y}, {lr.x, lr.y}, {cr.x, cr.y + off}};
       const Vec2 ys3[3] = {ys[0], ys[2], ys[4]};
       const int jr = pl.row[std::size_t(r)];
       for (int s = 0; s < 4; ++s)
         for (int i = ac[s]; i <= ac[s + 1]; ++i) {
-          const float t = ac[s + 1] > ac[s] ? static_cast<float>(i - ac[s]) / static_cast<float>(ac[s + 1] - ac[s]) : 0.0f;
+          const float t = ac[s + 1] > ac[s] ? static_cast<float>(i - ac[s]) /
+                                                  static_cast<float>(ac[s + 1] - ac[s])
+                                            : 0.0f;
           const float x = ax[s] + t * (ax[s + 1] - ax[s]);
           const float y = r == kRowLB ? piecewise(ys, 5, x) : piecewise(ys3, 3, x);
           g[std::size_t(id(i, jr))] = {x, y};

@@ -43,7 +43,8 @@ inline constexpr int kMinFeatureCells = 8;
 
 /// Plans the anchors for this face and mouth region, or nullopt when the grid has fewer than
 /// kMinFeatureCells cells either way.
-std::optional<MouthLayoutPlan> plan_mouth_layout(const FaceModel& face, RectF region, int cols, int rows);
+std::optional<MouthLayoutPlan> plan_mouth_layout(const FaceModel& face, RectF region, int cols,
+                                                 int rows);
 
 /// The node (column, row) of the mouth grid that carries each feature point, or (-1, -1).
 std::array<std::array<int, 2>, kFeaturePointCount> feature_slots(const MouthLayoutPlan& plan);

@@ -8,8 +8,8 @@
 namespace talkface::core {
 namespace {
 
-constexpr std::array<std::string_view, 4> kCornerLabels{"corner_top_left", "corner_top_right",
-                                                        "corner_bottom_left", "corner_bottom_right"};
+constexpr std::array<std::string_view, 4> kCornerLabels{
+    "corner_top_left", "corner_top_right", "corner_bottom_left", "corner_bottom_right"};
 
 // Below this reciprocal condition number the system counts as singular: the coefficients would
 // be dominated by rounding and the map could hold huge values or NaN.

@@ -14,7 +14,8 @@ Vec2 add(Vec2 p, Vec2 d, float c) { return {p.x + c * d.x, p.y + c * d.y}; }
 float min_ratio(const FaceMesh& mesh, std::span<const Vec2> rest, const std::vector<Vec2>& d) {
   float mn = 1;
   for (const auto& t : mesh.triangles)
-    mn = std::min(mn, min_area_ratio(rest[t[0]], rest[t[1]], rest[t[2]], d[t[0]], d[t[1]], d[t[2]]));
+    mn =
+        std::min(mn, min_area_ratio(rest[t[0]], rest[t[1]], rest[t[2]], d[t[0]], d[t[1]], d[t[2]]));
   return mn;
 }
 
@@ -49,7 +50,8 @@ Result<WarpMetrics> measure_transition(const FaceModel& face, const FaceMesh& me
   const auto ra_rest = mesh.rest(a), rb_rest = mesh.rest(b);
   m.folds = count_inverted_triangles(mesh, ra_rest, dab.value()) +
             count_inverted_triangles(mesh, rb_rest, dba.value());
-  m.min_area_ratio = std::min(min_ratio(mesh, ra_rest, dab.value()), min_ratio(mesh, rb_rest, dba.value()));
+  m.min_area_ratio =
+      std::min(min_ratio(mesh, ra_rest, dab.value()), min_ratio(mesh, rb_rest, dba.value()));
   const FeaturePoints& pa = face.keys[static_cast<std::size_t>(a)].points;
   const FeaturePoints& pb = face.keys[static_cast<std::size_t>(b)].points;
   for (int i = 0; i < kFeaturePointCount; ++i) {
@@ -57,7 +59,8 @@ Result<WarpMetrics> measure_transition(const FaceModel& face, const FaceMesh& me
     const Vec2 ra = wab.value().displacement(pa[i]), rb = wba.value().displacement(pb[i]);
     const Vec2 ma = interpolate(mesh, locate(mesh, ra_rest, pa[i]), dab.value());
     const Vec2 mb = interpolate(mesh, locate(mesh, rb_rest, pb[i]), dba.value());
-    m.rbf_error = std::max({m.rbf_error, dist(add(pa[i], ra, 1), pb[i]), dist(add(pb[i], rb, 1), pa[i])});
+    m.rbf_error =
+        std::max({m.rbf_error, dist(add(pa[i], ra, 1), pb[i]), dist(add(pb[i], rb, 1), pa[i])});
     const float me = std::max(dist(add(pa[i], ma, 1), pb[i]), dist(add(pb[i], mb, 1), pa[i]));
     m.mesh_error_all = std::max(m.mesh_error_all, me);
     if (lip) m.mesh_error_lips = std::max(m.mesh_error_lips, me);

@@ -17,7 +17,9 @@ struct ImageRgba8 {
   ImageRgba8() = default;
   ImageRgba8(int w, int h) : width(w), height(h), pixels(std::size_t(w) * std::size_t(h) * 4, 0) {}
   bool empty() const { return width <= 0 || height <= 0; }
-  std::uint8_t* at(int x, int y) { return pixels.data() + (std::size_t(y) * std::size_t(width) + std::size_t(x)) * 4; }
+  std::uint8_t* at(int x, int y) {
+    return pixels.data() + (std::size_t(y) * std::size_t(width) + std::size_t(x)) * 4;
+  }
   const std::uint8_t* at(int x, int y) const {
     return pixels.data() + (std::size_t(y) * std::size_t(width) + std::size_t(x)) * 4;
   }

@@ -14,7 +14,32 @@ namespace talkface::core {
 
 /// A viseme class, numbered as in the paper (minus one).
 enum class Viseme : std::uint8_t {
-  CH, K, T, P, F, TH, W, HH, Y, NG, EH, EY, ER, UH, AA, AO, AW, AY, UW, OW, OY, IY, IH, AE, AH, CM
+  CH,
+  K,
+  T,
+  P,
+  F,
+  TH,
+  W,
+  HH,
+  Y,
+  NG,
+  EH,
+  EY,
+  ER,
+  UH,
+  AA,
+  AO,
+  AW,
+  AY,
+  UW,
+  OW,
+  OY,
+  IY,
+  IH,
+  AE,
+  AH,
+  CM
 };
 
 inline constexpr int kVisemeCount = 26;

@@ -9,8 +9,8 @@
 #include <string_view>
 #include <vector>
 
-#include "talkface/core/text/phoneme.hpp"
 #include "talkface/core/result.hpp"
+#include "talkface/core/text/phoneme.hpp"
 
 namespace talkface::core {
 

@@ -10,8 +10,45 @@ namespace talkface::core {
 
 /// One of CMUdict's 39 phonemes, in alphabetical order of their ARPAbet names.
 enum class Phoneme : std::uint8_t {
-  AA, AE, AH, AO, AW, AY, B, CH, D, DH, EH, ER, EY, F, G, HH, IH, IY, JH, K,
-  L, M, N, NG, OW, OY, P, R, S, SH, T, TH, UH, UW, V, W, Y, Z, ZH
+  AA,
+  AE,
+  AH,
+  AO,
+  AW,
+  AY,
+  B,
+  CH,
+  D,
+  DH,
+  EH,
+  ER,
+  EY,
+  F,
+  G,
+  HH,
+  IH,
+  IY,
+  JH,
+  K,
+  L,
+  M,
+  N,
+  NG,
+  OW,
+  OY,
+  P,
+  R,
+  S,
+  SH,
+  T,
+  TH,
+  UH,
+  UW,
+  V,
+  W,
+  Y,
+  Z,
+  ZH
 };
 
 inline constexpr int kPhonemeCount = 39;
@@ -26,7 +63,16 @@ std::optional<Phoneme> parse_phoneme(std::string_view name);
 bool is_vowel(Phoneme p);
 
 /// Manner classes used by the timing model.
-enum class Manner : std::uint8_t { Vowel, Stop, Affricate, Fricative, Nasal, Liquid, Glide, Aspirate };
+enum class Manner : std::uint8_t {
+  Vowel,
+  Stop,
+  Affricate,
+  Fricative,
+  Nasal,
+  Liquid,
+  Glide,
+  Aspirate
+};
 Manner phoneme_manner(Phoneme p);
 
 }  // namespace talkface::core

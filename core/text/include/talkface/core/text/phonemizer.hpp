@@ -8,8 +8,8 @@
 #include <string_view>
 #include <vector>
 
-#include "talkface/core/text/lexicon.hpp"
 #include "talkface/core/text/letter_to_sound.hpp"
+#include "talkface/core/text/lexicon.hpp"
 #include "talkface/core/text/phoneme.hpp"
 #include "talkface/core/text/text_normalizer.hpp"
 

@@ -16,9 +16,9 @@
 #include <span>
 #include <vector>
 
+#include "talkface/core/image.hpp"
 #include "talkface/core/warp/face_mesh.hpp"
 #include "talkface/core/warp/frame_sampler.hpp"
-#include "talkface/core/image.hpp"
 
 namespace talkface::core {
 

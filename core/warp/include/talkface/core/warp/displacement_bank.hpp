@@ -20,9 +20,9 @@
 #include <span>
 #include <vector>
 
+#include "talkface/core/result.hpp"
 #include "talkface/core/warp/face_mesh.hpp"
 #include "talkface/core/warp/rbf_warp.hpp"
-#include "talkface/core/result.hpp"
 
 namespace talkface::core {
 
@@ -64,7 +64,8 @@ class DisplacementBank {
   /// Bytes held by the displacement blocks.
   std::size_t bytes() const { return data_.size() * sizeof(std::int16_t); }
   static std::size_t bytes_for(int keys, int nodes) {
-    return std::size_t(keys) * std::size_t(keys - 1) * std::size_t(nodes) * 2 * sizeof(std::int16_t);
+    return std::size_t(keys) * std::size_t(keys - 1) * std::size_t(nodes) * 2 *
+           sizeof(std::int16_t);
   }
   /// Fold-overs left after repair, summed over pairs (measured on the quantised values).
   int folds() const { return folds_; }

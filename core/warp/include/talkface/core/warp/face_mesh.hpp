@@ -40,8 +40,8 @@
 #include <span>
 #include <vector>
 
-#include "talkface/core/warp/face_model.hpp"
 #include "talkface/core/result.hpp"
+#include "talkface/core/warp/face_model.hpp"
 
 namespace talkface::core {
 
@@ -61,15 +61,15 @@ enum NodeLock : std::uint8_t {
 };
 
 struct FaceMesh {
-  int width = 0;   ///< image size the mesh was built for (pixels)
+  int width = 0;  ///< image size the mesh was built for (pixels)
   int height = 0;
-  RectF mouth;     ///< the mouth region R
-  RectF face_hole; ///< the block U of removed face cells
-  std::vector<Vec2> nodes;                        ///< rest positions = texture coords (pixels)
-  std::vector<std::uint8_t> locks;                ///< NodeLock bits per node
+  RectF mouth;                      ///< the mouth region R
+  RectF face_hole;                  ///< the block U of removed face cells
+  std::vector<Vec2> nodes;          ///< rest positions = texture coords (pixels)
+  std::vector<std::uint8_t> locks;  ///< NodeLock bits per node
   std::vector<std::array<std::uint16_t, 3>> triangles;  ///< counter-clockwise on screen
-  std::vector<MeshRegion> regions;                ///< per triangle
-  int mouth_node_begin = 0;                       ///< nodes [begin, end) are the mouth grid
+  std::vector<MeshRegion> regions;                      ///< per triangle
+  int mouth_node_begin = 0;                             ///< nodes [begin, end) are the mouth grid
   int mouth_node_end = 0;
   /// Rest positions of every node in each key's image (pixels, snapped to 1/16 px), when the
   /// layout is feature-aware; empty when every key uses `nodes` (then `nodes` is the layout).
@@ -88,7 +88,8 @@ struct FaceMesh {
   bool feature_aware() const { return !key_nodes.empty(); }
   /// Rest positions of key `key`'s mesh (texture coordinates in its image).
   std::span<const Vec2> rest(int key) const {
-    return key_nodes.empty() ? std::span<const Vec2>(nodes) : std::span<const Vec2>(key_nodes[std::size_t(key)]);
+    return key_nodes.empty() ? std::span<const Vec2>(nodes)
+                             : std::span<const Vec2>(key_nodes[std::size_t(key)]);
   }
 
  private:

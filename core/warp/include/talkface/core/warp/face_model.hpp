@@ -29,10 +29,23 @@ struct Vec2 {
 enum class FeaturePoint : std::uint8_t {
   // lips (8): the corners, the outer and inner edges of both lips on the mid-line, and two
   // points on the outer lower lip half-way to the corners (the lower lip and jaw move most).
-  MouthLeft, MouthRight, UpperLipTop, UpperLipBottom, LowerLipTop, LowerLipBottom,
-  LowerLipLeft, LowerLipRight,
+  MouthLeft,
+  MouthRight,
+  UpperLipTop,
+  UpperLipBottom,
+  LowerLipTop,
+  LowerLipBottom,
+  LowerLipLeft,
+  LowerLipRight,
   // face boundary (8), clockwise from the top of the forehead
-  Forehead, TempleRight, CheekRight, JawRight, Chin, JawLeft, CheekLeft, TempleLeft,
+  Forehead,
+  TempleRight,
+  CheekRight,
+  JawRight,
+  Chin,
+  JawLeft,
+  CheekLeft,
+  TempleLeft,
   // nose (1)
   NoseTip,
 };
@@ -58,7 +71,7 @@ struct FaceKey {
 
 /// Mesh settings. Cell counts are the paper's defaults; cell sizes follow the image size.
 struct GridSettings {
-  int face_cols = 3;    ///< coarse grid over the whole image (paper: 3 x 4)
+  int face_cols = 3;  ///< coarse grid over the whole image (paper: 3 x 4)
   int face_rows = 4;
   int mouth_cols = 14;  ///< fine grid over the mouth region (paper: 14 x 13)
   int mouth_rows = 13;

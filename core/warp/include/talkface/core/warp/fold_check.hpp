@@ -16,9 +16,9 @@
 #include <string>
 #include <vector>
 
+#include "talkface/core/result.hpp"
 #include "talkface/core/warp/face_mesh.hpp"
 #include "talkface/core/warp/rbf_warp.hpp"
-#include "talkface/core/result.hpp"
 
 namespace talkface::core {
 
@@ -51,8 +51,8 @@ inline float min_area_ratio(Vec2 p0, Vec2 p1, Vec2 p2, Vec2 d0, Vec2 d1, Vec2 d2
 /// The per-node displacement map of A's mesh (rest positions mesh.rest(key_a)) towards B
 /// (pixels, float reference path): the RBF evaluated at every node, border locks applied, then
 /// fold repair if settings ask for it.
-Result<std::vector<Vec2>> pair_displacements(const FaceModel& face, const FaceMesh& mesh,
-                                             int key_a, int key_b, const WarpSettings& settings);
+Result<std::vector<Vec2>> pair_displacements(const FaceModel& face, const FaceMesh& mesh, int key_a,
+                                             int key_b, const WarpSettings& settings);
 
 /// Relaxes the displacements of the nodes of inverting triangles (rest positions `rest`) towards
 /// the mean of their neighbours (a Laplacian smoothing step, half way each sweep) until nothing

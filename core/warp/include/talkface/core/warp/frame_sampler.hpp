@@ -49,7 +49,7 @@ struct BlendState {
 
 /// One displacement block used by a pass, with its Q15 weight.
 struct PassTerm {
-  std::uint16_t pair = 0;        ///< DisplacementBank::pair_index
+  std::uint16_t pair = 0;  ///< DisplacementBank::pair_index
   std::uint16_t weight_q15 = 0;
 };
 

@@ -20,15 +20,16 @@
 
 #include <Eigen/Dense>
 
-#include "talkface/core/warp/face_model.hpp"
 #include "talkface/core/result.hpp"
+#include "talkface/core/warp/face_model.hpp"
 
 namespace talkface::core {
 
 /// The radial function family.
 enum class RbfKernel : std::uint8_t {
   /// The paper exactly: h_i(r) = exp(-r^2 / s_i), s_i = max_{j != i} |x_j - x_i| (eq. 3), in the
-  /// coordinate units of WarpSettings::units. Note r^2 / s_i mixes units, so the units set the width.
+  /// coordinate units of WarpSettings::units. Note r^2 / s_i mixes units, so the units set the
+  /// width.
   GaussianPaper,
   /// Gaussian with a per-centre width from the nearest-neighbour spacing:
   /// h_i(r) = exp(-r^2 / (k d_i)^2), d_i = min_{j != i} |x_j - x_i|, k = WarpSettings::width_scale.
@@ -49,11 +50,11 @@ enum class RbfUnits : std::uint8_t {
 struct WarpSettings {
   RbfKernel kernel = RbfKernel::GaussianNearest;
   RbfUnits units = RbfUnits::Pixels;
-  bool affine = true;          ///< add an affine term a0 + a1 x + a2 y with the usual side conditions
-  double lambda = 0.01;        ///< Tikhonov term of eq. 5: (H + lambda I) c = target
-  double width_scale = 1.0;    ///< k of GaussianNearest
-  bool repair_folds = true;    ///< relax mesh node displacements of inverting triangles (fold_check)
-  int repair_iterations = 200; ///< bound on the relaxation sweeps
+  bool affine = true;        ///< add an affine term a0 + a1 x + a2 y with the usual side conditions
+  double lambda = 0.01;      ///< Tikhonov term of eq. 5: (H + lambda I) c = target
+  double width_scale = 1.0;  ///< k of GaussianNearest
+  bool repair_folds = true;  ///< relax mesh node displacements of inverting triangles (fold_check)
+  int repair_iterations = 200;  ///< bound on the relaxation sweeps
 
   /// The paper's RBF exactly (Gaussian, eq. 3 stiffness, lambda 0.01, pixel units, no affine
   /// term, no repair), with displacements interpolated.
@@ -73,7 +74,8 @@ std::string describe(const WarpSettings& s);
 inline constexpr int kControlPointCount = kFeaturePointCount + 4;  ///< 17 features + 4 corners
 
 /// The control points of a key: its 17 feature points, then the corners (0,0), (w,0), (0,h), (w,h).
-std::array<Vec2, kControlPointCount> control_points(const FeaturePoints& points, int width, int height);
+std::array<Vec2, kControlPointCount> control_points(const FeaturePoints& points, int width,
+                                                    int height);
 
 /// The label of control point i: a feature point label, or "corner_top_left" etc.
 std::string_view control_point_label(int i);
@@ -114,7 +116,7 @@ class RbfBasis {
   /// The parts, for evaluators elsewhere (the dense baseline of the benchmark, a shader).
   const Eigen::MatrixX2d& centres() const { return centres_; }  ///< kernel units
   const Eigen::VectorXd& widths() const { return widths_; }
-  double scale() const { return scale_; }                       ///< pixels -> kernel units
+  double scale() const { return scale_; }  ///< pixels -> kernel units
   RbfKernel kernel_kind() const { return kernel_; }
   bool has_affine() const { return affine_; }
 
@@ -127,7 +129,7 @@ class RbfBasis {
   Eigen::VectorXd equil_;                 ///< D
   RbfKernel kernel_ = RbfKernel::GaussianPaper;
   bool affine_ = false;
-  double scale_ = 1.0;        ///< pixels -> kernel units
+  double scale_ = 1.0;  ///< pixels -> kernel units
   std::string key_name_;
 };
 
