@@ -8,11 +8,13 @@ target_link_libraries(talkface_platform_io PUBLIC talkface::core)
 talkface_warnings(talkface_platform_io)
 
 # Headless EGL, GLES2 render targets and the renderer. Display-backend-neutral: the renderer
-# draws into whatever framebuffer is current (an FBO here, a GBM surface on KMS).
+# draws into whatever framebuffer is current (an FBO here, a GBM surface on KMS). egl_setup holds
+# the EGL start-up steps that platform_kms's EGL on GBM uses too.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TALKFACE_EGL REQUIRED IMPORTED_TARGET egl glesv2)
 add_library(talkface_platform_gl STATIC
   gl/driver_pin.cpp
+  gl/egl_setup.cpp
   gl/gl_handles.cpp
   gl/gles2_renderer.cpp
   gl/headless_context.cpp

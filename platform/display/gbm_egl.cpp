@@ -4,62 +4,21 @@
 #include "display/gbm_egl.hpp"
 
 #include <EGL/eglext.h>
-#include <GLES2/gl2.h>
 #include <drm_fourcc.h>
 #include <xf86drm.h>
 #include <xf86drmMode.h>
 
 #include <cerrno>
 #include <cstring>
-#include <string_view>
 
 #include "display/kms_atomic.hpp"
-#include "gl/driver_pin.hpp"
-#include "gl/headless_context.hpp"  // egl_error_name
+#include "gl/egl_setup.hpp"
 
 namespace talkface::platform::display::detail {
 
 namespace {
 
 constexpr std::uint32_t kFormats[] = {DRM_FORMAT_XRGB8888, DRM_FORMAT_ARGB8888, DRM_FORMAT_RGB565};
-
-bool has_word(const char* list, std::string_view word) {
-  if (list == nullptr) return false;
-  const std::string_view s(list);
-  for (std::size_t pos = s.find(word); pos != std::string_view::npos; pos = s.find(word, pos + 1)) {
-    const bool start = pos == 0 || s[pos - 1] == ' ';
-    const bool end = pos + word.size() == s.size() || s[pos + word.size()] == ' ';
-    if (start && end) return true;
-  }
-  return false;
-}
-
-std::string egl_failure(const char* step) {
-  return std::string(step) + " failed (" + gl::egl_error_name(eglGetError()) + ")";
-}
-
-// The config whose native visual is `format`: GBM surfaces and EGL configs must agree on the
-// pixel layout, and eglChooseConfig's order does not put the matching one first.
-EGLConfig config_for(EGLDisplay d, std::uint32_t format) {
-  const EGLint alpha = format == DRM_FORMAT_ARGB8888 ? 8 : 0;
-  const EGLint bits = format == DRM_FORMAT_RGB565 ? 5 : 8;
-  const EGLint want[] = {EGL_SURFACE_TYPE, EGL_WINDOW_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_ES2_BIT,
-                         EGL_RED_SIZE,     bits,           EGL_GREEN_SIZE,      bits,
-                         EGL_BLUE_SIZE,    bits,           EGL_ALPHA_SIZE,      alpha,
-                         EGL_NONE};
-  EGLint n = 0;
-  if (eglChooseConfig(d, want, nullptr, 0, &n) != EGL_TRUE || n <= 0) return nullptr;
-  std::vector<EGLConfig> configs(static_cast<std::size_t>(n));
-  if (eglChooseConfig(d, want, configs.data(), n, &n) != EGL_TRUE) return nullptr;
-  for (EGLint i = 0; i < n; ++i) {
-    EGLint visual = 0;
-    if (eglGetConfigAttrib(d, configs[static_cast<std::size_t>(i)], EGL_NATIVE_VISUAL_ID,
-                           &visual) == EGL_TRUE &&
-        static_cast<std::uint32_t>(visual) == format)
-      return configs[static_cast<std::size_t>(i)];
-  }
-  return nullptr;
-}
 
 // What gbm_bo_set_user_data keeps per bo: the framebuffer, removed when the bo is destroyed.
 struct FbData {
@@ -98,35 +57,39 @@ core::Result<std::unique_ptr<GbmEgl>> GbmEgl::create(const GbmEglRequest& req) {
   if (g->device_ == nullptr)
     return core::Error{"kms: gbm_create_device: " + std::string(std::strerror(errno))};
 
-  const char* client_ext = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
-  if (has_word(client_ext, "EGL_KHR_platform_gbm") ||
-      has_word(client_ext, "EGL_MESA_platform_gbm")) {
-    auto get_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
-        eglGetProcAddress("eglGetPlatformDisplayEXT"));
-    if (get_display != nullptr)
-      g->display_ = get_display(EGL_PLATFORM_GBM_KHR, g->device_, nullptr);
+  const char* client_ext = gl::egl_client_extensions();
+  std::string why_not_platform;
+  if (gl::has_extension(client_ext, "EGL_KHR_platform_gbm") ||
+      gl::has_extension(client_ext, "EGL_MESA_platform_gbm")) {
+    auto d = gl::egl_platform_display(EGL_PLATFORM_GBM_KHR, g->device_, "EGL_PLATFORM_GBM_KHR");
+    if (d)
+      g->display_ = d.value();
+    else
+      why_not_platform = d.error().message + "; ";
   }
   // EGL without client extensions (old drivers) still takes a gbm_device as its native display.
   if (g->display_ == EGL_NO_DISPLAY)
     g->display_ = eglGetDisplay(reinterpret_cast<EGLNativeDisplayType>(g->device_));
   if (g->display_ == EGL_NO_DISPLAY)
-    return core::Error{"kms: " + egl_failure("eglGetPlatformDisplay(GBM)")};
-  EGLint major = 0, minor = 0;
-  if (eglInitialize(g->display_, &major, &minor) != EGL_TRUE) {
+    return core::Error{"kms: " + why_not_platform + gl::egl_failure("eglGetDisplay(gbm_device)")};
+  auto version = gl::egl_initialize(g->display_, "GBM display");
+  if (!version) {
     g->display_ = EGL_NO_DISPLAY;  // not initialised: nothing to terminate
-    return core::Error{"kms: " + egl_failure("eglInitialize(GBM display)")};
+    return core::Error{"kms: " + version.error().message};
   }
-  gl::pin_gl_driver_for_leak_checks();
-  if (eglBindAPI(EGL_OPENGL_ES_API) != EGL_TRUE)
-    return core::Error{"kms: " + egl_failure("eglBindAPI")};
 
   std::string tried;  // "XRGB8888: no EGL config; ARGB8888: gbm_surface_create: ..."
   for (const std::uint32_t format : kFormats) {
     if (!tried.empty()) tried += "; ";
     tried += fourcc_name(format) + ": ";
-    EGLConfig config = config_for(g->display_, format);
-    if (config == nullptr) {
-      tried += "no EGL config with that native visual";
+    gl::EglConfigRequest want;
+    want.surface_type = EGL_WINDOW_BIT;
+    want.color_bits = format == DRM_FORMAT_RGB565 ? 5 : 8;
+    want.alpha_bits = format == DRM_FORMAT_ARGB8888 ? 8 : 0;
+    want.native_visual = static_cast<EGLint>(format);
+    auto config = gl::egl_choose_config(g->display_, want);
+    if (!config) {
+      tried += config.error().message;
       continue;
     }
     if (!gbm_device_is_format_supported(g->device_, format,
@@ -160,32 +123,25 @@ core::Result<std::unique_ptr<GbmEgl>> GbmEgl::create(const GbmEglRequest& req) {
       tried += "gbm_surface_create: " + std::string(std::strerror(errno));
       continue;
     }
-    g->egl_surface_ = eglCreatePlatformWindowSurface(g->display_, config, g->surface_, nullptr);
+    g->egl_surface_ =
+        eglCreatePlatformWindowSurface(g->display_, config.value(), g->surface_, nullptr);
     if (g->egl_surface_ == EGL_NO_SURFACE)
       g->egl_surface_ = eglCreateWindowSurface(
-          g->display_, config, reinterpret_cast<EGLNativeWindowType>(g->surface_), nullptr);
+          g->display_, config.value(), reinterpret_cast<EGLNativeWindowType>(g->surface_), nullptr);
     if (g->egl_surface_ == EGL_NO_SURFACE) {
-      tried += egl_failure("eglCreateWindowSurface");
+      tried += gl::egl_failure("eglCreateWindowSurface");
       gbm_surface_destroy(g->surface_);
       g->surface_ = nullptr;
       continue;
     }
-    const EGLint attribs[] = {EGL_CONTEXT_CLIENT_VERSION, 2, EGL_NONE};
-    g->context_ = eglCreateContext(g->display_, config, EGL_NO_CONTEXT, attribs);
-    if (g->context_ == EGL_NO_CONTEXT)
-      return core::Error{"kms: " + egl_failure("eglCreateContext(GLES2)")};
+    auto context = gl::egl_create_gles2_context(g->display_, config.value());
+    if (!context) return core::Error{"kms: " + context.error().message};
+    g->context_ = context.value();
     if (eglMakeCurrent(g->display_, g->egl_surface_, g->egl_surface_, g->context_) != EGL_TRUE)
-      return core::Error{"kms: " + egl_failure("eglMakeCurrent(GBM surface)")};
+      return core::Error{"kms: " + gl::egl_failure("eglMakeCurrent(GBM surface)")};
     g->format_ = format;
-    const auto gl_string = [](GLenum name) {
-      const auto* s = reinterpret_cast<const char*>(glGetString(name));
-      return std::string(s ? s : "?");
-    };
-    const char* vendor = eglQueryString(g->display_, EGL_VENDOR);
-    g->description_ = "gbm " + fourcc_name(format) + " (" + how + "), EGL " +
-                      std::to_string(major) + "." + std::to_string(minor) + " (" +
-                      (vendor ? vendor : "?") + "), " + gl_string(GL_RENDERER) + ", " +
-                      gl_string(GL_VERSION);
+    g->description_ = "gbm " + fourcc_name(format) + " (" + how + "), " +
+                      gl::egl_gl_summary(g->display_, version.value());
     return g;
   }
   return core::Error{"kms: no scanout format works with EGL on GBM (" + tried + ")"};
@@ -207,7 +163,7 @@ GbmEgl::~GbmEgl() {
 
 core::Status GbmEgl::make_current() {
   if (eglMakeCurrent(display_, egl_surface_, egl_surface_, context_) != EGL_TRUE)
-    return core::Error{"kms: " + egl_failure("eglMakeCurrent(GBM surface)")};
+    return core::Error{"kms: " + gl::egl_failure("eglMakeCurrent(GBM surface)")};
   return {};
 }
 

@@ -4,7 +4,7 @@
 /// in order: the Mesa surfaceless platform (EGL_MESA_platform_surfaceless), then every device
 /// of the EGL device platform (EGL_EXT_platform_device). On Mesa llvmpipe the first works with
 /// no environment variables. Rendering goes into an OffscreenTarget (an FBO); the context has
-/// no default framebuffer.
+/// no default framebuffer. The EGL steps themselves are egl_setup.hpp's, shared with KMS.
 ///
 /// Threading: the context is made current on the thread that creates it and must be used and
 /// destroyed there. GL objects made in it (textures, targets, renderers) must be destroyed
@@ -25,9 +25,6 @@ enum class EglPlatform { Surfaceless, Device };
 
 /// "surfaceless" / "device".
 const char* egl_platform_name(EglPlatform p);
-
-/// "EGL_BAD_ALLOC" etc. for an eglGetError value.
-const char* egl_error_name(EGLint error);
 
 struct HeadlessOptions {
   /// Platforms to try, in order; the first that gives a current GLES2 context wins.
