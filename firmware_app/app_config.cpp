@@ -97,7 +97,7 @@ std::string apply(AppConfig& c, std::string_view section, std::string_view key,
   } else if (section == "input") {
     if (key == "sources") {
       const auto st = parse_input_list(v, c);
-      return st.ok() ? "" : st.error.message;
+      return st.ok() ? "" : st.error().message;
     }
     if (key == "layout") {
       if (v.empty()) return "must name an XKB layout, e.g. us or de";

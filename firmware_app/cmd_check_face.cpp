@@ -98,7 +98,7 @@ int cmd_check_face(int argc, char** argv) {
       return kExitFailure;
     }
     if (auto st = pf::write_png(sheet_path, sheet.value()); !st) {
-      std::fprintf(stderr, "check-face: %s\n", st.error.message.c_str());
+      std::fprintf(stderr, "check-face: %s\n", st.error().message.c_str());
       return kExitOutput;
     }
     std::printf("contact sheet: %s (%dx%d)\n", sheet_path.c_str(), sheet.value().width,

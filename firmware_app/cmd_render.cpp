@@ -208,12 +208,12 @@ int cmd_render(int argc, char** argv) {
     }
     if (auto st = src.render(desc, frame); !st) {
       std::fprintf(stderr, "%stalkface render: frame %d: %s\n", progress ? "\n" : "", i,
-                   st.error.message.c_str());
+                   st.error().message.c_str());
       return a.renderer == "cpu" ? kExitFailure : kExitDisplay;
     }
     if (auto st = video.value().write_frame(frame); !st) {
       std::fprintf(stderr, "%stalkface render: %s\n", progress ? "\n" : "",
-                   st.error.message.c_str());
+                   st.error().message.c_str());
       return kExitOutput;
     }
     if (!a.png_dir.empty()) {
@@ -223,7 +223,7 @@ int cmd_render(int argc, char** argv) {
               platform::video::write_png((std::filesystem::path(a.png_dir) / name).string(), frame);
           !st) {
         std::fprintf(stderr, "%stalkface render: %s\n", progress ? "\n" : "",
-                     st.error.message.c_str());
+                     st.error().message.c_str());
         return kExitOutput;
       }
     }
@@ -236,7 +236,7 @@ int cmd_render(int argc, char** argv) {
   }
   if (progress) std::fputc('\n', stderr);
   if (auto st = video.value().close(); !st) {
-    std::fprintf(stderr, "talkface render: %s\n", st.error.message.c_str());
+    std::fprintf(stderr, "talkface render: %s\n", st.error().message.c_str());
     return kExitOutput;
   }
   if (sheet) {
@@ -246,7 +246,7 @@ int cmd_render(int argc, char** argv) {
       return kExitOutput;
     }
     if (auto st = platform::video::write_png(a.contact_sheet, img.value()); !st) {
-      std::fprintf(stderr, "talkface render: %s\n", st.error.message.c_str());
+      std::fprintf(stderr, "talkface render: %s\n", st.error().message.c_str());
       return kExitOutput;
     }
   }

@@ -103,7 +103,7 @@ core::Result<AppConfig> load_config(const RunArgs& a) {
     c.display = a.display == "kms" ? DisplayBackend::Kms : DisplayBackend::Headless;
   if (!a.input.empty()) {
     if (auto st = parse_input_list(a.input, c); !st)
-      return core::Error{"--input: " + st.error.message};
+      return core::Error{"--input: " + st.error().message};
   } else if (!a.script.empty()) {
     c.input_hid = c.input_gpio = c.input_stdin = false;  // a script run is reproducible: no devices
   }
@@ -263,13 +263,13 @@ int run_headless(Kiosk& k, const RunArgs& a) {
       return kExitFailure;
     }
     if (auto st = source.value()->render(desc, frame); !st) {
-      std::fprintf(stderr, "talkface run: frame %ld: %s\n", i, st.error.message.c_str());
+      std::fprintf(stderr, "talkface run: frame %ld: %s\n", i, st.error().message.c_str());
       return kExitDisplay;
     }
     caption.value().paint(caption_of(f));
     platform::caption::composite_caption(caption.value(), frame);
     if (auto st = video.value().write_frame(frame); !st) {
-      std::fprintf(stderr, "talkface run: %s\n", st.error.message.c_str());
+      std::fprintf(stderr, "talkface run: %s\n", st.error().message.c_str());
       return kExitOutput;
     }
     k.frame_made(monotonic_s(), f.mode);
@@ -292,7 +292,7 @@ int run_headless(Kiosk& k, const RunArgs& a) {
     }
   }
   if (auto st = video.value().close(); !st) {
-    std::fprintf(stderr, "talkface run: %s\n", st.error.message.c_str());
+    std::fprintf(stderr, "talkface run: %s\n", st.error().message.c_str());
     return kExitOutput;
   }
   if (stats_step > 0) print_stats(i, double(i) / double(a.fps), a.renderer == "gles2");
@@ -396,7 +396,7 @@ int run_kms(Kiosk& k, const RunArgs& a) {
                  static_cast<unsigned long long>(dump->written()),
                  static_cast<unsigned long long>(dump->failed()));
   if (!st) {
-    std::fprintf(stderr, "talkface run: %s\n", st.error.message.c_str());
+    std::fprintf(stderr, "talkface run: %s\n", st.error().message.c_str());
     return kExitDisplay;
   }
   return kExitOk;  // stopped by SIGINT/SIGTERM: the display restored its CRTC on the way out

@@ -179,7 +179,7 @@ core::Status KmsState::present(gbm_bo* bo) {
         gbm->release(bo);
         return st;
       }
-      log_line(options.log, st.error.message + "; using the legacy API");
+      log_line(options.log, st.error().message + "; using the legacy API");
       atomic.reset();
     }
     if (drmModeSetCrtc(fd, output.crtc_id, fb, 0, 0, &output.connector_id, 1, &mode) != 0) {
@@ -288,11 +288,11 @@ core::Result<KmsDisplay> KmsDisplay::open(const KmsOptions& options) {
   st->options = options;
   if (options.handle_signals) st->signals.install();
   const bool want_atomic = options.api != KmsApi::Legacy;
-  if (auto s = find_card(*st, want_atomic); !s) return s.error;
+  if (auto s = find_card(*st, want_atomic); !s) return s.error();
   if (options.api == KmsApi::Atomic && !st->card.atomic)
     return core::Error{"kms: " + st->card.path + ": the driver (" + st->card.driver +
                        ") refuses atomic modesetting"};
-  if (auto s = detail::ensure_master(st->card); !s) return s.error;
+  if (auto s = detail::ensure_master(st->card); !s) return s.error();
 
   auto choice = choose_mode(st->output.entries, options.mode);
   if (!choice)
@@ -320,8 +320,8 @@ core::Result<KmsDisplay> KmsDisplay::open(const KmsOptions& options) {
         s = a.error();
     }
     if (!s) {
-      if (options.api == KmsApi::Atomic) return s.error;
-      log_line(options.log, s.error.message + "; using the legacy API");
+      if (options.api == KmsApi::Atomic) return s.error();
+      log_line(options.log, s.error().message + "; using the legacy API");
     }
   }
 

@@ -240,7 +240,7 @@ void HidKeyboardSource::rescan(double now, EventQueue& out) {
       core::Status st =
           open_named(path, stamp, p == product.end() ? std::string() : p->second, now, out);
       if (!st) {
-        s_->log(st.error.message + ", skipped");
+        s_->log(st.error().message + ", skipped");
         s_->skipped.emplace(path, stamp);
       }
     }

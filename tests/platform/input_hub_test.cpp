@@ -44,7 +44,7 @@ TEST(HidKeyboardSource, MissingHidrawNodeIsAClearError) {
   EventQueue q;
   core::Status st = src.value()->open_path("/dev/hidraw97", 0, q);
   ASSERT_FALSE(st.ok());
-  EXPECT_EQ(st.error.message, "hid: /dev/hidraw97: cannot read report descriptor: No such file or directory");
+  EXPECT_EQ(st.error().message, "hid: /dev/hidraw97: cannot read report descriptor: No such file or directory");
   EXPECT_EQ(q.size(), 0u);
 }
 

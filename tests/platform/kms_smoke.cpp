@@ -112,7 +112,7 @@ int main(int argc, char** argv) {
               static_cast<double>(display.period_ns()) / 1e6, static_cast<unsigned long long>(s.missed_vblanks),
               on_time, on_time > 0 ? err_sum_ms / static_cast<double>(on_time) : 0.0, err_max_ms, late);
   if (!st) {
-    std::fprintf(stderr, "%s\n", st.error.message.c_str());
+    std::fprintf(stderr, "%s\n", st.error().message.c_str());
     return 1;
   }
   return 0;

@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
     fg::PaintedKey key = fg::paint_key(spec, size);
     const std::string file = name + ".png";
     if (auto st = talkface::platform::face::write_png((out / file).string(), key.image); !st) {
-      std::fprintf(stderr, "face-gen: %s\n", st.error.message.c_str());
+      std::fprintf(stderr, "face-gen: %s\n", st.error().message.c_str());
       return 1;
     }
     nlohmann::ordered_json pts = nlohmann::ordered_json::object();

@@ -15,7 +15,7 @@ bool to_q4(float px, std::int16_t& out) {
 
 Result<DisplacementBank> DisplacementBank::build(const FaceModel& face, const FaceMesh& mesh,
                                                  const WarpSettings& s) {
-  if (Status v = validate_face(face); !v) return v.error;
+  if (Status v = validate_face(face); !v) return v.error();
   if (mesh.width != face.width() || mesh.height != face.height())
     return Error{"displacement bank: mesh built for " + std::to_string(mesh.width) + "x" +
                  std::to_string(mesh.height) + " but face '" + face.name + "' is " +

@@ -84,7 +84,7 @@ Result<std::vector<Vec2>> pair_displacements(const FaceModel& face, const FaceMe
 }
 
 Result<int> count_fold_overs(const FaceModel& face, int key_a, int key_b, const WarpSettings& s) {
-  if (Status v = validate_face(face); !v) return v.error;
+  if (Status v = validate_face(face); !v) return v.error();
   const int k = static_cast<int>(face.keys.size());
   if (key_a < 0 || key_a >= k || key_b < 0 || key_b >= k)
     return Error{"fold check: key index out of range (" + std::to_string(key_a) + ", " +
@@ -97,7 +97,7 @@ Result<int> count_fold_overs(const FaceModel& face, int key_a, int key_b, const 
 }
 
 Result<FoldSummary> check_fold_overs(const FaceModel& face, const WarpSettings& s) {
-  if (Status v = validate_face(face); !v) return v.error;
+  if (Status v = validate_face(face); !v) return v.error();
   auto mesh = build_face_mesh(face);
   if (!mesh) return mesh.error();
   FoldSummary out;

@@ -4,6 +4,7 @@
 /// -fno-exceptions, so failures are returned, never thrown; only firmware_app turns an error
 /// into an exit code. Messages name the thing (file, key, field) and the reason.
 
+#include <cassert>
 #include <string>
 #include <utility>
 #include <variant>
@@ -15,7 +16,9 @@ struct Error {
   std::string message;
 };
 
-/// A value of type T, or an Error. Cheap to move; check ok() before value().
+/// A value of type T, or an Error. Cheap to move; check ok() before value(). value() on an
+/// error, and error() on a value, are bugs: they assert in debug builds (release builds do not
+/// check, as std::optional's operator* does not).
 template <class T>
 class [[nodiscard]] Result {
  public:
@@ -23,23 +26,43 @@ class [[nodiscard]] Result {
   Result(Error error) : v_(std::move(error)) {}  // NOLINT: implicit by design
   bool ok() const { return v_.index() == 0; }
   explicit operator bool() const { return ok(); }
-  T& value() & { return *std::get_if<0>(&v_); }
-  const T& value() const& { return *std::get_if<0>(&v_); }
-  T&& value() && { return std::move(*std::get_if<0>(&v_)); }
-  const Error& error() const { return *std::get_if<1>(&v_); }
+  T& value() & {
+    assert(ok() && "Result::value() on an error");
+    return *std::get_if<0>(&v_);
+  }
+  const T& value() const& {
+    assert(ok() && "Result::value() on an error");
+    return *std::get_if<0>(&v_);
+  }
+  T&& value() && {
+    assert(ok() && "Result::value() on an error");
+    return std::move(*std::get_if<0>(&v_));
+  }
+  const Error& error() const {
+    assert(!ok() && "Result::error() on a value");
+    return *std::get_if<1>(&v_);
+  }
 
  private:
   std::variant<T, Error> v_;
 };
 
-/// Result of an operation with no value: ok, or an Error.
-struct Status {
+/// Result of an operation with no value: ok, or an Error. The same accessors as Result, and
+/// [[nodiscard]] like it, so an ignored failure is a compiler warning (cast to void to mean it).
+class [[nodiscard]] Status {
+ public:
   Status() = default;
-  Status(Error e) : failed(true), error(std::move(e)) {}  // NOLINT: implicit by design
-  bool ok() const { return !failed; }
+  Status(Error e) : failed_(true), error_(std::move(e)) {}  // NOLINT: implicit by design
+  bool ok() const { return !failed_; }
   explicit operator bool() const { return ok(); }
-  bool failed = false;
-  Error error;
+  const Error& error() const {
+    assert(!ok() && "Status::error() on success");
+    return error_;
+  }
+
+ private:
+  bool failed_ = false;
+  Error error_;
 };
 
 }  // namespace talkface::core
