@@ -2,29 +2,13 @@
 
 #include <cmath>
 
+#include "talkface/core/utf8.hpp"
+
 namespace talkface::app {
 namespace {
 
 constexpr double kNoticeSeconds = 3.0;
 constexpr double kBlinkClose = 0.06, kBlinkHold = 0.04, kBlinkOpen = 0.10;  // seconds
-
-void append_utf8(std::string& out, char32_t c) {
-  if (c < 0x80) {
-    out += char(c);
-  } else if (c < 0x800) {
-    out += char(0xC0 | (c >> 6));
-    out += char(0x80 | (c & 0x3F));
-  } else if (c < 0x10000) {
-    out += char(0xE0 | (c >> 12));
-    out += char(0x80 | ((c >> 6) & 0x3F));
-    out += char(0x80 | (c & 0x3F));
-  } else {
-    out += char(0xF0 | (c >> 18));
-    out += char(0x80 | ((c >> 12) & 0x3F));
-    out += char(0x80 | ((c >> 6) & 0x3F));
-    out += char(0x80 | (c & 0x3F));
-  }
-}
 
 bool blank(std::string_view s) {
   for (char c : s)
@@ -49,7 +33,7 @@ KioskMode KioskState::mode() const {
 
 void KioskState::sync_typed() {
   typed_utf8_.clear();
-  for (char32_t c : typed_) append_utf8(typed_utf8_, c);
+  for (char32_t c : typed_) core::append_utf8(typed_utf8_, c);
 }
 
 void KioskState::set_notice(std::string text, double now) {

@@ -27,6 +27,7 @@ talkface_test(egl_setup_gl_test platform/egl_setup_gl_test.cpp LIBS talkface::pl
 talkface_test(letter_to_sound_test core/letter_to_sound_test.cpp LIBS talkface::core)
 add_dependencies(letter_to_sound_test talkface_lts_assets)
 talkface_test(text_normalizer_test core/text_normalizer_test.cpp LIBS talkface::core)
+talkface_test(utf8_test core/utf8_test.cpp LIBS talkface::core)
 # The warp engine (rbf_warp, face_mesh, fold_check, displacement_bank, frame_sampler,
 # cpu_renderer) on the synthetic test face; one binary, since the face is drawn once per binary.
 # frame_sampler_test.cpp replaces the global operator new with a counting one for the binary.

@@ -98,6 +98,36 @@ std::vector<char32_t> decode_utf8_lossy(std::string_view bytes) {
   return out;
 }
 
+std::size_t encode_utf8(char32_t c, std::span<char, kUtf8MaxBytes> out) {
+  auto byte = [](char32_t v) { return static_cast<char>(static_cast<unsigned char>(v)); };
+  if (c < 0x80) {
+    out[0] = byte(c);
+    return 1;
+  }
+  if (c < 0x800) {
+    out[0] = byte(0xC0 | (c >> 6));
+    out[1] = byte(0x80 | (c & 0x3F));
+    return 2;
+  }
+  if ((c >= 0xD800 && c <= 0xDFFF) || c > 0x10FFFF) c = kReplacementChar;
+  if (c < 0x10000) {
+    out[0] = byte(0xE0 | (c >> 12));
+    out[1] = byte(0x80 | ((c >> 6) & 0x3F));
+    out[2] = byte(0x80 | (c & 0x3F));
+    return 3;
+  }
+  out[0] = byte(0xF0 | (c >> 18));
+  out[1] = byte(0x80 | ((c >> 12) & 0x3F));
+  out[2] = byte(0x80 | ((c >> 6) & 0x3F));
+  out[3] = byte(0x80 | (c & 0x3F));
+  return 4;
+}
+
+void append_utf8(std::string& out, char32_t c) {
+  char bytes[kUtf8MaxBytes];
+  out.append(bytes, encode_utf8(c, bytes));
+}
+
 LetterFold fold_letter(char32_t c) {
   static constexpr std::array<const char*, 26> kAscii{"a", "b", "c", "d", "e", "f", "g", "h", "i",
                                                       "j", "k", "l", "m", "n", "o", "p", "q", "r",

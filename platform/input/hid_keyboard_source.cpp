@@ -16,6 +16,7 @@
 #include <map>
 
 #include "input/hid_keyboard.hpp"
+#include "talkface/core/utf8.hpp"
 
 namespace talkface::platform::input {
 namespace {
@@ -23,27 +24,11 @@ namespace {
 constexpr double kReadInterval = 0.008;         // seconds: a USB keyboard's report interval
 constexpr std::size_t kMaxReportsPerPoll = 64;  // so that one chatty device cannot starve the app
 
+// hidapi's strings are wchar_t, UTF-32 on Linux.
 std::string utf8_of(const wchar_t* w) {
   std::string s;
   if (w == nullptr) return s;
-  for (; *w != 0; ++w) {
-    const auto c = static_cast<std::uint32_t>(*w);
-    if (c < 0x80) {
-      s += static_cast<char>(c);
-    } else if (c < 0x800) {
-      s += static_cast<char>(0xC0 | (c >> 6));
-      s += static_cast<char>(0x80 | (c & 0x3F));
-    } else if (c < 0x10000) {
-      s += static_cast<char>(0xE0 | (c >> 12));
-      s += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
-      s += static_cast<char>(0x80 | (c & 0x3F));
-    } else {
-      s += static_cast<char>(0xF0 | (c >> 18));
-      s += static_cast<char>(0x80 | ((c >> 12) & 0x3F));
-      s += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
-      s += static_cast<char>(0x80 | (c & 0x3F));
-    }
-  }
+  for (; *w != 0; ++w) core::append_utf8(s, static_cast<char32_t>(*w));
   return s;
 }
 

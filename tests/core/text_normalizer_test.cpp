@@ -8,7 +8,6 @@
 #include <vector>
 
 #include "talkface/core/text/number_words.hpp"
-#include "talkface/core/utf8.hpp"
 
 namespace talkface::core {
 namespace {
@@ -324,46 +323,6 @@ TEST(NumberWordsTest, OrdinalsYearsDecimals) {
       {plural_number_word("hundred"), "hundreds"},
   };
   for (const auto& [got, want] : table) EXPECT_EQ(got, want);
-}
-
-TEST(Utf8Test, FoldTableCoversLatin1AndExtendedA) {
-  // Every letter of Latin-1 Supplement and Latin Extended-A folds to a-z, and upper/lower
-  // pairs fold alike.
-  for (char32_t c = 0xC0; c <= 0x17F; ++c) {
-    if (c == 0xD7 || c == 0xF7) {
-      EXPECT_EQ(fold_letter(c).ascii, nullptr);
-      continue;
-    }
-    const LetterFold f = fold_letter(c);
-    ASSERT_NE(f.ascii, nullptr) << std::hex << static_cast<std::uint32_t>(c);
-    for (const char* p = f.ascii; *p != 0; ++p) EXPECT_TRUE(*p >= 'a' && *p <= 'z');
-  }
-  EXPECT_TRUE(fold_letter(0xC9).upper);   // É
-  EXPECT_FALSE(fold_letter(0xE9).upper);  // é
-  EXPECT_TRUE(fold_letter(0x141).upper);  // Ł
-  EXPECT_FALSE(fold_letter(0x142).upper);
-  EXPECT_TRUE(fold_letter(0x179).upper);  // Ź (odd-paired part of the block)
-  EXPECT_FALSE(fold_letter(0x17A).upper);
-  EXPECT_TRUE(fold_letter(0x178).upper);  // Ÿ
-  EXPECT_STREQ(fold_letter(0xDF).ascii, "ss");
-  EXPECT_FALSE(fold_letter(0xDF).upper);
-}
-
-TEST(Utf8Test, DecodeRepairs) {
-  const std::vector<std::pair<std::string, std::u32string>> table{
-      {"a\xC3\xA9", U"a\u00E9"},
-      {"\xE2\x82\xAC", U"\u20AC"},
-      {"\xF0\x9F\x98\x80", U"\U0001F600"},
-      {"\xE9", U"\u00E9"},                  // Latin-1
-      {"\x80", U"\u20AC"},                  // CP1252 euro
-      {"\x81", U"\uFFFD"},                  // undefined in CP1252
-      {"\xED\xA0\x80", U"\u00ED\u00A0\u20AC"},  // a surrogate is not UTF-8
-      {"\xE2\x82", U"\u00E2\u201A"},        // truncated sequence
-  };
-  for (const auto& [in, want] : table) {
-    const std::vector<char32_t> got = decode_utf8_lossy(in);
-    EXPECT_EQ(std::u32string(got.begin(), got.end()), want) << in;
-  }
 }
 
 // Invariants on arbitrary input: every word non-empty, only a-z and ', apostrophes only

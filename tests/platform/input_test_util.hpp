@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "input/event_queue.hpp"
+#include "talkface/core/utf8.hpp"
 
 namespace talkface::platform::input::test {
 
@@ -77,29 +78,11 @@ inline Bytes nkro(std::uint8_t modifiers, std::vector<std::uint8_t> keys = {}) {
 // Modifier bits of the boot report's first byte.
 inline constexpr std::uint8_t kCtrl = 0x01, kShift = 0x02, kAlt = 0x04, kRightShift = 0x20, kAltGr = 0x40;
 
-inline void append_utf8(std::string& s, char32_t c) {
-  if (c < 0x80) {
-    s += static_cast<char>(c);
-  } else if (c < 0x800) {
-    s += static_cast<char>(0xC0 | (c >> 6));
-    s += static_cast<char>(0x80 | (c & 0x3F));
-  } else if (c < 0x10000) {
-    s += static_cast<char>(0xE0 | (c >> 12));
-    s += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
-    s += static_cast<char>(0x80 | (c & 0x3F));
-  } else {
-    s += static_cast<char>(0xF0 | (c >> 18));
-    s += static_cast<char>(0x80 | ((c >> 12) & 0x3F));
-    s += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
-    s += static_cast<char>(0x80 | (c & 0x3F));
-  }
-}
-
 inline std::string describe(const InputEvent& e) {
   static const char* keys[] = {"Enter", "Backspace", "Escape", "Delete", "Left", "Right", "Home", "End", "Tab"};
   std::string s;
   switch (e.kind) {
-    case InputEvent::Kind::Text: append_utf8(s, e.text); break;
+    case InputEvent::Kind::Text: core::append_utf8(s, e.text); break;
     case InputEvent::Kind::Key: s = std::string("<") + keys[static_cast<int>(e.key)] + ">"; break;
     case InputEvent::Kind::Button: s = e.press == Press::Short ? "<short>" : "<long>"; break;
     case InputEvent::Kind::DeviceAdded: s = std::string("<+") + e.device + ">"; break;
