@@ -11,6 +11,8 @@ else()
 endif()
 option(TALKFACE_BUILD_TESTS "Build the test suite" ${TALKFACE_TOP_LEVEL})
 option(TALKFACE_BUILD_BENCHMARKS "Build the benchmark programs" ${TALKFACE_TOP_LEVEL})
+option(TALKFACE_INSTALL_CORE "Install talkface::core: headers, library, CMake package, .pc"
+       ${TALKFACE_TOP_LEVEL})
 option(TALKFACE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TALKFACE_FUZZ "Build the libFuzzer targets in fuzz/ (clang; instruments the whole build)" OFF)
 set(TALKFACE_CMUDICT "/usr/share/pocketsphinx/model/en-us/cmudict-en-us.dict"
@@ -25,6 +27,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 include(GNUInstallDirs)
+# Install rules without a component are the kiosk's (`runtime`: binary, data, unit, config);
+# the core library's headers and CMake package are `dev` (core/CMakeLists.txt).
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME runtime)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(TalkfaceWarnings)
 

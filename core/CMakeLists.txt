@@ -44,3 +44,34 @@ target_compile_options(talkface_core PRIVATE -ffp-contract=off)
 target_compile_definitions(talkface_core PUBLIC EIGEN_NO_EXCEPTIONS=1)
 set_target_properties(talkface_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 talkface_warnings(talkface_core)
+
+# --- The core as a library for other projects: find_package(talkface) gives talkface::core,
+# pkg-config gives talkface. Headers go to <prefix>/include/talkface/core/{,text/,warp/}; the
+# archive to <libdir>. These rules are the `dev` component: the kiosk's Debian package installs
+# the `runtime` component only (packaging/CMakeLists.txt), so boards get no headers.
+if(TALKFACE_INSTALL_CORE)
+  include(CMakePackageConfigHelpers)
+  set_target_properties(talkface_core PROPERTIES EXPORT_NAME core)
+  target_include_directories(talkface_core PUBLIC $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  install(TARGETS talkface_core EXPORT talkfaceTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
+  install(DIRECTORY include/ text/include/ warp/include/
+          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT dev FILES_MATCHING PATTERN "*.hpp")
+  set(_cmakedir ${CMAKE_INSTALL_LIBDIR}/cmake/talkface)
+  install(EXPORT talkfaceTargets NAMESPACE talkface:: DESTINATION ${_cmakedir} COMPONENT dev)
+  configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/talkfaceConfig.cmake.in
+    ${CMAKE_CURRENT_BINARY_DIR}/talkfaceConfig.cmake INSTALL_DESTINATION ${_cmakedir})
+  # 0.x: the API may still change between minor versions, so only the same minor matches.
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/talkfaceConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/talkfaceConfig.cmake
+                ${CMAKE_CURRENT_BINARY_DIR}/talkfaceConfigVersion.cmake
+          DESTINATION ${_cmakedir} COMPONENT dev)
+  # The .pc finds its prefix from where it lies, so `cmake --install --prefix DIR` works too.
+  file(RELATIVE_PATH _pc_to_prefix /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
+  string(REGEX REPLACE "/$" "" _pc_to_prefix "${_pc_to_prefix}")
+  configure_file(${PROJECT_SOURCE_DIR}/cmake/talkface.pc.in ${CMAKE_CURRENT_BINARY_DIR}/talkface.pc
+                 @ONLY)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/talkface.pc
+          DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig COMPONENT dev)
+endif()

@@ -66,6 +66,9 @@ set(CPACK_PACKAGING_INSTALL_PREFIX ${CMAKE_INSTALL_PREFIX})
 # Absolute destinations (/etc, /lib) need DESTDIR staging rather than a relocated prefix.
 set(CPACK_SET_DESTDIR ON)
 set(CPACK_STRIP_FILES ON)
+# The kiosk's package holds the runtime component only: the core library's headers, archive and
+# CMake package (component dev) are for `cmake --install`, not for boards.
+set(CPACK_INSTALL_CMAKE_PROJECTS "${PROJECT_BINARY_DIR};talkface;runtime;/")
 
 # The architecture is the target's, not the build machine's, when cross-compiling.
 if(CMAKE_CROSSCOMPILING)
