@@ -50,7 +50,8 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/talkface.1.gz DESTINATION ${CMAKE_INST
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME talkface)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
-# TALKFACE_PACKAGE_CONTACT (above): the project has no mail address of its own yet.
+# TALKFACE_PACKAGE_CONTACT (above): the project's role address, never a person's; an integrator
+# who rebuilds the package for a product sets their own.
 set(CPACK_PACKAGE_CONTACT "${TALKFACE_PACKAGE_CONTACT}")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "talking-face kiosk for embedded boards")
 # CPack writes the summary as the Description's first line and indents these lines below it.
