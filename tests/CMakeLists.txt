@@ -108,6 +108,7 @@ talkface_test(caption_test platform/caption_test.cpp LIBS talkface::platform_cap
 # KMS display: mode requests and choice, the flip clock (pure); open's errors with no display.
 talkface_test(kms_mode_test platform/kms_mode_test.cpp platform/flip_clock_test.cpp LIBS talkface::platform_kms)
 talkface_test(kms_display_test platform/kms_display_test.cpp LIBS talkface::platform_kms)
+talkface_test(stop_signal_guard_test platform/stop_signal_guard_test.cpp LIBS talkface::platform_io)
 # kms_smoke: the display on a real device (vkms in the virtual board), figures printed; not a
 # CTest case, since CI's container has no DRM device.
 add_executable(kms_smoke platform/kms_smoke.cpp)

@@ -9,9 +9,7 @@
 #include <xf86drm.h>
 #include <xf86drmMode.h>
 
-#include <atomic>
 #include <cerrno>
-#include <csignal>
 #include <cstdio>
 #include <ctime>
 #include <optional>
@@ -20,22 +18,11 @@
 #include "display/flip_clock.hpp"
 #include "display/gbm_egl.hpp"
 #include "display/kms_atomic.hpp"
+#include "io/stop_signal_guard.hpp"
 
 namespace talkface::platform::display {
 
 namespace {
-
-// Set by request_stop() and the signal handler; lock-free, so async-signal-safe.
-std::atomic<bool> g_stop{false};
-static_assert(std::atomic<bool>::is_always_lock_free);
-
-extern "C" void on_stop_signal(int /*sig*/) { g_stop.store(true, std::memory_order_relaxed); }
-
-std::int64_t monotonic_ns() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
-}
 
 // "kms: a: b" -> "a: b", for messages that gather several.
 std::string strip_prefix(const std::string& m) {
@@ -45,33 +32,6 @@ std::string strip_prefix(const std::string& m) {
 void log_line(bool enabled, const std::string& line) {
   if (enabled) std::fprintf(stderr, "%s\n", line.c_str());
 }
-
-// Installs the stop handler for SIGINT/SIGTERM and puts the previous handlers back.
-class SignalGuard {
- public:
-  SignalGuard() = default;
-  SignalGuard(const SignalGuard&) = delete;
-  SignalGuard& operator=(const SignalGuard&) = delete;
-  ~SignalGuard() {
-    if (!installed_) return;
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-  void install() {
-    struct sigaction sa {};
-    sa.sa_handler = on_stop_signal;
-    sigemptyset(&sa.sa_mask);
-    sa.sa_flags = 0;  // no SA_RESTART: poll() returns EINTR and the loop looks at the flag
-    sigaction(SIGINT, &sa, &old_int_);
-    sigaction(SIGTERM, &sa, &old_term_);
-    installed_ = true;
-  }
-
- private:
-  bool installed_ = false;
-  struct sigaction old_int_ {};
-  struct sigaction old_term_ {};
-};
 
 struct CrtcFree {
   void operator()(drmModeCrtc* p) const { drmModeFreeCrtc(p); }
@@ -85,7 +45,7 @@ namespace detail {
 // reverse order: GBM/EGL (removing framebuffers through the fd), the atomic blob, the fd, and
 // last the signal handlers.
 struct KmsState {
-  SignalGuard signals;
+  std::optional<StopSignalGuard> signals;  ///< with handle_signals
   KmsOptions options;
   DrmCard card;
   DrmOutput output;
@@ -286,7 +246,7 @@ std::string offered_modes(const std::vector<ModeEntry>& modes) {
 core::Result<KmsDisplay> KmsDisplay::open(const KmsOptions& options) {
   auto st = std::make_unique<detail::KmsState>();
   st->options = options;
-  if (options.handle_signals) st->signals.install();
+  if (options.handle_signals) st->signals.emplace();
   const bool want_atomic = options.api != KmsApi::Legacy;
   if (auto s = find_card(*st, want_atomic); !s) return s.error();
   if (options.api == KmsApi::Atomic && !st->card.atomic)
@@ -357,15 +317,18 @@ core::Status KmsDisplay::run(const DrawFn& draw, std::uint64_t max_frames) {
   detail::KmsState& st = *state_;
   const int w = st.mode_entry.width, h = st.mode_entry.height;
   std::uint64_t presented = 0;
-  while (!g_stop.load(std::memory_order_relaxed) && (max_frames == 0 || presented < max_frames)) {
+  while (!StopSignalGuard::stop_requested() && (max_frames == 0 || presented < max_frames)) {
     FrameTiming t;
     t.index = st.stats.frames;
-    t.predicted_flip_ns = st.clock.predict(monotonic_ns());
+    const std::int64_t now = monotonic_ns();
+    t.predicted_flip_ns = st.clock.predict(now);
     t.last_flip_ns = st.clock.last_flip_ns();
     t.period_ns = st.clock.period_ns();
     t.missed_vblanks = st.clock.missed();
     t.width = w;
     t.height = h;
+    t.clock_s = double(t.predicted_flip_ns) * 1e-9;  // what is drawn now is seen then
+    t.input_s = double(now) * 1e-9;
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, w, h);
     if (!draw(t)) break;
@@ -384,9 +347,9 @@ core::Status KmsDisplay::run(const DrawFn& draw, std::uint64_t max_frames) {
   return {};
 }
 
-void KmsDisplay::request_stop() { g_stop.store(true, std::memory_order_relaxed); }
-bool KmsDisplay::stop_requested() { return g_stop.load(std::memory_order_relaxed); }
-void KmsDisplay::clear_stop() { g_stop.store(false, std::memory_order_relaxed); }
+void KmsDisplay::request_stop() { StopSignalGuard::request_stop(); }
+bool KmsDisplay::stop_requested() { return StopSignalGuard::stop_requested(); }
+void KmsDisplay::clear_stop() { StopSignalGuard::clear_stop(); }
 core::Status KmsDisplay::make_current() { return state_->gbm->make_current(); }
 int KmsDisplay::width() const { return state_->mode_entry.width; }
 int KmsDisplay::height() const { return state_->mode_entry.height; }

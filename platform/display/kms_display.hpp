@@ -26,6 +26,7 @@
 #include <memory>
 #include <string>
 
+#include "display/frame_timing.hpp"
 #include "display/kms_mode.hpp"
 #include "talkface/core/result.hpp"
 
@@ -45,20 +46,11 @@ struct KmsOptions {
   std::string connector;             ///< "HDMI-A-1"; empty: the first connected connector
   ModeRequest mode;                  ///< from parse_mode_request; default: preferred, else largest
   KmsApi api = KmsApi::Automatic;
-  bool handle_signals = true;  ///< SIGINT/SIGTERM end run() (and so restore the CRTC)
+  /// SIGINT/SIGTERM end run() (and so restore the CRTC), through a StopSignalGuard the display
+  /// owns; off when the caller holds its own guard (the kiosk), which sets the same flag.
+  bool handle_signals = true;
   int flip_timeout_ms = 2000;  ///< a flip event later than this ends run() with an error
   bool log = true;             ///< print the start-up choice (and fallbacks) to stderr
-};
-
-/// What a draw callback is told about the frame it draws. Times are CLOCK_MONOTONIC
-/// nanoseconds (the kernel's page-flip timestamps are on that clock).
-struct FrameTiming {
-  std::uint64_t index = 0;             ///< 0 for the first frame
-  std::int64_t predicted_flip_ns = 0;  ///< when this frame should reach the screen: sample here
-  std::int64_t last_flip_ns = 0;       ///< the last completed flip (0 before the first)
-  std::int64_t period_ns = 0;          ///< the mode's refresh period
-  std::uint64_t missed_vblanks = 0;    ///< so far: frames that took longer than a period
-  int width = 0, height = 0;           ///< framebuffer size, pixels (the mode's)
 };
 
 /// Counters for logs and tests after run().

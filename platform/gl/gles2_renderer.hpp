@@ -21,6 +21,7 @@
 #include <optional>
 #include <vector>
 
+#include "gl/fit_mode.hpp"
 #include "gl/gl_handles.hpp"
 #include "talkface/core/result.hpp"
 #include "talkface/core/warp/displacement_bank.hpp"
@@ -29,12 +30,6 @@
 #include "talkface/core/warp/frame_sampler.hpp"
 
 namespace talkface::platform::gl {
-
-/// How the face image maps onto the target.
-enum class FitMode : std::uint8_t {
-  Fit,   ///< whole face visible, centred, background bars where aspect ratios differ
-  Fill,  ///< target covered, centred, the face cropped where aspect ratios differ
-};
 
 /// Where node positions come from each frame.
 enum class VertexPath : std::uint8_t {
