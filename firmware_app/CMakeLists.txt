@@ -11,6 +11,9 @@ add_executable(talkface
   data_paths.cpp
   frame_dump.cpp
   face_setup.cpp
+  kiosk.cpp
+  kiosk_backend_headless.cpp
+  kiosk_backend_kms.cpp
   main.cpp
   speech_pipeline.cpp
   text_input.cpp

@@ -9,13 +9,15 @@
 #include <string_view>
 #include <vector>
 
+#include "gl/fit_mode.hpp"
 #include "talkface/core/result.hpp"
 
 namespace talkface::app {
 
 enum class DisplayBackend { Kms, Headless };
 enum class ButtonAction { SayOrRepeat, Say, Repeat, Clear, None };
-enum class FitMode { Fit, Fill };
+/// The renderer's FitMode, one type from the config file to the GL and CPU paths.
+using FitMode = platform::gl::FitMode;
 
 struct AppConfig {
   // [display]
