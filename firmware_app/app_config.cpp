@@ -85,6 +85,12 @@ std::string apply(AppConfig& c, std::string_view section, std::string_view key,
       c.mode = v;
       return "";
     }  // parsed and checked by the display backend
+    if (key == "kms_api") {
+      const auto api = parse_kms_api(v);
+      if (!api) return kKmsApiChoices;
+      c.kms_api = *api;
+      return "";
+    }
     if (key == "fit") {
       if (v == "fit")
         c.fit = FitMode::Fit;
@@ -167,6 +173,13 @@ int on_value(void* user, const char* section, const char* key, const char* value
 }
 
 }  // namespace
+
+std::optional<KmsApi> parse_kms_api(std::string_view v) {
+  if (v == "auto") return KmsApi::Automatic;
+  if (v == "atomic") return KmsApi::Atomic;
+  if (v == "legacy") return KmsApi::Legacy;
+  return std::nullopt;
+}
 
 core::Status parse_input_list(std::string_view list, AppConfig& c) {
   bool hid = false, gpio = false, in = false;

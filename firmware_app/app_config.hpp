@@ -5,10 +5,12 @@
 /// section or key, or a value out of range, is an error that names the file, the line's key and
 /// the reason, so a typo never silently falls back to a default on an unattended kiosk.
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "display/kms_display.hpp"
 #include "gl/fit_mode.hpp"
 #include "talkface/core/result.hpp"
 
@@ -18,6 +20,8 @@ enum class DisplayBackend { Kms, Headless };
 enum class ButtonAction { SayOrRepeat, Say, Repeat, Clear, None };
 /// The renderer's FitMode, one type from the config file to the GL and CPU paths.
 using FitMode = platform::gl::FitMode;
+/// The display's modesetting API, set by [display] kms_api or --kms-api.
+using KmsApi = platform::display::KmsApi;
 
 struct AppConfig {
   // [display]
@@ -26,6 +30,7 @@ struct AppConfig {
   std::string drm_device;          ///< empty: the first card with a connected connector
   std::string mode;                ///< "WxH[@Hz]"; empty: the connector's preferred mode
   FitMode fit = FitMode::Fit;
+  KmsApi kms_api = KmsApi::Automatic;  ///< auto: atomic where the driver accepts it, else legacy
   // [input]
   bool input_hid = true;
   bool input_gpio = true;
@@ -64,6 +69,11 @@ core::Result<AppConfig> parse_config(std::string_view text, std::string_view nam
 
 /// Parses a comma-separated input list ("hid,gpio,stdin") into the config.
 core::Status parse_input_list(std::string_view list, AppConfig& config);
+
+/// Parses a kms_api value: "auto", "atomic" or "legacy"; nullopt for anything else.
+std::optional<KmsApi> parse_kms_api(std::string_view v);
+/// The reason given for a kms_api value that is none of them.
+inline constexpr const char* kKmsApiChoices = "must be auto, atomic or legacy";
 
 /// The default config file's path.
 inline constexpr const char* kDefaultConfigPath = "/etc/talkface/talkface.conf";

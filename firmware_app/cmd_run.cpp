@@ -1,7 +1,7 @@
 // talkface run: the kiosk. A face full screen on a KMS display (or headless into a Y4M file,
 // replaying a timed input script), keyboards and a button as input, captions, speech.
 //
-//   talkface run [--config FILE] [--display kms|headless]
+//   talkface run [--config FILE] [--display kms|headless] [--kms-api auto|atomic|legacy]
 //                [--input hid,gpio,stdin] [--layout L] [--gpio-chip C] [--gpio-line L]
 //                [--face DIR] [--wpm N] [--script FILE] [--out FILE.y4m] [--size WxH] [--fps N]
 //                [--renderer gles2|cpu] [--dump-frames DIR] [--dump-every N] [--stats SECONDS]
@@ -31,7 +31,7 @@ namespace {
 
 struct RunArgs {
   std::string config;
-  std::string display, input, layout, gpio_chip, gpio_line, face, data_dir;
+  std::string display, kms_api, input, layout, gpio_chip, gpio_line, face, data_dir;
   double wpm = 0;
   std::string script;
   BackendArgs backend;
@@ -58,6 +58,12 @@ core::Result<AppConfig> load_config(const RunArgs& a) {
   }
   if (!a.display.empty())
     c.display = a.display == "kms" ? DisplayBackend::Kms : DisplayBackend::Headless;
+  if (!a.kms_api.empty()) {
+    if (auto api = parse_kms_api(a.kms_api))
+      c.kms_api = *api;
+    else
+      return core::Error{"--kms-api " + a.kms_api + ": " + kKmsApiChoices};
+  }
   if (!a.input.empty()) {
     if (auto st = parse_input_list(a.input, c); !st)
       return core::Error{"--input: " + st.error().message};
@@ -130,6 +136,8 @@ int cmd_run(int argc, char** argv) {
                  std::string("Config file (default: ") + kDefaultConfigPath + " when it exists)");
   app.add_option("--display", a.display, "kms (full screen) or headless (into --out)")
       ->check(CLI::IsMember({"kms", "headless"}));
+  app.add_option("--kms-api", a.kms_api,
+                 "KMS: modesetting API, auto (atomic where the driver takes it), atomic or legacy");
   app.add_option("--input", a.input, "Input sources, comma-separated: hid, gpio, stdin");
   app.add_option("--layout", a.layout, "Keyboard layout (XKB name: us, de, ...)");
   app.add_option("--gpio-chip", a.gpio_chip, "GPIO chip of the button: name, path or label");

@@ -90,6 +90,7 @@ RunOutcome open_kms_backend(const AppConfig& config, const BackendArgs& args,
                             std::unique_ptr<KioskBackend>& backend) {
   display::KmsOptions ko;
   ko.device = config.drm_device;
+  ko.api = config.kms_api;
   ko.handle_signals = false;  // the loop's StopSignalGuard sets the same stop flag
   if (!config.mode.empty()) {
     auto m = display::parse_mode_request(config.mode);

@@ -13,6 +13,7 @@ headless_fallback = yes
 device = /dev/dri/card1
 mode = 1280x720@60
 fit = fill
+kms_api = legacy
 [input]
 sources = hid, stdin
 layout = de
@@ -49,6 +50,7 @@ blink_max_s = 8
   EXPECT_EQ(c.drm_device, "/dev/dri/card1");
   EXPECT_EQ(c.mode, "1280x720@60");
   EXPECT_EQ(c.fit, FitMode::Fill);
+  EXPECT_EQ(c.kms_api, KmsApi::Legacy);
   EXPECT_TRUE(c.input_hid);
   EXPECT_FALSE(c.input_gpio);
   EXPECT_TRUE(c.input_stdin);
@@ -76,6 +78,7 @@ TEST(AppConfigTest, EmptyTextKeepsDefaults) {
   auto r = parse_config("", "empty.conf");
   ASSERT_TRUE(r);
   EXPECT_EQ(r.value().display, DisplayBackend::Kms);
+  EXPECT_EQ(r.value().kms_api, KmsApi::Automatic);
   EXPECT_EQ(r.value().queue, 4);
   EXPECT_EQ(r.value().debounce_ms, 20);
   EXPECT_EQ(r.value().long_press_ms, 800);
@@ -98,6 +101,8 @@ const BadCase kBad[] = {
     {"[gpio]\nshort_press = dance\n", "must be say-or-repeat, say, repeat, clear or none"},
     {"[input]\nsources = hid,mouse\n", "unknown input 'mouse'"},
     {"[idle]\nblink_min_s = 9\nblink_max_s = 3\n", "blink_min_s is above blink_max_s"},
+    {"[display]\nkms_api = atomc\n", "bad.conf: [display] kms_api = 'atomc': must be auto, atomic or legacy"},
+    {"[display]\nkms_api = Atomic\n", "kms_api = 'Atomic': must be auto, atomic or legacy"},
     {"[display\nbackend = kms\n", "bad.conf:1: not a section"},
     {"just words\n", "bad.conf:1: not a section, key = value or comment"},
 };
@@ -107,6 +112,26 @@ TEST(AppConfigTest, BadValuesNameFileKeyAndReason) {
     auto r = parse_config(c.text, "bad.conf");
     ASSERT_FALSE(r) << c.text;
     EXPECT_NE(r.error().message.find(c.expect), std::string::npos) << c.text << "\n got: " << r.error().message;
+  }
+}
+
+struct KmsApiCase {
+  const char* text;
+  std::optional<KmsApi> api;
+};
+
+TEST(AppConfigTest, KmsApiNamesEachApiAndNothingElse) {
+  const KmsApiCase cases[] = {
+      {"auto", KmsApi::Automatic}, {"atomic", KmsApi::Atomic}, {"legacy", KmsApi::Legacy},
+      {"", std::nullopt},          {"automatic", std::nullopt}, {"Legacy", std::nullopt},
+      {" atomic", std::nullopt},   {"atomic,legacy", std::nullopt},
+  };
+  for (const auto& c : cases) EXPECT_EQ(parse_kms_api(c.text), c.api) << "'" << c.text << "'";
+  for (const auto& c : cases) {
+    if (!c.api) continue;
+    auto r = parse_config(std::string("[display]\nkms_api = ") + c.text + "\n", "api.conf");
+    ASSERT_TRUE(r) << r.error().message;
+    EXPECT_EQ(r.value().kms_api, *c.api) << c.text;
   }
 }
 

@@ -109,6 +109,20 @@ TEST(RunCliGlTest, BadScriptAndConfigGiveNamedErrors) {
   EXPECT_NE(slurp(err).find("missing.script: cannot open"), std::string::npos) << slurp(err);
 }
 
+TEST(RunCliGlTest, BadKmsApiNamesTheKeyAndTheChoices) {
+  const fs::path dir = scratch();
+  write(dir / "api.conf", "[display]\nkms_api = fast\n");
+  const std::string base = "run --display headless --data-dir '" + std::string(TALKFACE_BUILD_ASSETS_DIR) + "' --out '" +
+                           (dir / "x.y4m").string() + "' ";
+  const fs::path err = dir / "err";
+  EXPECT_EQ(run(base + "--kms-api atomc", err), 2);
+  EXPECT_NE(slurp(err).find("talkface run: --kms-api atomc: must be auto, atomic or legacy"), std::string::npos)
+      << slurp(err);
+  EXPECT_EQ(run(base + "--config '" + (dir / "api.conf").string() + "'", err), 2);
+  EXPECT_NE(slurp(err).find("api.conf: [display] kms_api = 'fast': must be auto, atomic or legacy"), std::string::npos)
+      << slurp(err);
+}
+
 TEST(RunCliGlTest, NoDisplayIsAClearErrorWithExitCode4) {
   if (fs::exists("/dev/dri")) GTEST_SKIP() << "this machine has /dev/dri; the no-display case needs one without";
   const fs::path dir = scratch();
