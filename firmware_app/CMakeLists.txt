@@ -34,7 +34,7 @@ add_dependencies(talkface talkface_default_face)
 # without the devices.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TALKFACE_INIH REQUIRED IMPORTED_TARGET inih)
-add_library(talkface_app_logic STATIC app_config.cpp kiosk_state.cpp)
+add_library(talkface_app_logic STATIC app_config.cpp frame_size.cpp kiosk_state.cpp)
 add_library(talkface::app_logic ALIAS talkface_app_logic)
 target_include_directories(talkface_app_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(talkface_app_logic PUBLIC talkface::core PkgConfig::TALKFACE_INIH)

@@ -21,6 +21,7 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "face/face_loader.hpp"
+#include "frame_size.hpp"
 #include "render/frame_source.hpp"
 #include "talkface/core/warp/frame_sampler.hpp"
 #include "text_input.hpp"
@@ -43,13 +44,6 @@ struct RenderArgs {
   std::string fit = "fit";
   int sheet_tiles = 24;
 };
-
-bool parse_size(const std::string& s, int& w, int& h) {
-  char x = 0;
-  char extra = 0;
-  return std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &extra) == 3 && (x == 'x' || x == 'X') &&
-         w > 0 && h > 0 && w <= 8192 && h <= 8192;
-}
 
 /// Frames of a track of `duration` seconds at `fps`: ceil(duration * fps), at least 1. The
 /// small tolerance keeps a duration of exactly k / fps (up to rounding) at k frames.
@@ -102,12 +96,14 @@ int cmd_render(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? kExitOk : kExitUsage;
   }
-  platform::render::SourceOptions so;
-  if (!parse_size(a.size, so.width, so.height)) {
-    std::fprintf(stderr, "talkface render: --size %s: expected WxH, e.g. 1280x720\n",
-                 a.size.c_str());
+  const auto size = parse_size(a.size);
+  if (!size) {
+    std::fprintf(stderr, "talkface render: %s\n", size.error().message.c_str());
     return kExitUsage;
   }
+  platform::render::SourceOptions so;
+  so.width = size.value().width;
+  so.height = size.value().height;
   so.fit = a.fit == "fill" ? platform::render::FitMode::Fill : platform::render::FitMode::Fit;
 
   int code = kExitOk;

@@ -98,6 +98,7 @@ talkface_test(gl_vs_cpu_gl_test platform/gl_vs_cpu_gl_test.cpp LIBS talkface::pl
 add_dependencies(gl_vs_cpu_gl_test talkface_default_face)
 talkface_test(app_config_test app/app_config_test.cpp LIBS talkface::app_logic)
 talkface_test(kiosk_state_test app/kiosk_state_test.cpp LIBS talkface::app_logic)
+talkface_test(frame_size_test app/frame_size_test.cpp LIBS talkface::app_logic)
 # `talkface render` end to end: a sentence to Y4M, parsed back; determinism; exit codes.
 find_package(nlohmann_json 3 REQUIRED)
 talkface_test(render_cli_gl_test platform/render_cli_gl_test.cpp

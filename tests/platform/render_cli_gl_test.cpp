@@ -192,7 +192,20 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCase{"bad_size", "--data-dir @ASSETS --face @FACE --text hi --out @OUT --size 0x5", 2},
                       BadCase{"bad_renderer", "--data-dir @ASSETS --face @FACE --text hi --out @OUT --renderer vulkan", 2},
                       BadCase{"no_face", "--data-dir @ASSETS --face /nonexistent --text hi --out @OUT", 3},
-                      BadCase{"unwritable", "--data-dir @ASSETS --face @FACE --text hi --out /nonexistent/x.y4m", 5}),
+                      BadCase{"unwritable", "--data-dir @ASSETS --face @FACE --text hi --out /nonexistent/x.y4m", 5},
+                      BadCase{"size_upper_case_x", "--data-dir @ASSETS --face /nonexistent --text hi --out @OUT --size 64X48", 3},
+                      BadCase{"size_with_space", "--data-dir @ASSETS --face @FACE --text hi --out @OUT --size '64 x48'", 2}),
     [](const auto& p) { return std::string(p.param.name); });
+
+// --size: one parser for render and run (tests/app/frame_size_test.cpp has the forms); render
+// says the reason with the option and the text.
+TEST(RenderSize, BadSizeSaysWhy) {
+  const fs::path log = scratch() / "bad_size.log";
+  EXPECT_EQ(run("render --data-dir '" + assets() + "' --text hi --out '" + (scratch() / "bs.y4m").string() + "' --size 1280x",
+                log.string()),
+            2);
+  EXPECT_EQ(slurp(log.string() + ".err"),
+            "talkface render: --size 1280x: height must be a whole number from 1 to 8192 (expected WxH, e.g. 1280x720)\n");
+}
 
 }  // namespace
