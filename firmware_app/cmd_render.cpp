@@ -8,7 +8,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -16,12 +15,14 @@
 #include <optional>
 #include <string>
 #include <system_error>
+#include <utility>
 #include <vector>
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
-#include "face/face_loader.hpp"
+#include "face_setup.hpp"
 #include "frame_size.hpp"
+#include "io/output_check.hpp"
 #include "render/frame_source.hpp"
 #include "talkface/core/warp/frame_sampler.hpp"
 #include "text_input.hpp"
@@ -50,6 +51,25 @@ struct RenderArgs {
 int frame_count(double duration, int fps) {
   const double n = std::ceil(duration * fps - 1e-9);
   return std::max(1, static_cast<int>(n));
+}
+
+/// Checks --out, --contact-sheet and --png-dir (docs/cli.md: exit 5 for an output error).
+int check_outputs(const RenderArgs& a) {
+  const std::pair<const char*, const std::string*> files[] = {
+      {"--out", &a.out}, {"--contact-sheet", &a.contact_sheet}};
+  for (const auto& [option, path] : files) {
+    if (path->empty()) continue;
+    if (auto st = platform::check_output_file(*path); !st) {
+      std::fprintf(stderr, "talkface render: %s %s\n", option, st.error().message.c_str());
+      return kExitOutput;
+    }
+  }
+  if (!a.png_dir.empty())
+    if (auto st = platform::check_output_folder(a.png_dir); !st) {
+      std::fprintf(stderr, "talkface render: --png-dir %s\n", st.error().message.c_str());
+      return kExitOutput;
+    }
+  return kExitOk;
 }
 
 std::string tile_label(double t, const core::TrackSample& s) {
@@ -106,34 +126,22 @@ int cmd_render(int argc, char** argv) {
   so.height = size.value().height;
   so.fit = a.fit == "fill" ? platform::render::FitMode::Fill : platform::render::FitMode::Fit;
 
+  // Every output can be made before the slow start (speech data, face, EGL), so that a typo in
+  // a path costs nothing and leaves nothing behind.
+  if (const int c = check_outputs(a); c != kExitOk) return c;
+
   int code = kExitOk;
   const auto spoken = in.speak("talkface render", code);
   if (!spoken) return code;
   const core::Track& track = spoken->track;
 
-  const std::string face_dir = a.face_dir.empty() ? platform::face::default_face_dir() : a.face_dir;
-  platform::face::FaceLoadOptions lo;
-  lo.check_fold_overs = false;  // the bank below counts folds of what is actually drawn
-  auto face = platform::face::load_face(face_dir, lo);
-  if (!face) {
-    std::fprintf(stderr, "talkface render: face %s:\n%s\n", face_dir.c_str(),
-                 face.error().message.c_str());
+  auto playable = load_playable_face(a.face_dir);
+  if (!playable) {
+    std::fprintf(stderr, "talkface render: %s\n", playable.error().message.c_str());
     return kExitData;
   }
-  auto prepared = platform::render::prepare_face(std::move(face.value()));
-  if (!prepared) {
-    std::fprintf(stderr, "talkface render: face %s: %s\n", face_dir.c_str(),
-                 prepared.error().message.c_str());
-    return kExitData;
-  }
-  const platform::render::RenderFace& rf = prepared.value();
-  std::array<int, core::kVisemeCount> key_of_viseme{};
-  for (int v = 0; v < core::kVisemeCount; ++v)
-    if ((key_of_viseme[std::size_t(v)] = platform::render::key_of(rf.face, core::Viseme(v))) < 0) {
-      std::fprintf(stderr, "talkface render: face %s has no key %s\n", face_dir.c_str(),
-                   std::string(core::viseme_name(core::Viseme(v))).c_str());
-      return kExitData;
-    }
+  const PlayableFace& face = playable.value();
+  const platform::render::RenderFace& rf = face.face;
 
   auto source = a.renderer == "cpu" ? platform::render::make_cpu_source(rf, so)
                                     : platform::render::make_gl_source(rf, so);
@@ -147,7 +155,7 @@ int cmd_render(int argc, char** argv) {
   std::fprintf(stderr,
                "render: face %s (%zu keys, %dx%d, %d folds), %s\nrender: %dx%d at %d fps, %.3f s, "
                "%d frames -> %s\n",
-               face_dir.c_str(), rf.face.keys.size(), rf.face.width(), rf.face.height(),
+               face.dir.c_str(), rf.face.keys.size(), rf.face.width(), rf.face.height(),
                rf.bank.folds(), src.description().c_str(), so.width, so.height, a.fps,
                track.duration(), frames, a.out.c_str());
 
@@ -192,10 +200,7 @@ int cmd_render(int argc, char** argv) {
   for (int i = 0; i < frames; ++i) {
     const double t = double(i) / double(a.fps);
     const core::TrackSample s = track.sample(t);
-    const core::FrameState fs{
-        std::uint16_t(key_of_viseme[std::size_t(s.a)]),
-        std::uint16_t(key_of_viseme[std::size_t(s.b)]),
-        std::uint16_t(std::lround(std::clamp(s.c, 0.0f, 1.0f) * float(core::kQ15One)))};
+    const core::FrameState fs = face.state(s, /*blink=*/0.0f);  // render has no blinks
     if (!sampler.describe(fs, desc)) {
       std::fprintf(stderr,
                    "%stalkface render: frame %d: the sampler refused keys %d, %d at c = %.3f\n",

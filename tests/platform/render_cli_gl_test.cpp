@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -17,6 +18,7 @@
 #include <ostream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "face/face_loader.hpp"
 #include "gl/gles2_renderer.hpp"
@@ -196,6 +198,73 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCase{"size_upper_case_x", "--data-dir @ASSETS --face /nonexistent --text hi --out @OUT --size 64X48", 3},
                       BadCase{"size_with_space", "--data-dir @ASSETS --face @FACE --text hi --out @OUT --size '64 x48'", 2}),
     [](const auto& p) { return std::string(p.param.name); });
+
+// Outputs are checked before the slow start: a path that cannot be written fails at once, with
+// the option, the path and the reason, exit 5, before the speech data, the face or EGL are
+// touched. Each case also points --data-dir and --face at nothing (exit 3 if they were read
+// first), and stderr must be the one error line: no "render: face" start-up line, no "egl:".
+// Nothing is left behind and an existing output is not truncated.
+struct EarlyCase {
+  const char* name;
+  const char* args;   ///< @DIR: a scratch folder holding `file` ("keep me") and `folder/`
+  const char* error;  ///< the whole of stderr
+};
+
+void PrintTo(const EarlyCase& c, std::ostream* os) { *os << c.name; }
+
+class RenderOutputsFirst : public ::testing::TestWithParam<EarlyCase> {};
+
+TEST_P(RenderOutputsFirst, FailFastNamingThePath) {
+  const EarlyCase& c = GetParam();
+  const fs::path dir = scratch() / ("early_" + std::string(c.name));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "folder");
+  std::ofstream(dir / "file") << "keep me";
+  const auto expand = [&](std::string s) {
+    for (std::size_t p; (p = s.find("@DIR")) != std::string::npos;) s.replace(p, 4, dir.string());
+    return s;
+  };
+  const fs::path log = dir.parent_path() / ("early_" + std::string(c.name) + ".log");
+  EXPECT_EQ(run("render --data-dir /nonexistent --face /nonexistent --text hi " + expand(c.args), log.string()), 5);
+  EXPECT_EQ(slurp(log.string() + ".err"), expand(c.error));
+  std::vector<std::string> left;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) left.push_back(e.path().filename().string());
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{"file", "folder"})) << "something was made or removed";
+  EXPECT_EQ(slurp(dir / "file"), "keep me");
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, RenderOutputsFirst,
+    ::testing::Values(
+        EarlyCase{"out_in_missing_folder", "--out @DIR/no/such/x.y4m",
+                  "talkface render: --out @DIR/no/such/x.y4m: cannot create: folder @DIR/no/such does not exist\n"},
+        EarlyCase{"out_is_a_folder", "--out @DIR/folder",
+                  "talkface render: --out @DIR/folder: cannot write: it is a folder\n"},
+        EarlyCase{"out_under_a_file", "--out @DIR/file/x.y4m",
+                  "talkface render: --out @DIR/file/x.y4m: cannot create: Not a directory\n"},
+        EarlyCase{"sheet_in_missing_folder", "--out @DIR/file --contact-sheet @DIR/no/s.png",
+                  "talkface render: --contact-sheet @DIR/no/s.png: cannot create: folder @DIR/no does not exist\n"},
+        EarlyCase{"png_dir_under_a_file", "--out @DIR/v.y4m --png-dir @DIR/file/frames",
+                  "talkface render: --png-dir @DIR/file/frames: cannot create: Not a directory\n"},
+        EarlyCase{"png_dir_is_a_file", "--out @DIR/v.y4m --png-dir @DIR/file",
+                  "talkface render: --png-dir @DIR/file: cannot write into: it is not a folder\n"}),
+    [](const auto& p) { return std::string(p.param.name); });
+
+// Outputs that can be made pass the check and are not made by it: a face that fails to load
+// (exit 3) leaves no empty video, contact sheet or frame folder behind.
+TEST(RenderOutputsFirst, LaterFailureLeavesNoEmptyOutputs) {
+  const fs::path dir = scratch() / "early_later_failure";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path log = scratch() / "early_later_failure.log";
+  EXPECT_EQ(run("render --data-dir '" + assets() + "' --face /nonexistent --text hi --out '" + (dir / "v.y4m").string() +
+                    "' --contact-sheet '" + (dir / "s.png").string() + "' --png-dir '" + (dir / "frames").string() + "'",
+                log.string()),
+            3);
+  EXPECT_NE(slurp(log.string() + ".err").find("face /nonexistent"), std::string::npos) << slurp(log.string() + ".err");
+  EXPECT_TRUE(fs::is_empty(dir)) << "an output was left behind";
+}
 
 // --size: one parser for render and run (tests/app/frame_size_test.cpp has the forms); render
 // says the reason with the option and the text.
