@@ -1,5 +1,7 @@
-// Lexicon::from_bytes on any bytes (a corrupt or truncated lexicon.bin); when it accepts them,
-// every word can be looked up and every pronunciation read without leaving the buffer.
+// Lexicon::view on any bytes, searched in place as the app searches a mapped lexicon.bin (a
+// corrupt or truncated one); when it accepts them, every word can be looked up and every
+// pronunciation read without leaving the buffer.
+#include <span>
 #include <string>
 #include <vector>
 
@@ -8,7 +10,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using talkface::core::Lexicon;
-  auto r = Lexicon::from_bytes(std::vector<std::uint8_t>(data, data + size), "fuzz.bin");
+  auto r = Lexicon::view(std::span(data, size), "fuzz.bin");
   if (!r) {
     TALKFACE_FUZZ_CHECK(!r.error().message.empty());
     return 0;

@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <iterator>
+#include <span>
 #include <string>
 
 #include "talkface/core/text/cmudict_reader.hpp"
@@ -96,6 +98,29 @@ TEST(LexiconTest, CompileRoundTrip) {
   EXPECT_EQ(joined(beta[0]), "B EY");
   EXPECT_EQ(joined(beta[1]), "B IY");
   EXPECT_EQ(joined(lex.value().lookup("alpha")[1]), "AA");
+}
+
+// A view searches the caller's bytes in place (here at an odd address, as a mapping of a file
+// inside a bigger one could be), survives a move of the Lexicon, and is checked as from_bytes is.
+TEST(LexiconTest, ViewSearchesTheCallersBytesInPlace) {
+  const auto compiled = Lexicon::compile({{"alpha", {{Phoneme::AE, Phoneme::L}}},
+                                          {"beta", {{Phoneme::B, Phoneme::EY}}}});
+  std::vector<std::uint8_t> buffer(compiled.size() + 1);
+  std::copy(compiled.begin(), compiled.end(), buffer.begin() + 1);
+  const std::span<const std::uint8_t> bytes = std::span(buffer).subspan(1);
+  auto r = Lexicon::view(bytes, "mapped.bin");
+  ASSERT_TRUE(r) << r.error().message;
+  const Lexicon lex = std::move(r).value();
+  const Pronunciation beta = lex.first("Beta");
+  EXPECT_EQ(joined(beta), "B EY");
+  const auto* first_phone = reinterpret_cast<const std::uint8_t*>(beta.data());
+  EXPECT_TRUE(first_phone >= bytes.data() && first_phone < bytes.data() + bytes.size())
+      << "the pronunciation points into the caller's bytes, not a copy";
+  buffer[1] = 'X';
+  auto bad = Lexicon::view(std::span(buffer).subspan(1), "mapped.bin");
+  ASSERT_FALSE(bad);
+  EXPECT_NE(bad.error().message.find("mapped.bin: corrupt lexicon: bad magic"), std::string::npos)
+      << bad.error().message;
 }
 
 // Every kind of damage gives an error that names the file and says what is wrong.

@@ -40,6 +40,16 @@ Error bad(std::string_view name, const std::string& why) {
 }  // namespace
 
 Result<Lexicon> Lexicon::from_bytes(std::vector<std::uint8_t> bytes, std::string_view name) {
+  const std::span<const std::uint8_t> view_of(bytes);
+  return check(std::move(bytes), view_of, name);  // a moved vector keeps its buffer
+}
+
+Result<Lexicon> Lexicon::view(std::span<const std::uint8_t> bytes, std::string_view name) {
+  return check({}, bytes, name);
+}
+
+Result<Lexicon> Lexicon::check(std::vector<std::uint8_t> owned, std::span<const std::uint8_t> bytes,
+                               std::string_view name) {
   if (bytes.size() < kHeaderWords * 4) return bad(name, "file too short for its header");
   if (std::memcmp(bytes.data(), kMagic, 4) != 0)
     return bad(name, "bad magic (not a talkface lexicon)");
@@ -85,7 +95,8 @@ Result<Lexicon> Lexicon::from_bytes(std::vector<std::uint8_t> bytes, std::string
     return bad(name, "phone offsets out of order or out of range");
   for (std::uint64_t i = 0; i < f; ++i)
     if (p[lex.phones_at_ + i] >= kPhonemeCount) return bad(name, "phone byte out of range");
-  lex.bytes_ = std::move(bytes);
+  lex.owned_ = std::move(owned);
+  lex.bytes_ = bytes;
   for (std::size_t i = 1; i < w; ++i)
     if (!(lex.word_at(i - 1) < lex.word_at(i))) return bad(name, "words not sorted or not unique");
   return lex;

@@ -1,7 +1,8 @@
 #pragma once
 /// \file lexicon.hpp
 /// The pronunciation lexicon: CMUdict compiled at build time (tools/lexicon_compile) into a
-/// compact, sorted binary form that loads with one read and is searched in place.
+/// compact, sorted binary form that is checked once and searched in place: the app maps the
+/// file (platform::MappedFile) and hands the bytes to Lexicon::view, so nothing is copied.
 ///
 /// Binary layout (all integers little-endian u32, arrays packed, no padding):
 ///   magic "TFLX", version (1), word_count W, pron_count P, string_bytes S, phone_bytes F
@@ -30,8 +31,14 @@ class Lexicon {
  public:
   static constexpr std::uint32_t kVersion = 1;
 
-  /// Validates and adopts compiled lexicon bytes. `name` (the file's path) labels errors.
+  /// Validates and adopts compiled lexicon bytes (tests, fuzzers, tools). `name` (the file's
+  /// path) labels errors: "NAME: corrupt lexicon: REASON".
   static Result<Lexicon> from_bytes(std::vector<std::uint8_t> bytes, std::string_view name);
+
+  /// Validates lexicon bytes and searches them in place, without copying: `bytes` (typically a
+  /// read-only mapping of lexicon.bin) are owned by the caller and must outlive the Lexicon and
+  /// every move of it. Any alignment. The checks are those of from_bytes.
+  static Result<Lexicon> view(std::span<const std::uint8_t> bytes, std::string_view name);
 
   /// Serialises (word, pronunciations) entries into the binary form. Entries need not be
   /// sorted; words are lower-cased; a word given twice keeps the variants of both in order.
@@ -52,11 +59,14 @@ class Lexicon {
 
  private:
   Lexicon() = default;
+  static Result<Lexicon> check(std::vector<std::uint8_t> owned, std::span<const std::uint8_t> bytes,
+                               std::string_view name);
   long find(std::string_view word) const;  // index of the word, or -1
   std::string_view word_at(std::size_t i) const;
   Pronunciation pron_at(std::size_t p) const;
 
-  std::vector<std::uint8_t> bytes_;
+  std::vector<std::uint8_t> owned_;      // from_bytes: the adopted bytes; empty for a view
+  std::span<const std::uint8_t> bytes_;  // the lexicon, in owned_ or the caller's memory
   std::uint32_t word_count_ = 0;
   std::uint32_t pron_count_ = 0;
   std::size_t word_offset_at_ = 0;  // byte positions of the arrays inside bytes_
