@@ -9,9 +9,10 @@ target_compile_definitions(render_bench PRIVATE TALKFACE_BUILD_ASSETS_DIR="${PRO
 add_dependencies(render_bench talkface_lexicon talkface_lts_assets talkface_default_face)
 talkface_warnings(render_bench)
 
-# text_bench: lexicon load, normalisation, text -> track for a 200-character sentence.
+# text_bench: lexicon load, both data files mapped (platform_io) against read, normalisation,
+# text -> track for a 200-character sentence.
 add_executable(text_bench text_bench.cpp)
-target_link_libraries(text_bench PRIVATE talkface::core benchmark::benchmark)
+target_link_libraries(text_bench PRIVATE talkface::core talkface::platform_io benchmark::benchmark)
 target_compile_definitions(text_bench PRIVATE TALKFACE_BUILD_ASSETS_DIR="${PROJECT_BINARY_DIR}/assets")
 add_dependencies(text_bench talkface_lexicon talkface_lts_assets)
 talkface_warnings(text_bench)

@@ -1,10 +1,13 @@
-// text_bench: the text half of the pipeline. Lexicon load (from memory and from the file), text
-// normalisation, and text → track for a 200-character sentence (target ≤ 200 µs here).
+// text_bench: the text half of the pipeline. Lexicon load (from memory and from the file), the
+// app's load of both data files (mapped and searched in place, against read into the heap),
+// text normalisation, and text → track for a 200-character sentence (target ≤ 200 µs here).
 #include <benchmark/benchmark.h>
 
 #include <fstream>
 #include <string>
 
+#include "io/file_io.hpp"
+#include "io/mapped_file.hpp"
 #include "talkface/core/text/letter_to_sound.hpp"
 #include "talkface/core/text/lexicon.hpp"
 #include "talkface/core/text/phonemizer.hpp"
@@ -59,6 +62,49 @@ void BM_LexiconLoadFromFile(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_LexiconLoadFromFile)->Unit(benchmark::kMillisecond);
+
+// Loads lexicon.bin and lts.bin once per iteration with `load(path)` (bytes, or a mapping),
+// then checks both: `lexicon(bytes)` and `model(bytes)` build the two from what load returned.
+template <class Load, class MakeLexicon, class MakeModel>
+void load_both(benchmark::State& state, Load load, MakeLexicon lexicon, MakeModel model) {
+  for (auto _ : state) {
+    auto lex_data = load(kAssets + "/lexicon.bin");
+    auto lts_data = load(kAssets + "/lts.bin");
+    if (!lex_data || !lts_data) {
+      state.SkipWithError("assets missing: build talkface_lexicon and talkface_lts_assets");
+      return;
+    }
+    auto lex = lexicon(lex_data.value());
+    auto lts_model = model(lts_data.value());
+    if (!lex || !lts_model) {
+      state.SkipWithError("data files rejected");
+      return;
+    }
+    benchmark::DoNotOptimize(&lex.value());
+    benchmark::DoNotOptimize(&lts_model.value());
+  }
+}
+
+// What SpeechPipeline::load does: map lexicon.bin and lts.bin, check both once, search in place
+// (goal: both in 5 ms or less). Every iteration maps afresh, so the page faults are counted.
+void BM_LoadBothMapped(benchmark::State& state) {
+  using talkface::platform::MappedFile;
+  load_both(
+      state, [](const std::string& path) { return MappedFile::open(path); },
+      [](const MappedFile& f) { return Lexicon::view(f.bytes(), "lexicon.bin"); },
+      [](const MappedFile& f) { return LetterToSound::view(f.bytes(), "lts.bin"); });
+}
+BENCHMARK(BM_LoadBothMapped)->Unit(benchmark::kMillisecond);
+
+// The same two files read whole into the heap first (the way before mapping), same checks.
+void BM_LoadBothRead(benchmark::State& state) {
+  using Bytes = std::vector<std::uint8_t>;
+  load_both(
+      state, [](const std::string& path) { return talkface::platform::read_file(path); },
+      [](Bytes& b) { return Lexicon::from_bytes(std::move(b), "lexicon.bin"); },
+      [](Bytes& b) { return LetterToSound::from_bytes(std::move(b), "lts.bin"); });
+}
+BENCHMARK(BM_LoadBothRead)->Unit(benchmark::kMillisecond);
 
 void BM_LexiconLookup(benchmark::State& state) {
   const Lexicon& lex = lexicon();

@@ -1,22 +1,24 @@
 #include "speech_pipeline.hpp"
 
-#include "io/file_io.hpp"
+#include "io/mapped_file.hpp"
 
 namespace talkface::app {
 
 core::Result<SpeechPipeline> SpeechPipeline::load(const std::string& data_dir) {
   SpeechPipeline p;
   const std::string lex_path = data_dir + "/lexicon.bin";
-  auto lex_bytes = platform::read_file(lex_path);
-  if (!lex_bytes) return core::Error{"lexicon: " + lex_bytes.error().message};
-  auto lex = core::Lexicon::from_bytes(std::move(lex_bytes).value(), lex_path);
+  auto lex_file = platform::MappedFile::open(lex_path);
+  if (!lex_file) return core::Error{"lexicon: " + lex_file.error().message};
+  p.lexicon_file_ = std::move(lex_file).value();
+  auto lex = core::Lexicon::view(p.lexicon_file_.bytes(), lex_path);
   if (!lex) return core::Error{"lexicon: " + lex.error().message};
   p.lexicon_ = std::make_unique<core::Lexicon>(std::move(lex).value());
 
   const std::string lts_path = data_dir + "/lts.bin";
-  auto lts_bytes = platform::read_file(lts_path);
-  if (!lts_bytes) return core::Error{"letter-to-sound model: " + lts_bytes.error().message};
-  auto lts = core::LetterToSound::from_bytes(std::move(lts_bytes).value(), lts_path);
+  auto lts_file = platform::MappedFile::open(lts_path);
+  if (!lts_file) return core::Error{"letter-to-sound model: " + lts_file.error().message};
+  p.lts_file_ = std::move(lts_file).value();
+  auto lts = core::LetterToSound::view(p.lts_file_.bytes(), lts_path);
   if (!lts) return core::Error{"letter-to-sound model: " + lts.error().message};
   p.lts_ = std::make_unique<core::LetterToSound>(std::move(lts).value());
   return p;

@@ -1,13 +1,15 @@
 #pragma once
 /// \file speech_pipeline.hpp
 /// Text to track, as every subcommand does it: the lexicon and the letter-to-sound model loaded
-/// once from the data folder, then normalise → phonemize → time → track per utterance.
+/// once from the data folder (mapped read-only, searched in place), then normalise → phonemize →
+/// time → track per utterance.
 
 #include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 
+#include "io/mapped_file.hpp"
 #include "talkface/core/result.hpp"
 #include "talkface/core/text/letter_to_sound.hpp"
 #include "talkface/core/text/lexicon.hpp"
@@ -28,7 +30,7 @@ struct SpokenText {
 
 class SpeechPipeline {
  public:
-  /// Loads DATA/lexicon.bin and DATA/lts.bin. Errors name the file and the reason.
+  /// Maps and checks DATA/lexicon.bin and DATA/lts.bin. Errors name the file and the reason.
   static core::Result<SpeechPipeline> load(const std::string& data_dir);
 
   /// Text to track. Never fails: odd text gives a track of rest.
@@ -38,6 +40,9 @@ class SpeechPipeline {
   const core::Lexicon& lexicon() const { return *lexicon_; }
 
  private:
+  // The mappings are declared first so that they outlive the views into them.
+  platform::MappedFile lexicon_file_;
+  platform::MappedFile lts_file_;
   std::unique_ptr<core::Lexicon> lexicon_;
   std::unique_ptr<core::LetterToSound> lts_;
 };

@@ -1,5 +1,7 @@
-// LetterToSound::from_bytes on any bytes (a corrupt lts.bin); when it accepts them, pronounce()
-// runs on a few words, including long and odd ones, and gives valid phonemes.
+// LetterToSound::view on any bytes, searched in place as the app searches a mapped lts.bin (a
+// corrupt one); when it accepts them, pronounce() runs on a few words, including long and odd
+// ones, and gives valid phonemes.
+#include <span>
 #include <string>
 #include <vector>
 
@@ -8,7 +10,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using talkface::core::LetterToSound;
-  auto r = LetterToSound::from_bytes(std::vector<std::uint8_t>(data, data + size), "fuzz.bin");
+  auto r = LetterToSound::view(std::span(data, size), "fuzz.bin");
   if (!r) {
     TALKFACE_FUZZ_CHECK(!r.error().message.empty());
     return 0;

@@ -125,4 +125,4 @@ with tempfile.TemporaryDirectory() as tmp:
     else:
         print("no release build tools under", tools, "- lexicon/lts seeds not remade", file=sys.stderr)
 put("lexicon", "header-only", b"TFLX" + struct.pack("<5I", 1, 0, 0, 0, 0) + struct.pack("<3I", 0, 0, 0))
-put("lts", "magic-only", b"TFLTSMDL" + struct.pack("<I", 1))
+put("lts", "magic-only", b"TFLTSMDL" + struct.pack("<I", 2))

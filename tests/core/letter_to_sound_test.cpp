@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstring>
 #include <cstdio>
 #include <fstream>
 #include <functional>
@@ -63,9 +64,39 @@ std::size_t edit_distance(const std::vector<Phoneme>& a, const std::vector<Phone
 void put32(std::vector<std::uint8_t>& b, std::size_t at, std::uint32_t v) {
   for (int i = 0; i < 4; ++i) b[at + i] = static_cast<std::uint8_t>(v >> (8 * i));
 }
-void reseal(std::vector<std::uint8_t>& b) {  // a valid checksum over damaged contents
-  put32(b, b.size() - 4, lts_format::fnv1a32(b.data(), b.size() - 4));
+void put16(std::vector<std::uint8_t>& b, std::size_t at, std::uint16_t v) {
+  b[at] = static_cast<std::uint8_t>(v);
+  b[at + 1] = static_cast<std::uint8_t>(v >> 8);
 }
+void reseal(std::vector<std::uint8_t>& b) {  // a valid checksum over damaged contents
+  put32(b, b.size() - 4, lts_format::checksum(b.data(), b.size() - 4));
+}
+
+// Where node i's record starts, and the record itself (lts_model_format.hpp).
+std::size_t node_at(const std::vector<std::uint8_t>& b, std::uint32_t i) {
+  std::uint32_t g = 0;
+  std::memcpy(&g, b.data() + 16, 4);
+  return lts_format::nodes_offset(g) + sizeof(lts_format::NodeRecord) * i;
+}
+lts_format::NodeRecord node(const std::vector<std::uint8_t>& b, std::uint32_t i) {
+  lts_format::NodeRecord n;
+  std::memcpy(&n, b.data() + node_at(b, i), sizeof n);
+  return n;
+}
+std::uint32_t node_count(const std::vector<std::uint8_t>& b) {
+  std::uint32_t n = 0;
+  std::memcpy(&n, b.data() + 20, 4);
+  return n;
+}
+// The first node past the unigrams (depth 2 or more) with children, or without.
+std::uint32_t first_deep_node(const std::vector<std::uint8_t>& b, bool with_children) {
+  const auto root = node(b, 0);
+  for (std::uint32_t i = root.child_begin + root.child_count; i < node_count(b); ++i)
+    if ((node(b, i).child_count != 0) == with_children) return i;
+  return 0;
+}
+// Offsets of the fields inside a node record.
+constexpr std::size_t kChildBegin = 0, kLink = 4, kToken = 8, kChildCount = 14;
 
 // Each case damages a good model; the loader must refuse it with a message naming the file
 // and containing the reason.
@@ -80,6 +111,7 @@ const std::vector<CorruptCase> kCorrupt{
     {"half a header", [](auto& b) { b.resize(20); }, "truncated header"},
     {"bad magic", [](auto& b) { b[0] = 'X'; }, "bad magic"},
     {"future version", [](auto& b) { put32(b, 8, 99); }, "unsupported version"},
+    {"the unmapped version 1", [](auto& b) { put32(b, 8, 1); }, "unsupported version 1"},
     {"order zero", [](auto& b) { put32(b, 12, 0); }, "order out of range"},
     {"truncated body", [](auto& b) { b.resize(b.size() - 1000); }, "does not match its header"},
     {"trailing bytes", [](auto& b) { b.push_back(0); }, "does not match its header"},
@@ -100,16 +132,50 @@ const std::vector<CorruptCase> kCorrupt{
      "graphones not sorted by their letters"},
     {"child range past the end",
      [](auto& b) {
-       put32(b, b.size() - 8, 0xFFFFFFu);
+       put16(b, node_at(b, node_count(b) - 1) + kChildCount, 5);
        reseal(b);
      },
-     "child ranges"},
+     "child ranges do not cover the nodes"},
     {"child range pointing backwards",
      [](auto& b) {
-       put32(b, b.size() - 4 - 4 * 2000, 3);
+       put32(b, node_at(b, node_count(b) - 2000) + kChildBegin, 3);
        reseal(b);
      },
-     "trie"},
+     "child ranges out of order"},
+    {"order below the depth of the trie",
+     [](auto& b) {
+       put32(b, 12, 2);
+       reseal(b);
+     },
+     "trie deeper than the model order"},
+    {"token out of range",
+     [](auto& b) {
+       put16(b, node_at(b, 3) + kToken, 0xFFFF);
+       reseal(b);
+     },
+     "trie token out of range at node 3"},
+    {"unigrams out of order",
+     [](auto& b) {
+       const auto t1 = node(b, 1).token, t2 = node(b, 2).token;
+       put16(b, node_at(b, 1) + kToken, t2);
+       put16(b, node_at(b, 2) + kToken, t1);
+       reseal(b);
+     },
+     "trie children not sorted"},
+    {"history linked to the wrong suffix",
+     [](auto& b) {
+       const std::uint32_t c = first_deep_node(b, true);
+       put32(b, node_at(b, c) + kLink, node(b, c).link + 1);
+       reseal(b);
+     },
+     "trie lacks the backoff n-gram of node"},
+    {"leaf linked forward",
+     [](auto& b) {
+       const std::uint32_t c = first_deep_node(b, false);
+       put32(b, node_at(b, c) + kLink, c + 1);
+       reseal(b);
+     },
+     "trie lacks the backoff n-gram of node"},
 };
 
 class LetterToSoundCorruptTest : public ::testing::TestWithParam<CorruptCase> {};
@@ -144,6 +210,25 @@ const std::vector<WordCase> kRegular{
     {"plimming", "P L IH M IH NG"}, {"chumped", "CH AH M P T"}, {"fleep", "F L IY P"},
     {"don't", "D OW N T"},     {"grake", "G R EY K"},      {"quist", "K W IH S T"},
 };
+
+// A view searches the caller's bytes in place, at any alignment, and reads as the adopted copy.
+TEST(LetterToSoundTest, ViewOfUnalignedBytesReadsAsTheCopy) {
+  const auto bytes = read_bytes(kAssets + "/lts.bin");
+  std::vector<std::uint8_t> shifted(bytes.size() + 1);
+  std::memcpy(shifted.data() + 1, bytes.data(), bytes.size());
+  auto copy = LetterToSound::from_bytes(bytes, "lts.bin");
+  auto view = LetterToSound::view(std::span(shifted).subspan(1), "lts.bin");
+  ASSERT_TRUE(copy.ok()) << copy.error().message;
+  ASSERT_TRUE(view.ok()) << view.error().message;
+  const LetterToSound moved = std::move(view).value();  // the bytes stay where they are
+  for (const char* w : {"blorptastic", "zorgle", "talkface", "antidisestablishmentarianism"})
+    EXPECT_EQ(names(moved.pronounce(w)), names(copy.value().pronounce(w))) << w;
+  auto damaged = shifted;
+  damaged[1 + bytes.size() / 2] ^= 0x40;
+  auto bad = LetterToSound::view(std::span(damaged).subspan(1), "view.bin");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().message, "view.bin: checksum mismatch");
+}
 
 TEST(LetterToSoundTest, RegularWords) {
   auto r = LetterToSound::from_bytes(read_bytes(kAssets + "/lts-eval.bin"), "lts-eval.bin");

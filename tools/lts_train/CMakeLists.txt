@@ -6,6 +6,7 @@ add_executable(talkface-lts-train
   dictionary.cpp
   graphone_aligner.cpp
   kneser_ney.cpp
+  model_writer.cpp
 )
 target_link_libraries(talkface-lts-train PRIVATE talkface::core Threads::Threads)
 talkface_warnings(talkface-lts-train)

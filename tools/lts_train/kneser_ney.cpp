@@ -11,8 +11,8 @@
 namespace talkface::lts_train {
 namespace {
 
-namespace fmt = core::lts_format;
-constexpr int kMax = static_cast<int>(fmt::kMaxOrder);
+namespace layout = core::lts_format;
+constexpr int kMax = static_cast<int>(layout::kMaxOrder);
 using Key = std::array<std::uint16_t, kMax>;  // unused tail positions are 0
 
 struct Entry {
@@ -46,9 +46,9 @@ std::vector<Entry> count_order(const std::vector<std::vector<std::uint16_t>>& se
   std::vector<Key> grams;
   std::vector<std::uint16_t> s;
   for (const auto& g : seqs) {
-    s.assign(1, static_cast<std::uint16_t>(fmt::kStartToken));
+    s.assign(1, static_cast<std::uint16_t>(layout::kStartToken));
     s.insert(s.end(), g.begin(), g.end());
-    s.push_back(static_cast<std::uint16_t>(fmt::kEndToken));
+    s.push_back(static_cast<std::uint16_t>(layout::kEndToken));
     for (std::size_t e = static_cast<std::size_t>(k) - 1; e < s.size(); ++e) {
       if (e == 0 && k == 1) continue;  // <s> as a unigram is added once below
       Key key{};
@@ -56,14 +56,14 @@ std::vector<Entry> count_order(const std::vector<std::vector<std::uint16_t>>& se
       grams.push_back(key);
     }
   }
-  if (k == 1) grams.push_back(Key{static_cast<std::uint16_t>(fmt::kStartToken)});
+  if (k == 1) grams.push_back(Key{static_cast<std::uint16_t>(layout::kStartToken)});
   std::sort(grams.begin(), grams.end());
   std::vector<Entry> level;
   for (const Key& g : grams) {
     if (level.empty() || level.back().t != g) level.push_back(Entry{g});
     ++level.back().raw;
   }
-  if (k == 1) level[find(level, Key{static_cast<std::uint16_t>(fmt::kStartToken)})].raw =
+  if (k == 1) level[find(level, Key{static_cast<std::uint16_t>(layout::kStartToken)})].raw =
       static_cast<std::uint32_t>(seqs.size());
   return level;
 }
@@ -84,9 +84,9 @@ std::array<double, 4> discounts(const std::vector<Entry>& level) {
 }
 
 std::uint16_t to_cost(double p, double scale) {
-  if (!(p > 0.0)) return fmt::kMaxCost;
+  if (!(p > 0.0)) return layout::kMaxCost;
   double c = std::round(-std::log10(p) * scale);
-  return static_cast<std::uint16_t>(std::clamp(c, 0.0, static_cast<double>(fmt::kMaxCost)));
+  return static_cast<std::uint16_t>(std::clamp(c, 0.0, static_cast<double>(layout::kMaxCost)));
 }
 
 }  // namespace
@@ -101,11 +101,11 @@ NgramTrie train_kneser_ney(const std::vector<std::vector<std::uint16_t>>& seqs,
   // Continuation counts: how many distinct graphones precede an n-gram. N-grams that begin
   // with <s> have no left context and keep their raw counts.
   for (int k = 1; k <= n; ++k)
-    for (Entry& e : lv[k]) e.cnt = (k == n || e.t[0] == fmt::kStartToken) ? e.raw : 0;
+    for (Entry& e : lv[k]) e.cnt = (k == n || e.t[0] == layout::kStartToken) ? e.raw : 0;
   for (int k = 1; k < n; ++k)
     for (const Entry& e : lv[k + 1])
-      if (e.t[0] != fmt::kStartToken) ++lv[k][find(lv[k], shifted(e.t, k + 1))].cnt;
-  lv[1][find(lv[1], Key{static_cast<std::uint16_t>(fmt::kStartToken)})].cnt = 0;
+      if (e.t[0] != layout::kStartToken) ++lv[k][find(lv[k], shifted(e.t, k + 1))].cnt;
+  lv[1][find(lv[1], Key{static_cast<std::uint16_t>(layout::kStartToken)})].cnt = 0;
 
   // Interpolated probabilities, order by order.
   for (int k = 1; k <= n; ++k) {
@@ -131,7 +131,7 @@ NgramTrie train_kneser_ney(const std::vector<std::vector<std::uint16_t>>& seqs,
       b = e;
     }
   }
-  lv[1][find(lv[1], Key{static_cast<std::uint16_t>(fmt::kStartToken)})].prob = 0.0;
+  lv[1][find(lv[1], Key{static_cast<std::uint16_t>(layout::kStartToken)})].prob = 0.0;
 
   // Count pruning with non-decreasing thresholds, so that every kept n-gram keeps its prefix
   // (its history node) and its suffix (its backoff target).

@@ -7,6 +7,7 @@
 /// --exclude-heldout leaves out the 5% held-out words (dictionary.hpp: is_heldout) and writes
 /// them with every reference pronunciation, one "word PH PH ..." line per pronunciation.
 
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -18,7 +19,7 @@
 #include "dictionary.hpp"
 #include "graphone_aligner.hpp"
 #include "kneser_ney.hpp"
-#include "talkface/core/text/lts_model_format.hpp"
+#include "model_writer.hpp"
 #include "talkface/core/text/phoneme.hpp"
 
 namespace talkface::lts_train {
@@ -87,14 +88,6 @@ Options parse(int argc, char** argv) {
   return o;
 }
 
-void put32(std::vector<std::uint8_t>& b, std::uint32_t v) {
-  for (int i = 0; i < 4; ++i) b.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
-}
-void put16(std::vector<std::uint8_t>& b, std::uint16_t v) {
-  b.push_back(static_cast<std::uint8_t>(v));
-  b.push_back(static_cast<std::uint8_t>(v >> 8));
-}
-
 void write_file(const std::string& path, const std::vector<std::uint8_t>& bytes) {
   std::ofstream f(path, std::ios::binary | std::ios::trunc);
   f.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
@@ -152,25 +145,13 @@ int run(const Options& o) {
   std::fprintf(stderr, "lts_train: %zu graphones, %zu pairs without alignment, aligned in %.1f s\n",
                ids.size(), failed, std::chrono::duration<double>(t1 - t0).count());
   const NgramTrie trie = train_kneser_ney(usable(), next_id, o.ngram);
-  namespace fmt = core::lts_format;
-  std::vector<std::uint8_t> b(fmt::kMagic, fmt::kMagic + 8);
-  const auto nodes = static_cast<std::uint32_t>(trie.token.size());
-  put32(b, fmt::kVersion);
-  put32(b, static_cast<std::uint32_t>(o.ngram.order));
-  put32(b, next_id);
-  put32(b, nodes);
-  put32(b, static_cast<std::uint32_t>(o.ngram.cost_scale));
-  put32(b, 0);
-  for (int i = 0; i < 8; ++i) b.push_back(0);  // ids 0 and 1 carry no letters or phones
+  std::vector<std::array<std::uint8_t, 4>> rows;
   for (const auto& [k, id] : ids) {
-    Graphone g = Graphone::from_key(k);
-    b.insert(b.end(), {g.letter1, g.letter2, g.phone1, g.phone2});
+    const Graphone g = Graphone::from_key(k);
+    rows.push_back({g.letter1, g.letter2, g.phone1, g.phone2});
   }
-  for (auto v : trie.token) put16(b, v);
-  for (auto v : trie.cost) put16(b, v);
-  for (auto v : trie.backoff) put16(b, v);
-  for (auto v : trie.child_begin) put32(b, v);
-  put32(b, fmt::fnv1a32(b.data(), b.size()));
+  const auto b = write_model(o.ngram.order, o.ngram.cost_scale, rows, trie);
+  const auto nodes = static_cast<std::uint32_t>(trie.token.size());
   write_file(o.out, b);
   if (o.exclude_heldout) {
     std::ofstream f(o.heldout_out, std::ios::trunc);

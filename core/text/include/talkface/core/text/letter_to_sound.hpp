@@ -1,7 +1,8 @@
 #pragma once
 /// \file letter_to_sound.hpp
 /// Letter-to-sound rules for words that are not in the dictionary: a model trained at build
-/// time from CMUdict (tools/lts_train) and loaded from its compact binary form.
+/// time from CMUdict (tools/lts_train). Its file is laid out as the decoder searches it
+/// (lts_model_format.hpp), so loading is checking the bytes once and searching them in place.
 
 #include <cstdint>
 #include <memory>
@@ -17,9 +18,14 @@ namespace talkface::core {
 /// A trained letter-to-sound model. Immutable after load; safe to share between threads.
 class LetterToSound {
  public:
-  /// Parses a model written by tools/lts_train. `name` (a file name) only labels errors.
-  /// Takes ownership of the bytes.
+  /// Checks a model written by tools/lts_train and adopts the bytes (tests, fuzzers, tools).
+  /// `name` (a file name) only labels errors: "NAME: REASON".
   static Result<LetterToSound> from_bytes(std::vector<std::uint8_t> bytes, std::string_view name);
+
+  /// Checks a model and searches it in place, without copying: `bytes` (typically a read-only
+  /// mapping of lts.bin, platform::MappedFile) are owned by the caller and must outlive the
+  /// model and every move of it. Any alignment. The checks are those of from_bytes.
+  static Result<LetterToSound> view(std::span<const std::uint8_t> bytes, std::string_view name);
 
   /// The phonemes of a word of lower-case letters a-z and apostrophes; other characters are
   /// ignored. Empty for a word with no letters.
@@ -32,6 +38,9 @@ class LetterToSound {
  private:
   struct Model;
   explicit LetterToSound(std::unique_ptr<Model> model);
+  // The checks of from_bytes and view; `owned` is empty for a view, else it holds `bytes`.
+  static Result<LetterToSound> check(std::vector<std::uint8_t> owned,
+                                     std::span<const std::uint8_t> bytes, std::string_view name);
   std::unique_ptr<Model> model_;
 };
 
