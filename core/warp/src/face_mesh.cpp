@@ -126,119 +126,174 @@ RectF mouth_region(const FaceModel& face, const GridSettings& grid) {
 
 Result<FaceMesh> build_face_mesh(const FaceModel& face) { return build_face_mesh(face, face.grid); }
 
-Result<FaceMesh> build_face_mesh(const FaceModel& face, const GridSettings& g) {
+namespace {
+
+// The steps of build_face_mesh, in its order (the order fixes the node and triangle numbering).
+
+Status check_grid(const FaceModel& face, const GridSettings& g) {
   if (face.keys.empty()) return Error{"face mesh: face '" + face.name + "' has no keys"};
   if (g.face_cols < 1 || g.face_rows < 1 || g.mouth_cols < 1 || g.mouth_rows < 1)
     return Error{"face mesh: cell counts must be positive (face " + std::to_string(g.face_cols) +
                  "x" + std::to_string(g.face_rows) + ", mouth " + std::to_string(g.mouth_cols) +
                  "x" + std::to_string(g.mouth_rows) + ")"};
-  FaceMesh mesh;
-  mesh.width = face.width();
-  mesh.height = face.height();
-  const RectF R = mouth_region(face, g);
-  mesh.mouth = R;
-  const float cw = (R.x1 - R.x0) / static_cast<float>(g.mouth_cols);
-  const float ch = (R.y1 - R.y0) / static_cast<float>(g.mouth_rows);
-  if (!(cw >= 1.0f && ch >= 1.0f))
-    return Error{"face mesh: mouth region " + std::to_string(R.x1 - R.x0) + "x" +
-                 std::to_string(R.y1 - R.y0) + " px is too small for " +
-                 std::to_string(g.mouth_cols) + "x" + std::to_string(g.mouth_rows) + " cells"};
-  const std::size_t total = std::size_t(g.face_cols + 1) * std::size_t(g.face_rows + 1) +
-                            std::size_t(g.mouth_cols + 1) * std::size_t(g.mouth_rows + 1);
-  if (total > 65535) return Error{"face mesh: more than 65535 nodes"};
+  return {};
+}
 
-  std::vector<float> xs(g.face_cols + 1), ys(g.face_rows + 1);
+// The mouth grid over R: cols x rows cells of cw x ch px, nodes numbered row-major from begin.
+struct MouthCells {
+  RectF r;
+  int cols = 0, rows = 0;
+  float cw = 0, ch = 0;
+  int begin = 0;
+  MouthCells(RectF region, const GridSettings& g)
+      : r(region),
+        cols(g.mouth_cols),
+        rows(g.mouth_rows),
+        cw((region.x1 - region.x0) / static_cast<float>(g.mouth_cols)),
+        ch((region.y1 - region.y0) / static_cast<float>(g.mouth_rows)) {}
+  std::uint16_t id(int i, int j) const {
+    return static_cast<std::uint16_t>(begin + j * (cols + 1) + i);
+  }
+  int node_count() const { return (cols + 1) * (rows + 1); }
+};
+
+Status check_mouth_cells(const MouthCells& m, const GridSettings& g) {
+  if (!(m.cw >= 1.0f && m.ch >= 1.0f))
+    return Error{"face mesh: mouth region " + std::to_string(m.r.x1 - m.r.x0) + "x" +
+                 std::to_string(m.r.y1 - m.r.y0) + " px is too small for " +
+                 std::to_string(m.cols) + "x" + std::to_string(m.rows) + " cells"};
+  const std::size_t total =
+      std::size_t(g.face_cols + 1) * std::size_t(g.face_rows + 1) + std::size_t(m.node_count());
+  if (total > 65535) return Error{"face mesh: more than 65535 nodes"};
+  return {};
+}
+
+// The face grid's lines and the block U = cells [i0, i1) x [j0, j1) removed around R.
+struct FaceGrid {
+  std::vector<float> xs, ys;
+  int i0 = 0, i1 = 0, j0 = 0, j1 = 0;
+  bool in_hole(int i, int j) const { return i >= i0 && i < i1 && j >= j0 && j < j1; }
+  RectF hole() const {
+    return {xs[std::size_t(i0)], ys[std::size_t(j0)], xs[std::size_t(i1)], ys[std::size_t(j1)]};
+  }
+};
+
+// U: whole face cells, R strictly inside with at least a mouth cell of clearance (or the image
+// border), so that the frame's triangles are not slivers.
+FaceGrid plan_face_grid(const FaceMesh& mesh, const GridSettings& g, const MouthCells& m) {
+  FaceGrid f;
+  f.xs.resize(std::size_t(g.face_cols + 1));
+  f.ys.resize(std::size_t(g.face_rows + 1));
   for (int i = 0; i <= g.face_cols; ++i)
-    xs[i] =
+    f.xs[std::size_t(i)] =
         static_cast<float>(mesh.width) * static_cast<float>(i) / static_cast<float>(g.face_cols);
   for (int j = 0; j <= g.face_rows; ++j)
-    ys[j] =
+    f.ys[std::size_t(j)] =
         static_cast<float>(mesh.height) * static_cast<float>(j) / static_cast<float>(g.face_rows);
-  // The block U: whole face cells, R strictly inside with at least a mouth cell of clearance
-  // (or the image border), so that the frame's triangles are not slivers.
-  const float clear = std::max(cw, ch);
-  int i0 = 0, i1 = g.face_cols, j0 = 0, j1 = g.face_rows;
+  const float clear = std::max(m.cw, m.ch);
+  const RectF& R = m.r;
+  f.i1 = g.face_cols;
+  f.j1 = g.face_rows;
   for (int i = 0; i <= g.face_cols; ++i)
-    if (xs[i] <= R.x0 - clear) i0 = i;
+    if (f.xs[std::size_t(i)] <= R.x0 - clear) f.i0 = i;
   for (int i = g.face_cols; i >= 0; --i)
-    if (xs[i] >= R.x1 + clear) i1 = i;
+    if (f.xs[std::size_t(i)] >= R.x1 + clear) f.i1 = i;
   for (int j = 0; j <= g.face_rows; ++j)
-    if (ys[j] <= R.y0 - clear) j0 = j;
+    if (f.ys[std::size_t(j)] <= R.y0 - clear) f.j0 = j;
   for (int j = g.face_rows; j >= 0; --j)
-    if (ys[j] >= R.y1 + clear) j1 = j;
-  mesh.face_hole = {xs[i0], ys[j0], xs[i1], ys[j1]};
+    if (f.ys[std::size_t(j)] >= R.y1 + clear) f.j1 = j;
+  return f;
+}
 
-  Builder b{mesh, {}};
-  auto face_node = [&](int i, int j) {
-    auto it = b.face_index.find({i, j});
-    if (it != b.face_index.end()) return it->second;
-    const std::uint16_t n = b.add({xs[i], ys[j]});
-    b.face_index[{i, j}] = n;
-    return n;
-  };
-  auto in_hole = [&](int i, int j) { return i >= i0 && i < i1 && j >= j0 && j < j1; };
+std::uint16_t face_node(Builder& b, const FaceGrid& f, int i, int j) {
+  auto it = b.face_index.find({i, j});
+  if (it != b.face_index.end()) return it->second;
+  const std::uint16_t n = b.add({f.xs[std::size_t(i)], f.ys[std::size_t(j)]});
+  b.face_index[{i, j}] = n;
+  return n;
+}
+
+void add_face_cells(Builder& b, const FaceGrid& f, const GridSettings& g) {
   for (int j = 0; j < g.face_rows; ++j)
     for (int i = 0; i < g.face_cols; ++i) {
-      if (in_hole(i, j)) continue;
-      const auto n00 = face_node(i, j), n10 = face_node(i + 1, j);
-      const auto n01 = face_node(i, j + 1), n11 = face_node(i + 1, j + 1);
+      if (f.in_hole(i, j)) continue;
+      const auto n00 = face_node(b, f, i, j), n10 = face_node(b, f, i + 1, j);
+      const auto n01 = face_node(b, f, i, j + 1), n11 = face_node(b, f, i + 1, j + 1);
       b.tri(n00, n10, n11, MeshRegion::Face);
       b.tri(n00, n11, n01, MeshRegion::Face);
     }
-  // U's border nodes (some exist already from the cells around U), on the sides where R is
-  // not on the image border (there U's side and R's side coincide: no trapezoid).
-  const float fw = static_cast<float>(mesh.width), fh = static_cast<float>(mesh.height);
-  const bool open_top = R.y0 > 0, open_bottom = R.y1<fh, open_left = R.x0> 0,
-             open_right = R.x1 < fw;
-  std::vector<std::uint16_t> top, bottom, left, right;
-  if (open_top)
-    for (int i = i0; i <= i1; ++i) top.push_back(face_node(i, j0));
-  if (open_bottom)
-    for (int i = i0; i <= i1; ++i) bottom.push_back(face_node(i, j1));
-  if (open_left)
-    for (int j = j0; j <= j1; ++j) left.push_back(face_node(i0, j));
-  if (open_right)
-    for (int j = j0; j <= j1; ++j) right.push_back(face_node(i1, j));
+}
 
-  mesh.mouth_node_begin = mesh.node_count();
-  const int mc = g.mouth_cols, mr = g.mouth_rows;
-  const auto plan = detail::plan_mouth_layout(face, R, mc, mr);
-  auto mouth_id = [&](int i, int j) {
-    return static_cast<std::uint16_t>(mesh.mouth_node_begin + j * (mc + 1) + i);
-  };
-  for (int j = 0; j <= mr; ++j)
-    for (int i = 0; i <= mc; ++i) {
+// The frame U \ R, side by side (top, bottom, left, right): U's nodes and R's ring nodes along
+// each side. A side of R on the image border coincides with U's: no trapezoid, no nodes.
+struct Frame {
+  std::array<bool, 4> open{};
+  std::array<std::vector<std::uint16_t>, 4> outer, inner;
+};
+
+// U's border nodes (some exist already from the cells around U) on the open sides.
+Frame frame_outer_sides(Builder& b, const FaceGrid& f, const RectF& R) {
+  const float fw = static_cast<float>(b.mesh.width), fh = static_cast<float>(b.mesh.height);
+  Frame fr;
+  fr.open = {R.y0 > 0, R.y1<fh, R.x0> 0, R.x1 < fw};
+  if (fr.open[0])
+    for (int i = f.i0; i <= f.i1; ++i) fr.outer[0].push_back(face_node(b, f, i, f.j0));
+  if (fr.open[1])
+    for (int i = f.i0; i <= f.i1; ++i) fr.outer[1].push_back(face_node(b, f, i, f.j1));
+  if (fr.open[2])
+    for (int j = f.j0; j <= f.j1; ++j) fr.outer[2].push_back(face_node(b, f, f.i0, j));
+  if (fr.open[3])
+    for (int j = f.j0; j <= f.j1; ++j) fr.outer[3].push_back(face_node(b, f, f.i1, j));
+  return fr;
+}
+
+// The mouth grid's reference nodes: the regular grid over R, or with a plan the lines through
+// the anchors' mean positions (the ring is then that of every key).
+void add_mouth_nodes(Builder& b, MouthCells& m, const detail::MouthLayoutPlan* plan) {
+  m.begin = b.mesh.node_count();
+  b.mesh.mouth_node_begin = m.begin;
+  for (int j = 0; j <= m.rows; ++j)
+    for (int i = 0; i <= m.cols; ++i) {
       // Exact ends, so that the ring sits on R whatever the rounding of the steps.
-      float x = i == mc ? R.x1 : R.x0 + cw * static_cast<float>(i);
-      float y = j == mr ? R.y1 : R.y0 + ch * static_cast<float>(j);
-      if (plan) {  // the ring (and this reference layout) follow the anchors' mean positions
+      float x = i == m.cols ? m.r.x1 : m.r.x0 + m.cw * static_cast<float>(i);
+      float y = j == m.rows ? m.r.y1 : m.r.y0 + m.ch * static_cast<float>(j);
+      if (plan) {
         x = plan->line_x[std::size_t(i)];
         y = plan->line_y[std::size_t(j)];
       }
       b.add({x, y});
     }
-  mesh.mouth_node_end = mesh.node_count();
+  b.mesh.mouth_node_end = b.mesh.node_count();
+}
 
-  // Each key's own mouth layout (mouth_layout.hpp); the rest of the mesh is shared.
+// Each key's rest positions of every node so far: the shared ones, with that key's own mouth
+// layout (mouth_layout.hpp). Empty without a plan or when the layout fails.
+std::vector<std::vector<Vec2>> key_layouts(const FaceModel& face, const FaceMesh& mesh,
+                                           const MouthCells& m,
+                                           const detail::MouthLayoutPlan* plan) {
   std::vector<std::vector<Vec2>> keys;
   std::vector<std::vector<Vec2>> mouth_layouts;
-  if (plan && detail::layout_mouth(face, R, *plan, mouth_layouts)) {
-    keys.assign(face.keys.size(), mesh.nodes);
-    for (std::size_t k = 0; k < keys.size(); ++k)
-      for (int n = 0; n < (mc + 1) * (mr + 1); ++n)
-        keys[k][std::size_t(mesh.mouth_node_begin + n)] = snap(mouth_layouts[k][std::size_t(n)]);
-  }
-  // Each cell is split along the diagonal that keeps the smaller triangle largest over the keys
-  // (a curvilinear cell near a mouth corner may be far from square).
+  if (!plan || !detail::layout_mouth(face, m.r, *plan, mouth_layouts)) return keys;
+  keys.assign(face.keys.size(), mesh.nodes);
+  for (std::size_t k = 0; k < keys.size(); ++k)
+    for (int n = 0; n < m.node_count(); ++n)
+      keys[k][std::size_t(m.begin + n)] = snap(mouth_layouts[k][std::size_t(n)]);
+  return keys;
+}
+
+// Each cell is split along the diagonal that keeps the smaller triangle largest over the keys
+// (a curvilinear cell near a mouth corner may be far from square).
+void add_mouth_cells(Builder& b, const MouthCells& m, const std::vector<std::vector<Vec2>>& keys) {
+  const FaceMesh& mesh = b.mesh;
   auto worst_area = [&](std::uint16_t p, std::uint16_t q, std::uint16_t r) {
     float mn = signed_area2(mesh.nodes[p], mesh.nodes[q], mesh.nodes[r]);
     for (const auto& kn : keys) mn = std::min(mn, signed_area2(kn[p], kn[q], kn[r]));
     return mn;
   };
-  for (int j = 0; j < mr; ++j)
-    for (int i = 0; i < mc; ++i) {
-      const auto n00 = mouth_id(i, j), n10 = mouth_id(i + 1, j), n01 = mouth_id(i, j + 1),
-                 n11 = mouth_id(i + 1, j + 1);
+  for (int j = 0; j < m.rows; ++j)
+    for (int i = 0; i < m.cols; ++i) {
+      const auto n00 = m.id(i, j), n10 = m.id(i + 1, j), n01 = m.id(i, j + 1),
+                 n11 = m.id(i + 1, j + 1);
       const float da = std::min(worst_area(n00, n11, n10), worst_area(n00, n01, n11));
       const float db = std::min(worst_area(n00, n01, n10), worst_area(n10, n01, n11));
       // (y down: (n00, n01, n11) is counter-clockwise on screen, as b.tri orders them anyway.)
@@ -250,32 +305,63 @@ Result<FaceMesh> build_face_mesh(const FaceModel& face, const GridSettings& g) {
         b.tri(n00, n11, n01, MeshRegion::Mouth);
       }
     }
-  std::vector<std::uint16_t> rtop, rbottom, rleft, rright;
-  for (int i = 0; i <= mc; ++i) rtop.push_back(mouth_id(i, 0));
-  for (int i = 0; i <= mc; ++i) rbottom.push_back(mouth_id(i, mr));
-  for (int j = 0; j <= mr; ++j) rleft.push_back(mouth_id(0, j));
-  for (int j = 0; j <= mr; ++j) rright.push_back(mouth_id(mc, j));
-  if (open_top) zip(b, top, rtop, true);
-  if (open_bottom) zip(b, bottom, rbottom, true);
-  if (open_left) zip(b, left, rleft, false);
-  if (open_right) zip(b, right, rright, false);
+}
 
-  // Keep the feature-aware layout only if every key's mesh is valid at rest (it is for faces
-  // whose points are in anatomical order); otherwise every key uses the regular grid.
-  bool valid = !keys.empty();
+// The trapezoids of the frame: U's side nodes zipped to R's ring nodes of the same side.
+void zip_frame(Builder& b, Frame& fr, const MouthCells& m) {
+  for (int i = 0; i <= m.cols; ++i) fr.inner[0].push_back(m.id(i, 0));
+  for (int i = 0; i <= m.cols; ++i) fr.inner[1].push_back(m.id(i, m.rows));
+  for (int j = 0; j <= m.rows; ++j) fr.inner[2].push_back(m.id(0, j));
+  for (int j = 0; j <= m.rows; ++j) fr.inner[3].push_back(m.id(m.cols, j));
+  for (std::size_t side = 0; side < 4; ++side)
+    if (fr.open[side]) zip(b, fr.outer[side], fr.inner[side], side < 2);
+}
+
+// The feature-aware layout is kept only if every key's mesh is valid at rest (it is for faces
+// whose points are in anatomical order); otherwise every key uses the regular grid.
+bool valid_at_rest(const FaceMesh& mesh, const std::vector<std::vector<Vec2>>& keys) {
+  if (keys.empty()) return false;
   for (const auto& kn : keys)
     for (const auto& t : mesh.triangles)
-      if (!(signed_area2(kn[t[0]], kn[t[1]], kn[t[2]]) > 0)) valid = false;
-  if (valid) {
-    mesh.key_nodes = std::move(keys);
-    const auto slots = detail::feature_slots(*plan);
-    for (int f = 0; f < kFeaturePointCount; ++f)
-      if (slots[std::size_t(f)][0] >= 0)
-        mesh.feature_nodes[std::size_t(f)] =
-            mouth_id(slots[std::size_t(f)][0], slots[std::size_t(f)][1]);
-    // The points outside the mouth grid (forehead, temples, cheeks, nose) get nodes too.
-    if (g.face_point_nodes) detail::insert_feature_point_nodes(face, mesh);
-  }
+      if (!(signed_area2(kn[t[0]], kn[t[1]], kn[t[2]]) > 0)) return false;
+  return true;
+}
+
+// Takes the key layouts, names the mouth grid's feature nodes and, if asked, inserts nodes for
+// the points outside it (forehead, temples, cheeks, nose).
+void adopt_key_layouts(const FaceModel& face, const GridSettings& g, const MouthCells& m,
+                       const detail::MouthLayoutPlan& plan, std::vector<std::vector<Vec2>> keys,
+                       FaceMesh& mesh) {
+  mesh.key_nodes = std::move(keys);
+  const auto slots = detail::feature_slots(plan);
+  for (int f = 0; f < kFeaturePointCount; ++f)
+    if (slots[std::size_t(f)][0] >= 0)
+      mesh.feature_nodes[std::size_t(f)] = m.id(slots[std::size_t(f)][0], slots[std::size_t(f)][1]);
+  if (g.face_point_nodes) detail::insert_feature_point_nodes(face, mesh);
+}
+
+}  // namespace
+
+Result<FaceMesh> build_face_mesh(const FaceModel& face, const GridSettings& g) {
+  if (Status st = check_grid(face, g); !st) return st.error();
+  FaceMesh mesh;
+  mesh.width = face.width();
+  mesh.height = face.height();
+  mesh.mouth = mouth_region(face, g);
+  MouthCells m(mesh.mouth, g);
+  if (Status st = check_mouth_cells(m, g); !st) return st.error();
+
+  Builder b{mesh, {}};
+  const FaceGrid grid = plan_face_grid(mesh, g, m);
+  mesh.face_hole = grid.hole();
+  add_face_cells(b, grid, g);
+  Frame frame = frame_outer_sides(b, grid, mesh.mouth);
+  const auto plan = detail::plan_mouth_layout(face, mesh.mouth, m.cols, m.rows);
+  add_mouth_nodes(b, m, plan ? &*plan : nullptr);
+  auto keys = key_layouts(face, mesh, m, plan ? &*plan : nullptr);
+  add_mouth_cells(b, m, keys);
+  zip_frame(b, frame, m);
+  if (valid_at_rest(mesh, keys)) adopt_key_layouts(face, g, m, *plan, std::move(keys), mesh);
   build_adjacency(mesh);
   return mesh;
 }
