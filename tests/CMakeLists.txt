@@ -89,6 +89,29 @@ talkface_cli_golden(missing_lexicon ARGS track --data-dir ${CMAKE_CURRENT_BINARY
                     EXIT 3 STDERR "lexicon: .*/missing/lexicon.bin: cannot open: No such file or directory")
 talkface_cli_golden(corrupt_lexicon ARGS phonemes --data-dir ${CMAKE_CURRENT_BINARY_DIR}/cli-data/corrupt hi
                     EXIT 3 STDERR "lexicon: .*/corrupt/lexicon.bin: corrupt lexicon: ")
+# The same for lts.bin, beside a good lexicon: missing, truncated, not a model, and a model of the
+# version before the mapped layout (an old install's data folder). The damaged copies are cut
+# from the built model when the tests run (a fixture), since CMake cannot write binary files.
+set(_lts_cli ${CMAKE_CURRENT_BINARY_DIR}/cli-data/lts)
+set(_assets ${PROJECT_BINARY_DIR}/assets)
+add_test(NAME cli_lts_data_setup COMMAND sh -c "set -e
+  for k in missing truncated magic version; do
+    mkdir -p ${_lts_cli}/$k && ln -sf ${_assets}/lexicon.bin ${_lts_cli}/$k/lexicon.bin; done
+  rm -f ${_lts_cli}/missing/lts.bin
+  head -c 100000 ${_assets}/lts.bin > ${_lts_cli}/truncated/lts.bin
+  { printf XFLTSMDL; tail -c +9 ${_assets}/lts.bin; } > ${_lts_cli}/magic/lts.bin
+  { head -c 8 ${_assets}/lts.bin; printf '\\001\\000\\000\\000'; tail -c +13 ${_assets}/lts.bin; } > ${_lts_cli}/version/lts.bin")
+set_tests_properties(cli_lts_data_setup PROPERTIES FIXTURES_SETUP lts_cli_data)
+talkface_cli_golden(missing_lts ARGS phonemes --data-dir ${_lts_cli}/missing hi EXIT 3
+                    STDERR "letter-to-sound model: .*/missing/lts.bin: cannot open: No such file or directory")
+talkface_cli_golden(truncated_lts ARGS phonemes --data-dir ${_lts_cli}/truncated hi EXIT 3
+                    STDERR "letter-to-sound model: .*/truncated/lts.bin: size 100000 does not match its header")
+talkface_cli_golden(corrupt_lts ARGS phonemes --data-dir ${_lts_cli}/magic hi EXIT 3
+                    STDERR "letter-to-sound model: .*/magic/lts.bin: bad magic \\(not a letter-to-sound model\\)")
+talkface_cli_golden(old_version_lts ARGS track --data-dir ${_lts_cli}/version hi EXIT 3
+                    STDERR "letter-to-sound model: .*/version/lts.bin: unsupported version 1, expected 2")
+set_tests_properties(cli_missing_lts cli_truncated_lts cli_corrupt_lts cli_old_version_lts
+                     PROPERTIES FIXTURES_REQUIRED lts_cli_data)
 # Text over --max-chars is cut at a word boundary, and the cut is said on stderr.
 talkface_cli_golden(phonemes_truncated ARGS phonemes --max-chars 20 "one two three four five six seven"
                     STDERR "text of 33 characters cut at a word boundary before 20")
