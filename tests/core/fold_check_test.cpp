@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "talkface/core/warp/displacement_bank.hpp"
 #include "warp_fixture.hpp"
 
 namespace talkface::core {
@@ -83,6 +86,85 @@ TEST(FoldCheckTest, RepairRemovesFoldsOfThePaperKernel) {
   }
   EXPECT_GT(before, 0);
   EXPECT_EQ(after, 0);
+}
+
+// A sliver that the float map keeps (area ratio 0.06) but rounding to 1/16 px collapses: node 2
+// sits 0.5 px above the base edge and moves 0.47 px towards it, rounded to 0.5 px. The grid
+// repair moves one corner by whole steps so that nothing inverts, without folding the
+// neighbour below the shared edge, and keeps every value on the grid.
+struct RoundingFold {
+  FaceMesh mesh;
+  std::vector<Vec2> d;
+  RoundingFold() {
+    mesh.nodes = {{0, 0}, {10, 0}, {5, 0.5f}, {5, -10}};
+    mesh.locks = {0, 0, 0, 0};
+    mesh.triangles = {{0, 1, 2}, {0, 3, 1}};
+    mesh.regions = {MeshRegion::Face, MeshRegion::Face};
+    d = {{0, 0}, {0, 0}, {0, -0.47f}, {0, 0}};
+  }
+  std::vector<Vec2> rounded() const {
+    std::vector<Vec2> q;
+    for (const Vec2 v : d) {
+      std::int16_t x = 0, y = 0;
+      EXPECT_TRUE(to_q4(v.x, x) && to_q4(v.y, y));
+      q.push_back({from_q4(x), from_q4(y)});
+    }
+    return q;
+  }
+};
+
+bool on_grid(float v) { return v * kQ4One == std::round(v * kQ4One); }
+
+TEST(FoldCheckTest, GridRepairUnfoldsWhatRoundingFolded) {
+  RoundingFold c;
+  ASSERT_EQ(count_inverted_triangles(c.mesh, c.d), 0) << "the float map does not fold";
+  std::vector<Vec2> q = c.rounded();
+  ASSERT_EQ(count_inverted_triangles(c.mesh, q), 1) << "rounding collapses the sliver";
+  const std::vector<Vec2> before = q;
+  EXPECT_EQ(unfold_on_grid(c.mesh, c.mesh.nodes, q), 0);
+  EXPECT_EQ(count_inverted_triangles(c.mesh, q), 0);
+  int moved = 0;
+  for (std::size_t n = 0; n < q.size(); ++n) {
+    EXPECT_TRUE(on_grid(q[n].x) && on_grid(q[n].y)) << n;
+    const float step = std::max(std::abs(q[n].x - before[n].x), std::abs(q[n].y - before[n].y));
+    EXPECT_LE(step, float(kGridRepairSteps) / kQ4One) << n;
+    moved += step > 0;
+  }
+  EXPECT_EQ(moved, 1) << "one corner, one step";
+  EXPECT_FLOAT_EQ(q[2].y, -7.0f / kQ4One) << "the sliver's apex goes back up by 1/16 px";
+}
+
+TEST(FoldCheckTest, GridRepairMovesAFeatureNodeOnlyWhenNothingElseCan) {
+  RoundingFold c;
+  c.mesh.feature_nodes[0] = 2;  // the apex carries a feature point: it keeps its displacement
+  std::vector<Vec2> q = c.rounded();
+  EXPECT_EQ(unfold_on_grid(c.mesh, c.mesh.nodes, q), 0);
+  EXPECT_EQ(count_inverted_triangles(c.mesh, q), 0);
+  EXPECT_FLOAT_EQ(q[2].y, -0.5f);
+  // With the base's nodes locked in y (on the image border) only the apex can give way.
+  RoundingFold locked;
+  locked.mesh.feature_nodes[0] = 2;
+  locked.mesh.locks = {kLockY, kLockY, 0, 0};
+  q = locked.rounded();
+  EXPECT_EQ(unfold_on_grid(locked.mesh, locked.mesh.nodes, q), 0);
+  EXPECT_FLOAT_EQ(q[2].y, -7.0f / kQ4One);
+}
+
+TEST(FoldCheckTest, GridRepairReportsWhatItCannotUnfold) {
+  // The apex crosses the base by 2 px: more than kGridRepairSteps steps of any one corner.
+  RoundingFold c;
+  c.d[2] = {0, -2.5f};
+  std::vector<Vec2> q = c.rounded();
+  ASSERT_EQ(count_inverted_triangles(c.mesh, q), 1);
+  EXPECT_EQ(unfold_on_grid(c.mesh, c.mesh.nodes, q), 1);
+  EXPECT_EQ(unfold_on_grid(c.mesh, c.mesh.nodes, q, 48), 0) << "48 steps = 3 px reach over it";
+  EXPECT_EQ(count_inverted_triangles(c.mesh, q), 0);
+}
+
+TEST(FoldCheckTest, FoldOverCountIsWordedForOneAndMany) {
+  EXPECT_EQ(fold_over_count(0), "0 fold-overs");
+  EXPECT_EQ(fold_over_count(1), "1 fold-over");
+  EXPECT_EQ(fold_over_count(3), "3 fold-overs");
 }
 
 }  // namespace

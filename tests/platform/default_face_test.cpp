@@ -8,7 +8,9 @@
 #include "face/face_loader.hpp"
 #include "face/image_io.hpp"
 #include "face_test_util.hpp"
+#include "talkface/core/warp/displacement_bank.hpp"
 #include "talkface/core/warp/face_mesh.hpp"
+#include "talkface/core/warp/fold_check.hpp"
 #include "talkface/core/warp/warp_metrics.hpp"
 
 namespace talkface {
@@ -196,6 +198,44 @@ TEST(DefaultFace, EveryFeaturePointAlignsThroughTheMeshInEveryTransition) {
               double(all.min_area_ratio), double(all.rbf_misalign), double(all.mesh_misalign_lips),
               double(all.mesh_misalign_jaw), double(all.mesh_misalign_all),
               std::string(core::feature_point_label(FP(all.worst_point))).c_str());
+}
+
+// What the player draws is the quantised bank, not the float maps: no ordered pair of the
+// default face folds there either (rounding to 1/16 px used to tip one mouth triangle of
+// Y->blink over, docs/warp.md), and the repair that prevents it keeps the bank within a few
+// steps of the float path.
+TEST(DefaultFace, TheQuantisedBankFoldsInNoTransition) {
+  const core::FaceModel& f = face();
+  ASSERT_FALSE(f.keys.empty());
+  auto mesh = core::build_face_mesh(f);
+  ASSERT_TRUE(mesh.ok()) << mesh.error().message;
+  const core::WarpSettings s;
+  auto bank = core::DisplacementBank::build(f, mesh.value(), s);
+  ASSERT_TRUE(bank.ok()) << bank.error().message;
+  EXPECT_EQ(bank.value().folds(), 0);
+  const int k = int(f.keys.size()), n = mesh.value().node_count();
+  int pairs = 0;
+  float worst = 0;
+  std::vector<core::Vec2> d(static_cast<std::size_t>(n));
+  for (int a = 0; a < k; ++a)
+    for (int b = 0; b < k; ++b) {
+      if (a == b) continue;
+      const auto q = bank.value().pair(a, b);
+      for (int i = 0; i < n; ++i)
+        d[std::size_t(i)] = {core::from_q4(q[std::size_t(2 * i)]), core::from_q4(q[std::size_t(2 * i + 1)])};
+      EXPECT_EQ(core::count_inverted_triangles(mesh.value(), mesh.value().rest(a), d), 0)
+          << f.keys[std::size_t(a)].name << "->" << f.keys[std::size_t(b)].name;
+      auto ref = core::pair_displacements(f, mesh.value(), a, b, s);
+      ASSERT_TRUE(ref.ok()) << ref.error().message;
+      for (int i = 0; i < n; ++i)
+        worst = std::max({worst, std::abs(d[std::size_t(i)].x - ref.value()[std::size_t(i)].x),
+                          std::abs(d[std::size_t(i)].y - ref.value()[std::size_t(i)].y)});
+      ++pairs;
+    }
+  EXPECT_EQ(pairs, k * (k - 1));
+  EXPECT_LE(worst, (0.5f + float(core::kGridRepairSteps)) / float(core::kQ4One));
+  std::printf("default face bank: %d ordered pairs, %s, fixed vs float at most %.4f px\n", pairs,
+              core::fold_over_count(bank.value().folds()).c_str(), double(worst));
 }
 
 }  // namespace

@@ -13,6 +13,23 @@ bool to_q4(float px, std::int16_t& out) {
   return true;
 }
 
+namespace {
+
+Error out_of_range(const FaceKey& a, const FaceKey& b, int node, Vec2 d) {
+  return Error{"displacement bank: key '" + a.name + "' -> '" + b.name + "': node " +
+               std::to_string(node) + " moves outside the Q12.4 range (" + std::to_string(d.x) +
+               ", " + std::to_string(d.y) + " px)"};
+}
+
+// Writes the displacements into out as Q12.4; the first node that does not fit, or -1.
+int store_q4(std::span<const Vec2> d, std::int16_t* out) {
+  for (std::size_t i = 0; i < d.size(); ++i)
+    if (!to_q4(d[i].x, out[2 * i]) || !to_q4(d[i].y, out[2 * i + 1])) return static_cast<int>(i);
+  return -1;
+}
+
+}  // namespace
+
 Result<DisplacementBank> DisplacementBank::build(const FaceModel& face, const FaceMesh& mesh,
                                                  const WarpSettings& s) {
   if (Status v = validate_face(face); !v) return v.error();
@@ -73,22 +90,17 @@ Result<DisplacementBank> DisplacementBank::build(const FaceModel& face, const Fa
       if (s.repair_folds) repair_folds(mesh, rest, d, s.repair_iterations);  // counts first
       std::int16_t* out =
           bank.data_.data() + std::size_t(bank.pair_index(a, b)) * std::size_t(2 * n);
-      // Rounding to 1/16 px can tip a thin triangle over: then repair the rounded map and round
-      // again (rare; a few rounds at most).
-      int folds = 0;
-      for (int round = 0; round < 4; ++round) {
-        for (int i = 0; i < n; ++i) {
-          if (!to_q4(d[std::size_t(i)].x, out[2 * i]) ||
-              !to_q4(d[std::size_t(i)].y, out[2 * i + 1]))
-            return Error{"displacement bank: key '" + ka.name + "' -> '" +
-                         face.keys[std::size_t(b)].name + "': node " + std::to_string(i) +
-                         " moves outside the Q12.4 range (" + std::to_string(d[std::size_t(i)].x) +
-                         ", " + std::to_string(d[std::size_t(i)].y) + " px)"};
-          d[std::size_t(i)] = {from_q4(out[2 * i]), from_q4(out[2 * i + 1])};
-        }
-        folds = count_inverted_triangles(mesh, rest, d);
-        if (!s.repair_folds || folds == 0) break;
-        repair_folds(mesh, rest, d, s.repair_iterations);
+      // Rounding to 1/16 px can tip a sliver the repair left over; unfold_on_grid mends that on
+      // the grid itself (fold_check.hpp says why repairing in float again does not).
+      if (const int bad = store_q4(d, out); bad >= 0)
+        return out_of_range(ka, face.keys[std::size_t(b)], bad, d[std::size_t(bad)]);
+      for (int i = 0; i < n; ++i)
+        d[std::size_t(i)] = {from_q4(out[2 * i]), from_q4(out[2 * i + 1])};
+      int folds = count_inverted_triangles(mesh, rest, d);
+      if (s.repair_folds && folds > 0) {
+        folds = unfold_on_grid(mesh, rest, d);  // moves nodes by whole 1/16 px steps
+        if (const int bad = store_q4(d, out); bad >= 0)
+          return out_of_range(ka, face.keys[std::size_t(b)], bad, d[std::size_t(bad)]);
       }
       bank.folds_ += folds;
     }

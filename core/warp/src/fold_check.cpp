@@ -1,7 +1,11 @@
 #include "talkface/core/warp/fold_check.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdlib>
+
+#include "talkface/core/warp/displacement_bank.hpp"
 
 namespace talkface::core {
 
@@ -68,6 +72,102 @@ int repair_folds(const FaceMesh& mesh, std::span<const Vec2> rest, std::span<Vec
     left = count_inverted_triangles(mesh, rest, d);
   }
   return left;
+}
+
+namespace {
+
+// How node n's triangles fare with n displaced by dn (the others as they are in d).
+struct NodeScore {
+  int inverted = 0;
+  float worst = 1.0f;  ///< smallest area ratio
+  bool better_than(const NodeScore& o) const {
+    return inverted < o.inverted || (inverted == o.inverted && worst > o.worst);
+  }
+};
+
+NodeScore score_node(const FaceMesh& mesh, std::span<const Vec2> rest, std::span<const Vec2> d,
+                     const std::vector<int>& triangles, int n, Vec2 dn) {
+  NodeScore s;
+  for (const int t : triangles) {
+    const auto& tri = mesh.triangles[std::size_t(t)];
+    std::array<Vec2, 3> dt;
+    for (int k = 0; k < 3; ++k) dt[std::size_t(k)] = tri[std::size_t(k)] == n ? dn : d[tri[k]];
+    const float r = min_area_ratio(rest[tri[0]], rest[tri[1]], rest[tri[2]], dt[0], dt[1], dt[2]);
+    s.inverted += r <= 0.0f;
+    s.worst = std::min(s.worst, r);
+  }
+  return s;
+}
+
+// One move for the inverting triangle `bad`: the corner and the grid place of unfold_on_grid's
+// rule. False when no corner has a place within max_steps that lowers its inverted count.
+bool unfold_one(const FaceMesh& mesh, std::span<const Vec2> rest, std::span<Vec2> d,
+                const std::vector<std::vector<int>>& of_node, const std::vector<char>& feature,
+                int bad, int max_steps) {
+  constexpr float kStep = 1.0f / kQ4One;
+  const auto& tri = mesh.triangles[std::size_t(bad)];
+  for (const char feature_pass : {char{0}, char{1}})
+    for (int r = 1; r <= max_steps; ++r) {
+      NodeScore best;
+      int best_node = -1;
+      Vec2 best_d;
+      for (const int n : tri) {
+        if (feature[std::size_t(n)] != feature_pass) continue;
+        const std::vector<int>& tris = of_node[std::size_t(n)];
+        const NodeScore now = score_node(mesh, rest, d, tris, n, d[std::size_t(n)]);
+        const bool lock_x = mesh.locks[std::size_t(n)] & kLockX;
+        const bool lock_y = mesh.locks[std::size_t(n)] & kLockY;
+        for (int sy = -r; sy <= r; ++sy)
+          for (int sx = -r; sx <= r; ++sx) {
+            if (std::max(std::abs(sx), std::abs(sy)) != r) continue;  // nearer rings were tried
+            if ((sx != 0 && lock_x) || (sy != 0 && lock_y)) continue;
+            const Vec2 cand{d[std::size_t(n)].x + float(sx) * kStep,
+                            d[std::size_t(n)].y + float(sy) * kStep};
+            const NodeScore sc = score_node(mesh, rest, d, tris, n, cand);
+            if (sc.inverted < now.inverted && (best_node < 0 || sc.better_than(best))) {
+              best = sc;
+              best_node = n;
+              best_d = cand;
+            }
+          }
+      }
+      if (best_node >= 0) {
+        d[std::size_t(best_node)] = best_d;
+        return true;
+      }
+    }
+  return false;
+}
+
+}  // namespace
+
+int unfold_on_grid(const FaceMesh& mesh, std::span<const Vec2> rest, std::span<Vec2> d,
+                   int max_steps) {
+  int left = count_inverted_triangles(mesh, rest, d);
+  if (left == 0) return 0;
+  std::vector<std::vector<int>> of_node(mesh.nodes.size());
+  for (int t = 0; t < mesh.triangle_count(); ++t)
+    for (const int n : mesh.triangles[std::size_t(t)]) of_node[std::size_t(n)].push_back(t);
+  std::vector<char> feature(mesh.nodes.size(), 0);
+  for (const int f : mesh.feature_nodes)
+    if (f >= 0) feature[std::size_t(f)] = 1;
+  // Each move lowers `left` by at least one, so this ends after at most `left` moves.
+  for (bool moved = true; moved && left > 0;) {
+    moved = false;
+    for (int t = 0; t < mesh.triangle_count(); ++t) {
+      const auto& tri = mesh.triangles[std::size_t(t)];
+      if (min_area_ratio(rest[tri[0]], rest[tri[1]], rest[tri[2]], d[tri[0]], d[tri[1]],
+                         d[tri[2]]) > 0.0f)
+        continue;
+      if (unfold_one(mesh, rest, d, of_node, feature, t, max_steps)) moved = true;
+    }
+    left = count_inverted_triangles(mesh, rest, d);
+  }
+  return left;
+}
+
+std::string fold_over_count(int n) {
+  return std::to_string(n) + (n == 1 ? " fold-over" : " fold-overs");
 }
 
 Result<std::vector<Vec2>> pair_displacements(const FaceModel& face, const FaceMesh& mesh, int key_a,

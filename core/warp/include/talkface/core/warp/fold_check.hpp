@@ -63,6 +63,28 @@ Result<std::vector<Vec2>> pair_displacements(const FaceModel& face, const FaceMe
 int repair_folds(const FaceMesh& mesh, std::span<const Vec2> rest, std::span<Vec2> displacements,
                  int iterations);
 
+/// Whole 1/16 px steps a node may move in each axis when unfold_on_grid repairs a fold that
+/// rounding left: 4 steps = 0.25 px, well below what shows (docs/warp.md).
+inline constexpr int kGridRepairSteps = 4;
+
+/// Repairs the folds that rounding to the bank's 1/16 px grid (displacement_bank.hpp) leaves:
+/// the float repair above stops as soon as nothing inverts, so a sliver it leaves at an area
+/// ratio of 0.001 can tip over when its corners are rounded, and repairing the rounded map in
+/// float only lands on another sliver that rounding tips again. Here `displacements` are on
+/// that grid (multiples of 1/16 px, as from_q4 gives them) and stay on it: for a triangle that
+/// inverts, one of its corners moves by whole steps, at most `max_steps` in each axis (locked
+/// axes not at all), to the nearest place (Chebyshev distance) where fewer of that node's
+/// triangles invert, the one with the largest smallest area ratio among them; feature nodes
+/// (mesh.feature_nodes) move only when no other corner can. Every move lowers the count of
+/// inverting triangles by at least one and nothing else changes, so the repair ends after at
+/// most as many moves as there were folds. Returns the folds left (0 unless some inverting
+/// triangle has no such move).
+int unfold_on_grid(const FaceMesh& mesh, std::span<const Vec2> rest, std::span<Vec2> displacements,
+                   int max_steps = kGridRepairSteps);
+
+/// "0 fold-overs", "1 fold-over", "3 fold-overs": the count as the tools print it.
+std::string fold_over_count(int n);
+
 /// Fold-overs of A's mesh (built from face.grid) moving towards B with this warp: the count of
 /// count_inverted_triangles. Fails on bad input (validate_face) or a singular system.
 Result<int> count_fold_overs(const FaceModel& face, int key_a, int key_b,
