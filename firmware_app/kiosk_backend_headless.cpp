@@ -9,6 +9,7 @@
 #include <string>
 
 #include "exit_codes.hpp"
+#include "frame_size.hpp"
 #include "io/stop_signal_guard.hpp"
 #include "kiosk_backend.hpp"
 #include "video/contact_sheet.hpp"
@@ -128,12 +129,11 @@ RunOutcome open_headless_backend(const AppConfig& config, const BackendArgs& arg
                                  std::unique_ptr<KioskBackend>& backend) {
   if (args.out.empty())
     return RunError{kExitUsage, core::Error{"--display headless needs --out FILE.y4m"}};
+  const auto size = parse_size(args.size);  // one parser with render's (docs/cli.md)
+  if (!size) return RunError{kExitUsage, size.error()};
   platform::render::SourceOptions so;
-  char x = 0, extra = 0;
-  if (std::sscanf(args.size.c_str(), "%d%c%d%c", &so.width, &x, &so.height, &extra) != 3 ||
-      x != 'x' || so.width <= 0 || so.height <= 0 || so.width > 8192 || so.height > 8192)
-    return RunError{kExitUsage,
-                    core::Error{"--size " + args.size + ": expected WxH, e.g. 1280x720"}};
+  so.width = size.value().width;
+  so.height = size.value().height;
   so.fit = config.fit;
   auto source = args.renderer == "cpu" ? platform::render::make_cpu_source(face, so)
                                        : platform::render::make_gl_source(face, so);

@@ -109,6 +109,25 @@ TEST(RunCliGlTest, BadScriptAndConfigGiveNamedErrors) {
   EXPECT_NE(slurp(err).find("missing.script: cannot open"), std::string::npos) << slurp(err);
 }
 
+// --size goes through render's parser (firmware_app/frame_size): the same forms, the same words.
+TEST(RunCliGlTest, SizeTakesWhatRenderTakes) {
+  const fs::path dir = scratch();
+  write(dir / "end.script", "0.1 end\n");
+  const fs::path out = dir / "size.y4m", err = dir / "size.err";
+  const std::string base = "run --display headless --data-dir '" + std::string(TALKFACE_BUILD_ASSETS_DIR) +
+                           "' --script '" + (dir / "end.script").string() + "' --out '" + out.string() + "' --fps 5 ";
+  ASSERT_EQ(run(base + "--size 64X48", err), 0) << slurp(err);
+  auto v = talkface::platform::video::read_y4m(out.string());
+  ASSERT_TRUE(v.ok()) << v.error().message;
+  EXPECT_EQ(v.value().width, 64);
+  EXPECT_EQ(v.value().height, 48);
+  EXPECT_EQ(run(base + "--size 1280x", err), 2);
+  EXPECT_NE(slurp(err).find(
+                "talkface run: --size 1280x: height must be a whole number from 1 to 8192 (expected WxH, e.g. 1280x720)\n"),
+            std::string::npos)
+      << slurp(err);
+}
+
 TEST(RunCliGlTest, BadKmsApiNamesTheKeyAndTheChoices) {
   const fs::path dir = scratch();
   write(dir / "api.conf", "[display]\nkms_api = fast\n");
