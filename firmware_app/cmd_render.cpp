@@ -24,6 +24,7 @@
 #include "frame_size.hpp"
 #include "io/output_check.hpp"
 #include "render/frame_source.hpp"
+#include "talkface/core/warp/fold_check.hpp"
 #include "talkface/core/warp/frame_sampler.hpp"
 #include "text_input.hpp"
 #include "video/contact_sheet.hpp"
@@ -153,11 +154,11 @@ int cmd_render(int argc, char** argv) {
 
   const int frames = frame_count(track.duration(), a.fps);
   std::fprintf(stderr,
-               "render: face %s (%zu keys, %dx%d, %d folds), %s\nrender: %dx%d at %d fps, %.3f s, "
+               "render: face %s (%zu keys, %dx%d, %s), %s\nrender: %dx%d at %d fps, %.3f s, "
                "%d frames -> %s\n",
                face.dir.c_str(), rf.face.keys.size(), rf.face.width(), rf.face.height(),
-               rf.bank.folds(), src.description().c_str(), so.width, so.height, a.fps,
-               track.duration(), frames, a.out.c_str());
+               core::fold_over_count(rf.bank.folds()).c_str(), src.description().c_str(), so.width,
+               so.height, a.fps, track.duration(), frames, a.out.c_str());
 
   auto video = platform::video::Y4mWriter::open(a.out, so.width, so.height, a.fps);
   if (!video) {
