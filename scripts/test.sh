@@ -4,7 +4,8 @@
 # when any failed, and the last lines list them.
 #
 #   bash scripts/test.sh               # every stage, in this order:
-#     native     release build (tests included), every CTest case but the virtual boards
+#     native     release build (tests included), every CTest case but the virtual boards, the
+#                core installed and examples/ built and run against it, the clang-format check
 #     soak       100,000 frames of scripted typing and speech on GLES2: RSS growth <= 1 MB,
 #                no GL error, no leaked GL object (tests/soak/soak.py)
 #     sanitize   the debug-asan preset (ASan + UBSan, LeakSanitizer on), the same CTest cases
@@ -40,9 +41,17 @@ run_stage() {
 
 release() { cmake --preset release >/dev/null && cmake --build --preset release "$@"; }
 
+# The code's formatting (.clang-format) over the three C++ trees, as clang-format-14 sees it.
+format_check() {
+  git ls-files -z 'core/*.cpp' 'core/*.hpp' 'platform/*.cpp' 'platform/*.hpp' \
+    'firmware_app/*.cpp' 'firmware_app/*.hpp' | xargs -0 clang-format-14 --dry-run -Werror
+  echo "format: clean"
+}
 native() {
   release
   ctest --preset release --output-on-failure -j2 -LE vboard
+  bash scripts/check-install.sh build/release
+  format_check
 }
 soak() {
   release --target talkface talkface_default_face talkface_lexicon talkface_lts_assets
