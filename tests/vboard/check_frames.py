@@ -1,11 +1,12 @@
 #!/usr/bin/python3
 """Checks a virtual-board run (tests/vboard) on the frames talkface drew on vkms.
 
-    check_frames.py RESULTS_DIR
+    check_frames.py RESULTS_DIR [API]
 
 RESULTS_DIR holds what the guest's /init wrote: frames/frame-NNNNNN.ppm and frames/frames.tsv
 (talkface run --dump-frames), events.txt (the script's marks, same clock as the frames),
-talkface.log, rc. The checks are on pixels against the first frames at rest: the caption band
+talkface.log, rc, kms-api (the modesetting API the board asked for; API, when given, must agree).
+talkface's start-up line must name that API and no fallback may follow it. The checks are on pixels against the first frames at rest: the caption band
 appears while typing, the mouth region changes while speaking and returns to the rest image,
 for "hello", for the button's repeat, and for "again" typed after the keyboard was unplugged and
 plugged in again; the last frame before the SIGTERM was speaking (the display's restore is
@@ -72,6 +73,13 @@ def main():
     check(rc == "0", f"the guest's test script finished (rc {rc})")
     log = (res / "talkface.log").read_text(errors="replace") if (res / "talkface.log").exists() else ""
     check("kms: /dev/dri/card" in log and "(vkms)" in log, "talkface opened vkms")
+    asked = (res / "kms-api").read_text().strip() if (res / "kms-api").exists() else "missing"
+    if len(sys.argv) > 2:
+        check(asked == sys.argv[2], f"the board ran with --kms-api {sys.argv[2]} (kms-api says {asked})")
+    start = next((line for line in log.splitlines() if line.startswith("kms: /dev/dri/card")), "")
+    used = "atomic" if ", atomic, CRTC" in start else "legacy" if ", legacy, CRTC" in start else "neither"
+    check(used == asked and "using the legacy API" not in log,
+          f"talkface drove the display with the {asked} API (its start-up line says {used})")
     check(log.count("hid: keyboard") >= 2 and " removed" in log, "talkface saw the keyboard, its removal and its return")
     check("gpio: button on" in log, "talkface opened the gpio-sim button line")
 

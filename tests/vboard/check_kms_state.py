@@ -8,7 +8,8 @@ debugfs (/sys/kernel/debug/dri/N/state), read by the guest's /init before talkfa
 while it was speaking (just before the SIGTERM), after it exited with the card still held open
 by /init (so the kernel's lastclose, which restores fbdev itself, has not run: what is seen is
 what talkface put back) and after /init closed the card too (for information). talkface.log
-names the CRTC and the plane talkface drove ("CRTC 35, plane 31").
+names the CRTC and the plane talkface drove ("CRTC 35, plane 31"; with the legacy API only the
+CRTC, and the plane is the first that showed it before talkface started).
 
 Checks: while talkface ran, its plane showed another framebuffer than before (so the
 comparison can fail); after it exited, the plane shows the framebuffer it showed before, on the
@@ -66,11 +67,13 @@ def main():
     fails = check.fails
 
     log = (res / "talkface.log").read_text(errors="replace") if (res / "talkface.log").exists() else ""
-    m = re.search(r"kms: \S+ \(vkms\).*?CRTC (\d+), plane (\d+)", log)
+    # Atomic names its CRTC and plane; the legacy API drives a CRTC only ("legacy, CRTC 35;"),
+    # and its plane is then the one showing that CRTC before talkface started (the primary).
+    m = re.search(r"kms: \S+ \(vkms\).*?CRTC (\d+)(?:, plane (\d+))?", log)
     if not m:
-        print("vboard check: FAIL talkface.log does not name its CRTC and plane ('CRTC N, plane M')")
+        print("vboard check: FAIL talkface.log does not name its CRTC ('CRTC N[, plane M]')")
         return 1
-    crtc, plane = int(m.group(1)), int(m.group(2))
+    crtc = int(m.group(1))
 
     states = {}
     for name in ("before", "during", "after", "after-close"):
@@ -79,6 +82,18 @@ def main():
             print(f"vboard check: FAIL no {path.name} in the results")
             return 1
         states[name] = parse_state(path.read_text(errors="replace"))
+    if m.group(2):
+        plane = int(m.group(2))
+    else:
+        crtc_name = states["before"].get(("crtc", crtc), {}).get("name")
+        shown = sorted(i for (kind, i), o in states["before"].items()
+                       if kind == "plane" and crtc_name and o.get("crtc") == crtc_name)
+        if not shown:
+            print(f"vboard check: FAIL no plane showed CRTC {crtc} ({crtc_name}) before talkface started")
+            return 1
+        plane = shown[0]
+        print(f"vboard kms: legacy API: plane {plane}, the first that showed CRTC {crtc} before")
+    for name in states:
         print(f"vboard kms {name:>11}: {describe(states[name], plane, crtc)}")
 
     def plane_of(name):

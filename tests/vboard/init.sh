@@ -17,6 +17,9 @@ mount -t tmpfs tmpfs /run
 
 out=/tmp/out
 : "${VBOARD_MODE:=640x480}" "${VBOARD_WPM:=120}" "${VBOARD_DUMP_EVERY:=1}" "${VBOARD_KEY_MS:=300}"
+# The modesetting API of this boot (run.sh boots once per API): --kms-api, and recorded for the
+# host's check that talkface's start-up line names it.
+: "${VBOARD_KMS_API:=atomic}"
 # After the re-plug a longer text: under TCG the board draws about one frame a second, and
 # "hello" is said in well under a second; four words give several frames mid-speech.
 VBOARD_AGAIN="how are you today"
@@ -128,9 +131,11 @@ ns=$!
 n=0
 while [ ! -S /run/notify.sock ] && [ $n -lt 50 ]; do sleep 0.1; n=$((n + 1)); done
 [ -S /run/notify.sock ] || fail "notify-sink did not make /run/notify.sock: $(cat $out/notify.log)"
+echo "$VBOARD_KMS_API" >$out/kms-api
+log "kms api $VBOARD_KMS_API"
 mark "talkface-start"
 NOTIFY_SOCKET=/run/notify.sock WATCHDOG_USEC=$((VBOARD_WATCHDOG_S * 1000000)) \
-  /bin/talkface run --config /tmp/talkface.conf --display kms --wpm "$VBOARD_WPM" \
+  /bin/talkface run --config /tmp/talkface.conf --display kms --kms-api "$VBOARD_KMS_API" --wpm "$VBOARD_WPM" \
   --dump-frames $out/frames --dump-every "$VBOARD_DUMP_EVERY" >$out/talkface.log 2>&1 &
 tf=$!
 

@@ -2,7 +2,8 @@
 # The virtual board: boots Debian's kernel under qemu-system (TCG, no KVM) with vkms, gpio-sim
 # and uhid, runs `talkface run --display kms` inside (tests/vboard/init.sh) and checks the
 # frames it drew (tests/vboard/check_frames.py) and that it put the display back on SIGTERM
-# (tests/vboard/check_kms_state.py). docs/virtual-board.md explains it.
+# (tests/vboard/check_kms_state.py), once with the atomic and once with the legacy KMS API.
+# docs/virtual-board.md explains it.
 #
 #   run.sh x86_64|aarch64 BUILD_DIR [WORK_DIR]
 #
@@ -11,10 +12,11 @@
 # .debs tests/vboard/install.sh fetched (tests/vboard/guest-kernel.sh), with the modules
 # cross-built against its headers and Mesa's arm64 driver from the :arm64 packages.
 # BUILD_DIR: a talkface build tree of the guest's architecture (firmware_app/talkface, assets/).
-# WORK_DIR (default BUILD_DIR/vboard-ARCH): modules, initramfs, console log, results.
+# WORK_DIR (default BUILD_DIR/vboard-ARCH): modules, initramfs, console-API.log, results/API.
 # Anything missing (qemu, the kernel package, headers, a build output) is an error that names
 # what to install: this test never skips.
-# Environment: VBOARD_TIMEOUT (s, default 1200), VBOARD_MODE (640x480), VBOARD_WPM (120),
+# Environment: VBOARD_KMS_APIS ("atomic legacy": one boot per API, in this order),
+# VBOARD_TIMEOUT (s, default 1200, per boot), VBOARD_MODE (640x480), VBOARD_WPM (120),
 # VBOARD_DUMP_EVERY (1), VBOARD_KEY_MS (600), VBOARD_WATCHDOG_S (20: twice the unit's WatchdogSec,
 # as TCG draws about ten times slower than a board; the longest the frame loop may go unfed), VBOARD_EXIT_S (30: how long talkface may take to
 # exit after SIGTERM), VBOARD_SMP (2), VBOARD_MEM (2048 MB), VBOARD_CPU
@@ -101,44 +103,57 @@ bash "$here/make-initramfs.sh" "$work/initramfs.cpio" "$triple" "$modroot" "$kve
   "$talkface" "$build/assets" "$face"
 step "initramfs ready"
 
-# Results come back as a tar archive written onto a raw virtio disk.
-rm -rf "$work/results" "$work/results.img"
-mkdir -p "$work/results"
-truncate -s 768M "$work/results.img"
-append="console=$console panic=-1 loglevel=4 VBOARD_MODE=${VBOARD_MODE:-640x480} VBOARD_WPM=${VBOARD_WPM:-120}"
-append+=" VBOARD_DUMP_EVERY=${VBOARD_DUMP_EVERY:-1} VBOARD_KEY_MS=${VBOARD_KEY_MS:-600}"
-append+=" VBOARD_EXIT_S=${VBOARD_EXIT_S:-30} VBOARD_WATCHDOG_S=${VBOARD_WATCHDOG_S:-20}"
-step "booting qemu (TCG)"
-rm -f "$work/console.log"
-boot0=$(date +%s.%N)
-timeout "${VBOARD_TIMEOUT:-1200}" $qemu "${qemu_args[@]}" -smp "${VBOARD_SMP:-2}" -m "${VBOARD_MEM:-2048}" \
-  -nographic "${display[@]}" -nic none -no-reboot -serial mon:stdio \
-  -kernel "$kernel" -initrd "$work/initramfs.cpio" -append "$append" \
-  "${disk[@]}" </dev/null >"$work/console.log" 2>&1 &
-qpid=$!
-# Boot to the test shell: host wall time from qemu's start to /init's first line.
-while kill -0 $qpid 2>/dev/null && ! grep -aq 'vboard: kernel .* up at' "$work/console.log" 2>/dev/null; do sleep 0.05; done
-if grep -aq 'vboard: kernel .* up at' "$work/console.log"; then
-  boot=$(awk -v a="$boot0" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }')
-  step "boot to the test shell (/init): $boot s host wall time$(awk -v t="$boot" 'BEGIN { if (t > 10) print " (over the 10 s aimed at)" }')"
-fi
-set +e
-wait $qpid
-qrc=$?
-set -e
-grep -a '^vboard:' "$work/console.log" || true
-step "qemu exited ($qrc)"
-[ $qrc -eq 124 ] && fail "qemu timed out after ${VBOARD_TIMEOUT:-1200} s (console: $work/console.log)"
-grep -aq '^vboard: done rc=' "$work/console.log" || {
-  tail -n 40 "$work/console.log" >&2
-  fail "the board did not finish its script (console: $work/console.log)"
+# The board boots once per modesetting API (VBOARD_KMS_APIS, default "atomic legacy"): the same
+# script, `talkface run --kms-api API`, so the one frame loop is proven on both KMS paths.
+# boot API: one qemu run; results in $work/results/API, the console in $work/console-API.log.
+boot() {
+  local api=$1 res=$work/results/$1 con=$work/console-$1.log
+  # Results come back as a tar archive written onto a raw virtio disk.
+  rm -rf "$res" "$work/results.img"
+  mkdir -p "$res"
+  truncate -s 768M "$work/results.img"
+  local append="console=$console panic=-1 loglevel=4 VBOARD_MODE=${VBOARD_MODE:-640x480} VBOARD_WPM=${VBOARD_WPM:-120}"
+  append+=" VBOARD_DUMP_EVERY=${VBOARD_DUMP_EVERY:-1} VBOARD_KEY_MS=${VBOARD_KEY_MS:-600}"
+  append+=" VBOARD_EXIT_S=${VBOARD_EXIT_S:-30} VBOARD_WATCHDOG_S=${VBOARD_WATCHDOG_S:-20} VBOARD_KMS_API=$api"
+  step "$api: booting qemu (TCG)"
+  rm -f "$con"
+  local boot0 boot qpid qrc
+  boot0=$(date +%s.%N)
+  timeout "${VBOARD_TIMEOUT:-1200}" $qemu "${qemu_args[@]}" -smp "${VBOARD_SMP:-2}" -m "${VBOARD_MEM:-2048}" \
+    -nographic "${display[@]}" -nic none -no-reboot -serial mon:stdio \
+    -kernel "$kernel" -initrd "$work/initramfs.cpio" -append "$append" \
+    "${disk[@]}" </dev/null >"$con" 2>&1 &
+  qpid=$!
+  # Boot to the test shell: host wall time from qemu's start to /init's first line.
+  while kill -0 $qpid 2>/dev/null && ! grep -aq 'vboard: kernel .* up at' "$con" 2>/dev/null; do sleep 0.05; done
+  if grep -aq 'vboard: kernel .* up at' "$con"; then
+    boot=$(awk -v a="$boot0" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }')
+    step "$api: boot to the test shell (/init): $boot s host wall time$(awk -v t="$boot" 'BEGIN { if (t > 10) print " (over the 10 s aimed at)" }')"
+  fi
+  set +e
+  wait $qpid
+  qrc=$?
+  set -e
+  grep -a '^vboard:' "$con" || true
+  step "$api: qemu exited ($qrc)"
+  [ $qrc -eq 124 ] && fail "$api: qemu timed out after ${VBOARD_TIMEOUT:-1200} s (console: $con)"
+  grep -aq '^vboard: done rc=' "$con" || {
+    tail -n 40 "$con" >&2
+    fail "$api: the board did not finish its script (console: $con)"
+  }
+  tar -xf "$work/results.img" -C "$res" || fail "$api: no results archive on the virtio disk"
+  echo "--- talkface.log (guest, kms_api $api)"; cat "$res/talkface.log" || true
+  # Both checkers run, so a failed run shows all that went wrong.
+  local frames_rc=0 kms_rc=0
+  python3 "$here/check_frames.py" "$res" "$api" || frames_rc=$?
+  python3 "$here/check_kms_state.py" "$res" || kms_rc=$?
+  [ $frames_rc -eq 0 ] || fail "$api: frame checks failed (frames: $res/frames)"
+  [ $kms_rc -eq 0 ] || fail "$api: the display was not restored after SIGTERM (states: $res/kms-state-*.txt)"
+  step "$api: PASS"
 }
-tar -xf "$work/results.img" -C "$work/results" || fail "no results archive on the virtio disk"
-echo "--- talkface.log (guest)"; cat "$work/results/talkface.log" || true
-# Both checkers run, so a failed run shows all that went wrong.
-frames_rc=0 kms_rc=0
-python3 "$here/check_frames.py" "$work/results" || frames_rc=$?
-python3 "$here/check_kms_state.py" "$work/results" || kms_rc=$?
-[ $frames_rc -eq 0 ] || fail "frame checks failed (frames: $work/results/frames)"
-[ $kms_rc -eq 0 ] || fail "the display was not restored after SIGTERM (states: $work/results/kms-state-*.txt)"
+rm -rf "$work/results"
+for api in ${VBOARD_KMS_APIS:-atomic legacy}; do
+  case $api in atomic|legacy) ;; *) fail "VBOARD_KMS_APIS: '$api' is not atomic or legacy" ;; esac
+  boot "$api"
+done
 step "PASS"
