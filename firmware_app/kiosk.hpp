@@ -4,6 +4,7 @@
 /// config, speech, the face, the state machine, the input hub and the service manager's side;
 /// plus the settings it derives from the config and the `stats:` line.
 
+#include <cstdio>
 #include <memory>
 #include <optional>
 #include <string>
