@@ -100,7 +100,8 @@ std::string write_labelme_for(const FaceCopy& c, const std::string& key) {
   m["keys"][key].erase("points");
   m["keys"][key]["labelme"] = key + ".json";
   c.write_manifest(m);
-  return pf::write_labelme(pts, key + ".png", 512, 512);
+  const auto img = pf::read_image((c.dir() / (key + ".png")).string()).value();  // made for its image
+  return pf::write_labelme(pts, key + ".png", img.width, img.height);
 }
 
 struct MalformedCase {
@@ -146,8 +147,8 @@ const std::vector<MalformedCase>& malformed_cases() {
          for (int y = 0; y < small.height; ++y) std::copy_n(img.at(0, y), std::size_t(small.width) * 4, small.at(0, y));
          (void)pf::write_png((c.dir() / "AY.png").string(), small);
        },
-       {FaceIssue::ImageSizeMismatch}, "AY", "500x512"},
-      {"point_outside", [](const FaceCopy& c) { edit(c, [](Json& m) { m["keys"]["CH"]["points"]["chin"] = {600.0, 20.0}; }); },
+       {FaceIssue::ImageSizeMismatch}, "AY", "900x512"},  // the 912x512 default face, 12 px narrower
+      {"point_outside", [](const FaceCopy& c) { edit(c, [](Json& m) { m["keys"]["CH"]["points"]["chin"] = {1000.0, 20.0}; }); },
        {FaceIssue::PointOutside}, "CH", "keys.CH.points.chin"},
       {"label_missing", [](const FaceCopy& c) { edit(c, [](Json& m) { m["keys"]["EH"]["points"].erase("nose_tip"); }); },
        {FaceIssue::LabelMissing}, "EH", "nose_tip"},
@@ -253,7 +254,7 @@ TEST(FaceLoader, CollectsEveryErrorNotJustTheFirst) {
   test::fs::remove(copy.dir() / "AA.png");
   edit(copy, [](Json& m) {
     m["keys"].erase("OW");
-    m["keys"]["CH"]["points"]["chin"] = {600.0, 20.0};
+    m["keys"]["CH"]["points"]["chin"] = {1000.0, 20.0};
     m["keys"]["EH"]["points"].erase("nose_tip");
   });
   const auto report = pf::load_face_report(copy.dir().string(), structural_only());

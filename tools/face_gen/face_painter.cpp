@@ -9,7 +9,8 @@
 namespace talkface::tools::face_gen {
 namespace {
 
-constexpr float kDesign = 512.f;  // the layout below is in pixels of a 512 x 512 key
+constexpr float kDesign = 512.f;  // the layout below is in pixels of a key 512 high, face-local x
+                                  // 0..512 centred in the image however wide it is
 constexpr float kPi = 3.14159265f;
 
 // Layout (design pixels, face-local: before the head pose).
@@ -34,8 +35,14 @@ const Rgb kTongue = hex(0xc0575d);
 /// Draws in face-local design coordinates through the head pose, into the supersampled canvas.
 class Painter {
  public:
-  Painter(Canvas& c, int size, HeadPose pose)
-      : c_(c), to_design_(kDesign / float(size)), to_px_(float(size) / kDesign), pose_(pose) {
+  Painter(Canvas& c, int width, int height, HeadPose pose)
+      : c_(c),
+        to_design_(kDesign / float(height)),
+        to_px_(float(height) / kDesign),
+        // Face-local x 0..512 sits in the middle of the image; the background and the shoulders
+        // reach out to its sides.
+        shift_x_(0.5f * (float(width) * kDesign / float(height) - kDesign)),
+        pose_(pose) {
     const float a = pose.roll_deg * kPi / 180.f;
     cos_ = std::cos(a);
     sin_ = std::sin(a);
@@ -45,11 +52,11 @@ class Painter {
   P2 to_image(P2 q) const {
     const P2 d = q - kPivot;
     const P2 r{d.x * cos_ - d.y * sin_, d.x * sin_ + d.y * cos_};
-    return (r + kPivot + P2{pose_.dx, pose_.dy}) * to_px_;
+    return (r + kPivot + P2{pose_.dx + shift_x_, pose_.dy}) * to_px_;
   }
   /// Output pixel -> face-local design point.
   P2 to_local(P2 p) const {
-    const P2 d = p * to_design_ - P2{pose_.dx, pose_.dy} - kPivot;
+    const P2 d = p * to_design_ - P2{pose_.dx + shift_x_, pose_.dy} - kPivot;
     return P2{d.x * cos_ + d.y * sin_, -d.x * sin_ + d.y * cos_} + kPivot;
   }
 
@@ -68,12 +75,14 @@ class Painter {
     w = {w.x0 - 2, w.y0 - 2, w.x1 + 2, w.y1 + 2};
     c_.paint(w, [&](P2 p) { return cov(to_local(p)); }, [&](P2 p) { return col(to_local(p)); });
   }
-  /// Paints a layer that does not move with the head (background, shoulders).
+  /// Paints a layer that does not move with the head (background, shoulders), in design
+  /// coordinates with the face's x (so x < 0 and x > 512 on an image wider than high).
   template <class Cov, class Col>
   void world(Cov&& cov, Col&& col) {
-    c_.paint({0, 0, float(c_.width()), float(c_.height())}, [&](P2 p) { return cov(p * to_design_); },
-             [&](P2 p) { return col(p * to_design_); });
+    c_.paint({0, 0, float(c_.width()), float(c_.height())}, [&](P2 p) { return cov(to_world(p)); },
+             [&](P2 p) { return col(to_world(p)); });
   }
+  P2 to_world(P2 p) const { return p * to_design_ - P2{shift_x_, 0}; }
   /// Darkens (k < 1) or lightens (k > 1) what is there... approximated by painting a tint of
   /// the skin: soft shading on the face.
   template <class Cov>
@@ -84,6 +93,7 @@ class Painter {
  private:
   Canvas& c_;
   float to_design_, to_px_;
+  float shift_x_;  ///< design pixels left of face-local x = 0
   HeadPose pose_;
   float cos_ = 1, sin_ = 0;
 };
@@ -157,24 +167,32 @@ void paint_neck(Painter& pt, float jaw) {
            });
 }
 
+/// The shirt over the shoulders: below a line that leaves the neck gently (the trapezius) and
+/// turns down over the shoulders, which reach out past where a square key would end. Signed
+/// distance (divided by the slope, as sd_band does).
+float sd_shoulders(P2 q) {
+  auto top = [](float u) { return 453.f + 0.12f * u + 30.f * smoothstep(180, 360, u); };
+  const float u = std::abs(q.x - kCx), e = 0.25f;
+  const float slope = (top(u + e) - top(u - e)) / (2 * e);
+  return (top(u) - q.y) / std::sqrt(1 + slope * slope);
+}
+
 void paint_shirt(Painter& pt) {
   pt.world(
       [&](P2 q) {
-        const float body = sd_ellipse(q, {256, 650}, {262, 195});
         const float neckline = sd_ellipse(q, {256, 452}, {66, 40});
-        return pt.hard(std::max(body, -neckline));
+        return pt.hard(std::max(sd_shoulders(q), -neckline));
       },
       [](P2 q) {
-        const float light = 1.f - 0.35f * smoothstep(60, 250, std::abs(q.x - 236));
+        const float light = 1.f - 0.3f * smoothstep(60, 330, std::abs(q.x - 236));
         const float fold = 0.04f * std::sin(q.x * 0.08f);
         return hex(0x2f5d6b) * (light + fold);
       });
   // Collar edge: a thin darker band along the neckline.
   pt.world(
       [&](P2 q) {
-        const float body = sd_ellipse(q, {256, 650}, {262, 195});
         const float ring = std::abs(sd_ellipse(q, {256, 452}, {70, 44})) - 3.f;
-        return pt.hard(std::max(ring, body)) * 0.8f;
+        return pt.hard(std::max(ring, sd_shoulders(q))) * 0.8f;
       },
       [](P2) { return hex(0x20404b); });
 }
@@ -504,9 +522,9 @@ void paint_hair_front(Painter& pt, float jaw) {
 
 }  // namespace
 
-PaintedKey paint_key(const KeySpec& spec, int size, int supersample) {
-  Canvas canvas(size, size, supersample, {0, 0, 0});
-  Painter pt(canvas, size, spec.pose);
+PaintedKey paint_key(const KeySpec& spec, int width, int height, int supersample) {
+  Canvas canvas(width, height, supersample, {0, 0, 0});
+  Painter pt(canvas, width, height, spec.pose);
   const MouthShape& m = spec.mouth;
 
   paint_background(pt);

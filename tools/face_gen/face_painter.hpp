@@ -30,7 +30,9 @@ struct PaintedKey {
   core::FeaturePoints points{};
 };
 
-/// Paints a key at `size` x `size` pixels (the layout is designed at 512 and scales).
-PaintedKey paint_key(const KeySpec& spec, int size, int supersample = 3);
+/// Paints a key at `width` x `height` pixels: the layout is designed 512 high and scales with
+/// the height; the face keeps its place in the middle and the background and shoulders fill the
+/// width (width >= height).
+PaintedKey paint_key(const KeySpec& spec, int width, int height, int supersample = 3);
 
 }  // namespace talkface::tools::face_gen
