@@ -47,6 +47,7 @@ const std::vector<Case> kCases{
     {"1,000,000", "one million"},
     {"2,500 people", "two thousand five hundred people"},
     {"1,2,3", "one , two , three"},
+    {"1,000,0000", "one thousand , zero zero zero zero"},  // a fourth digit ends the groups
     {"12345", "twelve thousand three hundred forty five"},
     {"123456789", "one hundred twenty three million four hundred fifty six thousand seven hundred "
                   "eighty nine"},
@@ -80,11 +81,21 @@ const std::vector<Case> kCases{
     {"12th", "twelfth"},
     {"100th", "one hundredth"},
     {"the 1999th", "the one thousand nine hundred ninety ninth"},
+    {"1,000th", "one thousandth"},
+    {"1234567890123456th", "one two three four five six seven eight nine zero one two three "
+                           "four five six"},
+    {"1900s", "nineteen hundreds"},
     // Times.
     {"10:30", "ten thirty"},
     {"at 9:05", "at nine oh five"},
     {"10:00", "ten o'clock"},
     {"10:00 pm", "ten pm"},
+    {"10:00 a.m.", "ten a m ."},
+    {"24:00", "twenty four o'clock"},
+    {"25:30", "twenty five , thirty"},  // no hour 25: a number, a pause, a number
+    {"9:60", "nine , sixty"},
+    {"10:300", "ten , three hundred"},
+    {"-10:30", "minus ten , thirty"},
     // Currency and percent.
     {"$5", "five dollars"},
     {"$1", "one dollar"},
@@ -108,6 +119,23 @@ const std::vector<Case> kCases{
     {"10%", "ten percent"},
     {"3.5% rise", "three point five percent rise"},
     {"10 %", "ten percent"},
+    {"1¢", "one cent"},
+    {"1.5¢", "one point five cents"},
+    {"$1.5", "one dollar fifty cents"},
+    {"$0.00", "zero dollars"},
+    {"$1 million", "one million dollars"},
+    {"$1,000.50", "one thousand dollars fifty cents"},
+    {"$1.2.3", "one dollar twenty cents . three"},  // one decimal run is money, the rest not
+    {"¥1.50", "one point five zero yen"},
+    {"£0.01", "one penny"},
+    {"-$.50 off", "minus fifty cents off"},
+    {"5th€ million", "fifth million"},  // an ordinal is not money: no scale taken in
+    {"1999%", "one thousand nine hundred ninety nine percent"},
+    {"-1999", "minus one thousand nine hundred ninety nine"},
+    // Past the cardinal reading (more than 15 digits) the amount is digits; before, the whole
+    // units wrapped around uint64 and 2^64 dollars were taken for none ("fifty cents").
+    {"$18446744073709551616.50", "one eight four four six seven four four zero seven three "
+                                 "seven zero nine five five one six one six dollars fifty cents"},
     // Abbreviations.
     {"Dr. Smith", "doctor smith"},
     {"Mr. and Mrs. Jones", "mister and missus jones"},

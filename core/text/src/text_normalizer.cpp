@@ -33,11 +33,11 @@
 //   without grammar we cannot tell, and years are the more common 4-digit number in speech.
 //   Known limit: digit groups joined by '-' are separate numbers, so "555-1234" ends in
 //   "twelve thirty four"; phone numbers are not recognised.
-// - Currency: $ € £ ¥ before (or right after) a number: $1 → one dollar, $5.50 → five dollars
-//   fifty cents, $0.99 → ninety nine cents, $5.00 → five dollars; three or more decimals read as
-//   a decimal ("five point one two five dollars"); a scale word moves the unit after it
-//   ("$5 million" → five million dollars). £ uses penny/pence, ¥ has no sub-unit. 50¢ → fifty
-//   cents. Percent: 10% → ten percent.
+// - Currency (table in text_normalizer_scanner_numbers.cpp): $ € £ ¥ before (or right after) a
+//   number: $1 → one dollar, $5.50 → five dollars fifty cents, $0.99 → ninety nine cents,
+//   $5.00 → five dollars; three or more decimals read as a decimal ("five point one two five
+//   dollars"); a scale word moves the unit after it ("$5 million" → five million dollars).
+//   £ uses penny/pence, ¥ has no sub-unit. 50¢ → fifty cents. Percent: 10% → ten percent.
 // - Abbreviations (table in text_normalizer_scanner.cpp): with a period in any case; Mr Mrs Ms
 //   Mx Dr St also without a period when written capitalised, vs. also bare. "No." is "number"
 //   only before a digit (else it is the word no and a full stop); month abbreviations (Jan. ...

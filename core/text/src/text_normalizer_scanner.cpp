@@ -9,30 +9,6 @@
 namespace talkface::core::detail {
 namespace {
 
-bool is_digit(char32_t c) { return c >= '0' && c <= '9'; }
-bool is_letter(char32_t c) { return fold_letter(c).ascii != nullptr; }
-bool is_word_char(char32_t c) { return is_digit(c) || is_letter(c) || is_combining_mark(c); }
-char32_t ascii_lower(char32_t c) { return c >= 'A' && c <= 'Z' ? c + ('a' - 'A') : c; }
-
-std::uint64_t parse_u64(std::string_view digits) {
-  std::uint64_t v = 0;
-  for (char c : digits) v = v * 10 + static_cast<std::uint64_t>(c - '0');
-  return v;
-}
-
-/// Reads an integer's digits: cardinal when it fits our reading (≤ 15 digits, no leading zero
-/// unless grouped), else digit by digit. Returns the value, or kDigitwise.
-constexpr std::uint64_t kDigitwise = static_cast<std::uint64_t>(-1);
-std::uint64_t append_integer(const std::string& digits, bool grouped, Words& w) {
-  if (digits.size() > 15 || (!grouped && digits.size() > 1 && digits.front() == '0')) {
-    append_digits(digits, w);
-    return kDigitwise;
-  }
-  const std::uint64_t v = parse_u64(digits);
-  append_cardinal(v, w);
-  return v;
-}
-
 enum class Bare : std::uint8_t { No, Capitalised, Any };
 
 struct Abbreviation {
@@ -93,26 +69,6 @@ struct Dotted {
 constexpr std::array<Dotted, 3> kDotted{
     {{"e.g", "for example"}, {"i.e", "that is"}, {"ph.d", "p h d"}}};
 
-struct Currency {
-  char32_t symbol;
-  const char* one;
-  const char* many;
-  const char* sub_one;  ///< nullptr: no sub-unit, decimals read as "point"
-  const char* sub_many;
-};
-constexpr std::array<Currency, 4> kCurrencies{{
-    {'$', "dollar", "dollars", "cent", "cents"},
-    {0x20AC, "euro", "euros", "cent", "cents"},
-    {0xA3, "pound", "pounds", "penny", "pence"},
-    {0xA5, "yen", "yen", nullptr, nullptr},
-}};
-
-const Currency* currency_of(char32_t c) {
-  for (const auto& cur : kCurrencies)
-    if (cur.symbol == c) return &cur;
-  return nullptr;
-}
-
 }  // namespace
 
 TextScanner::TextScanner(const std::vector<char32_t>& text, std::vector<TextToken>& out)
@@ -143,15 +99,15 @@ void TextScanner::run() {
 
 // ---------------------------------------------------------------------------------- output
 
-void TextScanner::emit_word(std::string text, bool all_caps, bool capitalised) {
+void TextScanner::emit_word(std::string text, WordCase written) {
   if (text.empty()) return;
   TextToken t;
   t.kind = TextToken::Kind::Word;
   t.text = std::move(text);
-  t.all_caps = all_caps;
+  t.all_caps = written == WordCase::AllCaps;
   out_.push_back(std::move(t));
   prev_sentence_initial_ = sentence_start_;
-  prev_capitalised_ = capitalised;
+  prev_capitalised_ = written == WordCase::Capitalised;
   prev_number_ = false;
   sentence_start_ = false;
 }
@@ -159,14 +115,14 @@ void TextScanner::emit_word(std::string text, bool all_caps, bool capitalised) {
 void TextScanner::emit_phrase(std::string_view words) {
   while (!words.empty()) {
     const std::size_t sp = words.find(' ');
-    emit_word(std::string(words.substr(0, sp)), false, false);
+    emit_word(std::string(words.substr(0, sp)));
     if (sp == std::string_view::npos) break;
     words.remove_prefix(sp + 1);
   }
 }
 
 void TextScanner::emit_number(const Words& words) {
-  for (const auto& w : words) emit_word(w, false, false);
+  for (const auto& w : words) emit_word(w);
   prev_number_ = !words.empty();
 }
 
@@ -220,167 +176,6 @@ std::size_t TextScanner::abbreviation_period(std::size_t j, bool can_end_sentenc
   return j;
 }
 
-// ---------------------------------------------------------------------------------- numbers
-
-bool TextScanner::starts_number(std::size_t i) const {
-  const char32_t c = at(i);
-  auto number_at = [&](std::size_t k) {
-    return is_digit(at(k)) || (at(k) == '.' && is_digit(at(k + 1))) ||
-           (currency_of(at(k)) != nullptr && is_digit(at(k + 1)));
-  };
-  if (is_digit(c)) return true;
-  if (currency_of(c) != nullptr) return number_at(i + 1) && at(i + 1) != '$';
-  const bool after_word = i > 0 && (is_word_char(text_[i - 1]) || text_[i - 1] == ')' ||
-                                    text_[i - 1] == ']' || text_[i - 1] == '%');
-  if (c == '.') return !after_word && is_digit(at(i + 1));
-  if (c == '-') return !after_word && number_at(i + 1);
-  return false;
-}
-
-std::size_t TextScanner::scan_time(std::size_t j, unsigned hours) {
-  // j points at ':' followed by exactly two digits.
-  const unsigned minutes = static_cast<unsigned>((at(j + 1) - '0') * 10 + (at(j + 2) - '0'));
-  j += 3;
-  Words w;
-  append_cardinal(hours, w);
-  if (minutes == 0) {
-    std::size_t end = 0;
-    const std::string next = peek_word(j, &end);
-    const bool am_pm =
-        next == "am" || next == "pm" ||
-        ((next == "a" || next == "p") && at(end) == '.' && ascii_lower(at(end + 1)) == 'm');
-    if (!am_pm) w.emplace_back("o'clock");
-  } else if (minutes < 10) {
-    w.emplace_back("oh");
-    append_cardinal(minutes, w);
-  } else {
-    append_cardinal(minutes, w);
-  }
-  emit_number(w);
-  return j;
-}
-
-std::size_t TextScanner::scan_number(std::size_t i) {
-  std::size_t j = i;
-  const bool negative = at(j) == '-';
-  if (negative) ++j;
-  const Currency* cur = currency_of(at(j));
-  if (cur != nullptr) ++j;
-
-  std::string digits;
-  while (is_digit(at(j))) digits += static_cast<char>(text_[j++]);
-  bool grouped = false;
-  if (!digits.empty() && digits.size() <= 3) {
-    while (at(j) == ',' && is_digit(at(j + 1)) && is_digit(at(j + 2)) && is_digit(at(j + 3)) &&
-           !is_digit(at(j + 4))) {
-      for (std::size_t k = 1; k <= 3; ++k) digits += static_cast<char>(text_[j + k]);
-      j += 4;
-      grouped = true;
-    }
-  }
-  if (!negative && cur == nullptr && !grouped && !digits.empty() && digits.size() <= 2 &&
-      at(j) == ':' && is_digit(at(j + 1)) && is_digit(at(j + 2)) && !is_digit(at(j + 3))) {
-    const unsigned hours = static_cast<unsigned>(parse_u64(digits));
-    const unsigned minutes = static_cast<unsigned>((at(j + 1) - '0') * 10 + (at(j + 2) - '0'));
-    if (hours <= 24 && minutes <= 59) return scan_time(j, hours);
-  }
-
-  std::vector<std::string> fractions;
-  while (at(j) == '.' && is_digit(at(j + 1))) {
-    ++j;
-    std::string f;
-    while (is_digit(at(j))) f += static_cast<char>(text_[j++]);
-    fractions.push_back(std::move(f));
-    if (cur != nullptr) break;  // "$1.2.3": the rest is not money
-  }
-
-  bool ordinal = false, plural = false;
-  if (fractions.empty() && cur == nullptr && !digits.empty()) {
-    const char32_t a = ascii_lower(at(j)), b = ascii_lower(at(j + 1));
-    const bool suffix = (a == 's' && b == 't') || (a == 'n' && b == 'd') ||
-                        (a == 'r' && b == 'd') || (a == 't' && b == 'h');
-    if (suffix && !is_word_char(at(j + 2))) {
-      ordinal = true;
-      j += 2;
-    } else if (a == 's' && !is_word_char(at(j + 1))) {
-      plural = true;
-      j += 1;
-    } else if (at(j) == '\'' && ascii_lower(at(j + 1)) == 's' && !is_word_char(at(j + 2))) {
-      plural = true;
-      j += 2;
-    }
-  }
-  bool percent = false, cents_sign = false;
-  if (at(j) == '%') {
-    percent = true;
-    ++j;
-  } else if (cur == nullptr && currency_of(at(j)) != nullptr) {
-    cur = currency_of(at(j));  // "5€"
-    ++j;
-  } else if (cur == nullptr && at(j) == 0xA2) {  // ¢
-    cents_sign = true;
-    ++j;
-  }
-
-  Words w;
-  if (negative) w.emplace_back("minus");
-  auto append_fractions = [&] {
-    for (const auto& f : fractions) {
-      w.emplace_back("point");
-      append_digits(f, w);
-    }
-  };
-  const bool year = !negative && !grouped && cur == nullptr && fractions.empty() && !percent &&
-                    !ordinal && !cents_sign && digits.size() == 4 && digits.front() != '0' &&
-                    parse_u64(digits) >= 1100 && parse_u64(digits) <= 2099;
-  if (year) {
-    append_year(static_cast<std::uint32_t>(parse_u64(digits)), w);
-  } else if (ordinal && digits.size() <= 15) {
-    append_ordinal(parse_u64(digits), w);
-  } else if (cur == nullptr) {
-    std::uint64_t v = 0;
-    if (!digits.empty()) v = append_integer(digits, grouped, w);
-    append_fractions();
-    if (cents_sign) w.emplace_back(v == 1 && fractions.empty() ? "cent" : "cents");
-  } else {
-    // Money. A scale word after the amount takes the unit after it: "$5 million".
-    std::size_t scale_end = 0;
-    const std::string scale = peek_word(j, &scale_end);
-    const bool has_scale =
-        scale == "thousand" || scale == "million" || scale == "billion" || scale == "trillion";
-    const bool sub_units =
-        cur->sub_one != nullptr && fractions.size() == 1 && fractions[0].size() <= 2 && !has_scale;
-    if (sub_units) {
-      const std::string& f = fractions[0];
-      const unsigned cents =
-          static_cast<unsigned>((f[0] - '0') * 10 + (f.size() > 1 ? f[1] - '0' : 0));
-      const bool no_units = digits.empty() || parse_u64(digits) == 0;
-      if (!no_units || cents == 0) {
-        const std::uint64_t v = digits.empty() ? 0 : append_integer(digits, grouped, w);
-        if (digits.empty()) w.emplace_back("zero");
-        w.emplace_back(v == 1 ? cur->one : cur->many);
-      }
-      if (cents != 0) {
-        append_cardinal(cents, w);
-        w.emplace_back(cents == 1 ? cur->sub_one : cur->sub_many);
-      }
-    } else {
-      std::uint64_t v = 0;
-      if (!digits.empty()) v = append_integer(digits, grouped, w);
-      append_fractions();
-      if (has_scale) {
-        w.push_back(scale);
-        j = scale_end;
-      }
-      w.emplace_back(v == 1 && fractions.empty() && !has_scale ? cur->one : cur->many);
-    }
-  }
-  if (plural && !w.empty()) w.back() = plural_number_word(w.back());
-  if (percent) w.emplace_back("percent");
-  emit_number(w);
-  return j;
-}
-
 // ---------------------------------------------------------------------------------- words
 
 // Dotted runs of one- or two-letter parts: "e.g.", "U.S.A.", "a.m.". Returns i when the text
@@ -423,7 +218,7 @@ std::size_t TextScanner::scan_dotted(std::size_t i) {
   }
   if (!found) {
     if (!single_letters) return i;
-    for (const auto& p : parts) emit_word(p, false, false);
+    for (const auto& p : parts) emit_word(p);
   }
   if (final_dot && at_end(j)) emit_pause(PauseKind::Long);
   return j;
@@ -463,13 +258,13 @@ std::size_t TextScanner::scan_word(std::size_t i) {
   const bool dot = at(j) == '.';
 
   if (text == "no" && dot && next_is_digit(j + 1)) {
-    emit_word("number", false, false);
+    emit_word("number");
     return j + 1;
   }
   if (dot && next_is_digit(j + 1)) {
     for (const auto& [key, month] : kMonths) {
       if (text == key) {
-        emit_word(std::string(month), false, false);
+        emit_word(std::string(month));
         return j + 1;
       }
     }
@@ -478,7 +273,7 @@ std::size_t TextScanner::scan_word(std::size_t i) {
   if (text == "st" && (dot || bare_capitalised)) {
     const bool street = prev_number_ || (prev_capitalised_ && !prev_sentence_initial_) ||
                         !next_word_capitalised(dot ? j + 1 : j);
-    emit_word(street ? "street" : "saint", false, false);
+    emit_word(street ? "street" : "saint");
     return abbreviation_period(j, street);
   }
   for (const auto& a : kAbbreviations) {
@@ -489,7 +284,9 @@ std::size_t TextScanner::scan_word(std::size_t i) {
     emit_phrase(a.expansion);
     return abbreviation_period(j, a.can_end_sentence);
   }
-  emit_word(std::move(text), all_caps, capitalised);
+  emit_word(std::move(text), all_caps      ? WordCase::AllCaps
+                             : capitalised ? WordCase::Capitalised
+                                           : WordCase::Plain);
   return j;
 }
 
@@ -504,7 +301,7 @@ std::size_t TextScanner::scan_symbol(std::size_t i) {
     case ':': emit_pause(PauseKind::Short); return i + 1;
     case '.':
       if (is_word_char(prev) && is_letter(at(i + 1))) {
-        emit_word("dot", false, false);  // example.com
+        emit_word("dot");  // example.com
         return i + 1;
       }
       emit_pause(PauseKind::Long);
@@ -528,7 +325,7 @@ std::size_t TextScanner::scan_symbol(std::size_t i) {
     }
     case 0x2013:  // – en dash: a range between digits
       if (is_digit(prev) && is_digit(at(i + 1))) {
-        emit_word("to", false, false);
+        emit_word("to");
         return i + 1;
       }
       emit_pause(PauseKind::Short);
@@ -536,16 +333,16 @@ std::size_t TextScanner::scan_symbol(std::size_t i) {
     case 0x2012:
     case 0x2014:
     case 0x2015: emit_pause(PauseKind::Short); return i + 1;
-    case '&': emit_word("and", false, false); return i + 1;
-    case '+': emit_word("plus", false, false); return i + 1;
-    case '@': emit_word("at", false, false); return i + 1;
-    case '=': emit_word("equals", false, false); return i + 1;
-    case 0xD7: emit_word("times", false, false); return i + 1;
+    case '&': emit_word("and"); return i + 1;
+    case '+': emit_word("plus"); return i + 1;
+    case '@': emit_word("at"); return i + 1;
+    case '=': emit_word("equals"); return i + 1;
+    case 0xD7: emit_word("times"); return i + 1;
     case 0xF7: emit_phrase("divided by"); return i + 1;
-    case '%': emit_word("percent", false, false); return i + 1;
-    case 0xB0: emit_word("degrees", false, false); return i + 1;
+    case '%': emit_word("percent"); return i + 1;
+    case 0xB0: emit_word("degrees"); return i + 1;
     case '#':
-      if (is_digit(at(i + 1))) emit_word("number", false, false);
+      if (is_digit(at(i + 1))) emit_word("number");
       return i + 1;
     default: return i + 1;  // quotes, brackets, emoji, other scripts: dropped
   }

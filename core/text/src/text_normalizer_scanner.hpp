@@ -5,14 +5,30 @@
 /// text_normalizer.cpp.
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "talkface/core/text/number_words.hpp"
 #include "talkface/core/text/text_normalizer.hpp"
+#include "talkface/core/utf8.hpp"
 
 namespace talkface::core::detail {
+
+inline bool is_digit(char32_t c) { return c >= '0' && c <= '9'; }
+inline bool is_letter(char32_t c) { return fold_letter(c).ascii != nullptr; }
+inline bool is_word_char(char32_t c) { return is_digit(c) || is_letter(c) || is_combining_mark(c); }
+inline char32_t ascii_lower(char32_t c) { return c >= 'A' && c <= 'Z' ? c + ('a' - 'A') : c; }
+
+/// How a word was written, for the phonemizer's spelling of all-caps words and for the context
+/// rules of "St." and sentence-initial capitals. Words the scanner makes up ("doctor",
+/// "twenty") are Plain.
+enum class WordCase : std::uint8_t { Plain, Capitalised, AllCaps };
+
+// Defined in text_normalizer_scanner_numbers.cpp.
+struct DigitRun;
+struct WrittenNumber;
 
 /// Scans `text` once, left to right, appending to `out`. Holds references: both must outlive
 /// the scanner. Work is linear in the text size.
@@ -25,9 +41,20 @@ class TextScanner {
   char32_t at(std::size_t k) const { return k < text_.size() ? text_[k] : char32_t{0}; }
   bool at_end(std::size_t k) const { return last_word_char_ == kNone || k > last_word_char_; }
 
+  // Numbers (text_normalizer_scanner_numbers.cpp). Each scan_ step reads one part of a number
+  // from j and returns where it ends (j when the part is not there).
   bool starts_number(std::size_t i) const;
   std::size_t scan_number(std::size_t i);
-  std::size_t scan_time(std::size_t j, unsigned hours);
+  std::size_t scan_digits(std::size_t j, std::string& digits) const;
+  std::size_t scan_digit_run(std::size_t j, DigitRun& run) const;
+  /// Says "10:30" at once; returns j when the text at j does not complete a time after `hours`.
+  std::size_t scan_time(std::size_t j, const DigitRun& hours);
+  bool am_pm_follows(std::size_t k) const;
+  std::size_t scan_fractions(std::size_t j, WrittenNumber& n) const;
+  std::size_t scan_suffix(std::size_t j, WrittenNumber& n) const;
+  std::size_t scan_sign(std::size_t j, WrittenNumber& n) const;
+  std::size_t scan_scale(std::size_t j, WrittenNumber& n) const;
+
   std::size_t scan_word(std::size_t i);
   std::size_t scan_dotted(std::size_t i);
   std::size_t scan_symbol(std::size_t i);
@@ -38,7 +65,7 @@ class TextScanner {
   bool next_is_digit(std::size_t k) const;
   std::size_t abbreviation_period(std::size_t j, bool can_end_sentence);
 
-  void emit_word(std::string text, bool all_caps, bool capitalised);
+  void emit_word(std::string text, WordCase written = WordCase::Plain);
   void emit_phrase(std::string_view words);
   void emit_number(const Words& words);
   void emit_pause(PauseKind kind);
