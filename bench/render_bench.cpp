@@ -210,7 +210,9 @@ int main(int argc, char** argv) {
       (void)cpu_src.value()->render(desc, img);
       cpu_time += thread_cpu_seconds() - t0;
     });
-    std::printf("%dx%d  %-40s %7.1f fps  CPU %.2f ms/frame\n\n", w, h, "(c) --renderer cpu (512x512 + resample)", c.fps,
+    const std::string cpu_label = "(c) --renderer cpu (" + std::to_string(rf.face.width()) + "x" +
+                                  std::to_string(rf.face.height()) + " + resample)";
+    std::printf("%dx%d  %-40s %7.1f fps  CPU %.2f ms/frame\n\n", w, h, cpu_label.c_str(), c.fps,
                 1e3 * cpu_time / (c.frames + 3));
   }
   // The CPU reference alone at the face's size (no resampling).
