@@ -7,18 +7,13 @@
 /// as a span and never these POSIX calls. Move-only; the bytes stay at the same address when
 /// the owner moves, so views into them survive a move.
 
-#include <fcntl.h>
 #include <sys/mman.h>
-#include <sys/stat.h>
 
-#include <cerrno>
 #include <cstdint>
-#include <cstring>
 #include <span>
 #include <string>
 #include <utility>
 
-#include "io/unique_fd.hpp"
 #include "talkface/core/result.hpp"
 
 namespace talkface::platform {
@@ -28,20 +23,7 @@ class MappedFile {
   /// Maps `path` whole. Fails with "PATH: cannot open: REASON" (and the same for stat and
   /// map), as read_file does. An empty file maps to an empty span. The descriptor is closed
   /// once mapped: the mapping keeps the file alive.
-  static core::Result<MappedFile> open(const std::string& path) {
-    UniqueFd fd(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
-    if (!fd) return os_error(path, "cannot open");
-    struct stat st {};
-    if (::fstat(fd.get(), &st) != 0) return os_error(path, "cannot stat");
-    if (S_ISDIR(st.st_mode)) return core::Error{path + ": is a directory, not a file"};
-    MappedFile m;
-    if (st.st_size <= 0) return m;
-    void* p = ::mmap(nullptr, std::size_t(st.st_size), PROT_READ, MAP_PRIVATE, fd.get(), 0);
-    if (p == MAP_FAILED) return os_error(path, "cannot map");
-    m.data_ = static_cast<const std::uint8_t*>(p);
-    m.size_ = std::size_t(st.st_size);
-    return m;
-  }
+  static core::Result<MappedFile> open(const std::string& path);
 
   MappedFile() = default;
   ~MappedFile() { reset(); }
@@ -62,9 +44,6 @@ class MappedFile {
   std::span<const std::uint8_t> bytes() const { return {data_, size_}; }
 
  private:
-  static core::Error os_error(const std::string& path, const char* what) {
-    return core::Error{path + ": " + what + ": " + std::strerror(errno)};
-  }
   void reset() {
     if (data_ != nullptr) ::munmap(const_cast<std::uint8_t*>(data_), size_);
     data_ = nullptr;
