@@ -4,8 +4,110 @@
 
 namespace talkface::app {
 
-core::Result<SpeechPipeline> SpeechPipeline::load(const std::string& data_dir) {
+namespace {
+
+// Writes normalised tokens back out as text that normalises to the same words: words separated
+// by spaces (all-caps words in capitals, so that they are still spelled), a short pause as a
+// comma, the chunk's end as a full stop.
+std::string write_tokens(const std::vector<const core::TextToken*>& tokens) {
+  std::string out;
+  for (const core::TextToken* t : tokens) {
+    if (t->kind == core::TextToken::Kind::Pause) {
+      if (!out.empty()) out += ',';
+      continue;
+    }
+    if (!out.empty()) out += ' ';
+    for (char c : t->text) out += t->all_caps && c >= 'a' && c <= 'z' ? char(c - 'a' + 'A') : c;
+  }
+  while (!out.empty() && out.back() == ',') out.pop_back();
+  if (!out.empty()) out += '.';
+  return out;
+}
+
+std::size_t word_count(const std::vector<const core::TextToken*>& tokens) {
+  std::size_t n = 0;
+  for (const core::TextToken* t : tokens) n += t->kind == core::TextToken::Kind::Word;
+  return n;
+}
+
+// Splits a clause of more than `max_words` words into equal parts of at most `max_words`, so
+// that no part is a lone word or two.
+void split_clause(const std::vector<const core::TextToken*>& clause, std::size_t max_words,
+                  std::vector<std::vector<const core::TextToken*>>& out) {
+  const std::size_t words = word_count(clause);
+  const std::size_t parts = (words + max_words - 1) / max_words;
+  std::size_t part = 0, in_part = 0;
+  out.emplace_back();
+  for (const core::TextToken* t : clause) {
+    const std::size_t part_words = words * (part + 1) / parts - words * part / parts;
+    if (t->kind == core::TextToken::Kind::Word && in_part == part_words) {
+      out.emplace_back();
+      ++part;
+      in_part = 0;
+    }
+    out.back().push_back(t);
+    if (t->kind == core::TextToken::Kind::Word) ++in_part;
+  }
+}
+
+// One sentence's chunks: whole, or its clauses (at short pauses) joined while they fit.
+void chunk_sentence(const std::vector<const core::TextToken*>& sentence, std::size_t max_words,
+                    std::vector<std::vector<const core::TextToken*>>& out) {
+  if (word_count(sentence) <= max_words) {
+    out.push_back(sentence);
+    return;
+  }
+  std::vector<const core::TextToken*> current, clause;
+  auto flush_clause = [&] {
+    const std::size_t n = word_count(clause);
+    if (n == 0) return;
+    if (word_count(current) + n > max_words && word_count(current) > 0) {
+      out.push_back(std::move(current));
+      current.clear();
+    }
+    if (n > max_words) {
+      split_clause(clause, max_words, out);
+    } else {
+      current.insert(current.end(), clause.begin(), clause.end());
+    }
+    clause.clear();
+  };
+  for (const core::TextToken* t : sentence) {
+    clause.push_back(t);
+    if (t->kind == core::TextToken::Kind::Pause) flush_clause();
+  }
+  flush_clause();
+  if (word_count(current) > 0) out.push_back(std::move(current));
+}
+
+}  // namespace
+
+std::vector<std::string> SpeechPipeline::chunks(std::string_view text,
+                                                const core::NormalizeOptions& norm,
+                                                std::size_t max_words) {
+  if (max_words == 0) max_words = 1;
+  const core::NormalizedText normalized = core::normalize_text(text, norm);
+  std::vector<std::vector<const core::TextToken*>> pieces;
+  std::vector<const core::TextToken*> sentence;
+  for (const core::TextToken& t : normalized.tokens) {
+    if (t.kind == core::TextToken::Kind::Pause && t.pause == core::PauseKind::Long) {
+      chunk_sentence(sentence, max_words, pieces);
+      sentence.clear();
+    } else {
+      sentence.push_back(&t);
+    }
+  }
+  chunk_sentence(sentence, max_words, pieces);
+  std::vector<std::string> out;
+  for (const auto& p : pieces)
+    if (word_count(p) > 0) out.push_back(write_tokens(p));
+  return out;
+}
+
+core::Result<SpeechPipeline> SpeechPipeline::load(const std::string& data_dir,
+                                                  const SpeechOptions& options) {
   SpeechPipeline p;
+  p.options_ = options;
   const std::string lex_path = data_dir + "/lexicon.bin";
   auto lex_file = platform::MappedFile::open(lex_path);
   if (!lex_file) return core::Error{"lexicon: " + lex_file.error().message};
@@ -25,12 +127,14 @@ core::Result<SpeechPipeline> SpeechPipeline::load(const std::string& data_dir) {
 }
 
 SpokenText SpeechPipeline::speak(std::string_view text, const core::NormalizeOptions& norm,
-                                 const core::TimingOptions& timing) const {
+                                 const core::TimingOptions& timing,
+                                 const AudioPieceFn& on_piece) const {
   SpokenText s;
   s.normalized = core::normalize_text(text, norm);
   s.utterance = core::phonemize(s.normalized, *lexicon_, lts_.get());
   s.timed = core::time_utterance(s.utterance, timing);
   s.track = core::Track(s.timed);
+  (void)on_piece;  // SpeechEngine::None makes no audio, so there is no piece to hand out
   return s;
 }
 

@@ -1,15 +1,34 @@
 #pragma once
 /// \file speech_pipeline.hpp
-/// Text to track, as every subcommand does it: the lexicon and the letter-to-sound model loaded
-/// once from the data folder (mapped read-only, searched in place), then normalise → phonemize →
-/// time → track per utterance.
+/// Text to track and voice, as every subcommand does it: the lexicon and the letter-to-sound
+/// model loaded once from the data folder (mapped read-only, searched in place), the speech
+/// engine chosen once, then per utterance: normalise → phonemize → time → track, and with the
+/// Flite engine the voice's own phones, times and samples (docs/speech.md).
+///
+/// The kiosk's synthesis thread speaks long text chunk by chunk, so that the first chunk plays
+/// while the rest is made:
+///
+///     for (const std::string& chunk : SpeechPipeline::chunks(text, norm))
+///       queue.push(pipeline.speak(chunk, norm, timing, on_piece));
+///
+/// `on_piece` (optional) is called on the calling thread while the chunk is synthesised, with
+/// each piece of its audio as soon as the voice has made it (Flite's streaming callback), the
+/// chunk's complete track coming with the first piece: the phone times are fixed before any
+/// sample is made. Without streaming support in the voice the whole chunk comes as one piece.
+/// A SpeechPipeline is used by one thread at a time (Flite keeps state in the voice).
 
+#include <cstddef>
+#include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "io/mapped_file.hpp"
+#include "speech/speech_audio.hpp"
 #include "talkface/core/result.hpp"
 #include "talkface/core/text/letter_to_sound.hpp"
 #include "talkface/core/text/lexicon.hpp"
@@ -20,24 +39,62 @@
 
 namespace talkface::app {
 
-/// Everything one utterance became, kept for printing.
+/// `--speech`, config `speech =`: Flite's voice, or today's silent path with Klatt's timing.
+enum class SpeechEngine { Flite, None };
+
+/// How the pipeline speaks; from the config file and the command line.
+struct SpeechOptions {
+  SpeechEngine engine = SpeechEngine::Flite;
+  std::string voice = "slt";   ///< a built-in voice's name, or the path of a .flitevox file
+  int volume = 100;            ///< 0-100: scales the samples
+  std::string pronunciations;  ///< user pronunciation file (WORD PH ON EMES); empty: none
+};
+
+/// Everything one utterance became, kept for printing and playing.
 struct SpokenText {
   core::NormalizedText normalized;
   core::Utterance utterance;
   core::TimedUtterance timed;
   core::Track track;
+  platform::SpeechAudio audio;  ///< the voice; empty with SpeechEngine::None
 };
+
+/// A piece of a chunk's audio as the voice makes it. The pieces of one speak() are contiguous
+/// and in order; concatenated they are SpokenText::audio.samples.
+struct AudioPiece {
+  std::span<const std::int16_t> samples;
+  int sample_rate = 0;
+  std::size_t first_sample = 0;  ///< index of samples[0] in the chunk's audio
+  bool last = false;             ///< the chunk's last piece
+  const core::Track& track;      ///< the chunk's complete track, valid during the call
+};
+using AudioPieceFn = std::function<void(const AudioPiece&)>;
+
+/// Chunks of at most about this many words: sentences, long ones split at clause marks.
+inline constexpr std::size_t kChunkWords = 12;
 
 class SpeechPipeline {
  public:
-  /// Maps and checks DATA/lexicon.bin and DATA/lts.bin. Errors name the file and the reason.
-  static core::Result<SpeechPipeline> load(const std::string& data_dir);
+  /// Maps and checks DATA/lexicon.bin and DATA/lts.bin, reads the pronunciation file and
+  /// loads the voice. Errors name the file and the reason.
+  static core::Result<SpeechPipeline> load(const std::string& data_dir,
+                                           const SpeechOptions& options = {});
 
-  /// Text to track. Never fails: odd text gives a track of rest.
+  /// Splits text into the chunks speak() takes one at a time: sentences (at `. ! ?`), and a
+  /// sentence of more than `max_words` words split at its clause marks (`, ; :` and dashes),
+  /// then, if a clause is still longer, every `max_words` words. Each chunk is normalised text
+  /// written back out (words and their punctuation), which normalises again to the same words,
+  /// so chunk captions and voice agree. Text that normalises to nothing gives no chunks.
+  static std::vector<std::string> chunks(std::string_view text,
+                                         const core::NormalizeOptions& norm = {},
+                                         std::size_t max_words = kChunkWords);
+
+  /// Text to track and voice. Never fails: odd text gives a track of rest (and silence).
   SpokenText speak(std::string_view text, const core::NormalizeOptions& norm,
-                   const core::TimingOptions& timing) const;
+                   const core::TimingOptions& timing, const AudioPieceFn& on_piece = {}) const;
 
   const core::Lexicon& lexicon() const { return *lexicon_; }
+  const SpeechOptions& options() const { return options_; }
 
  private:
   // The mappings are declared first so that they outlive the views into them.
@@ -45,6 +102,7 @@ class SpeechPipeline {
   platform::MappedFile lts_file_;
   std::unique_ptr<core::Lexicon> lexicon_;
   std::unique_ptr<core::LetterToSound> lts_;
+  SpeechOptions options_;
 };
 
 }  // namespace talkface::app
