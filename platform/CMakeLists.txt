@@ -120,6 +120,17 @@ target_include_directories(talkface_platform_caption PUBLIC ${CMAKE_CURRENT_SOUR
 target_link_libraries(talkface_platform_caption PUBLIC talkface::core talkface::platform_video)
 talkface_warnings(talkface_platform_caption)
 
+# Sound out: the voice to an ALSA PCM from a thread of its own, the sound's clock (pure,
+# sound_clock.hpp) and the fade on stop (docs/speech.md, The clock and the sound device).
+pkg_check_modules(TALKFACE_ALSA REQUIRED IMPORTED_TARGET alsa)
+add_library(talkface_platform_audio STATIC audio/alsa_output.cpp)
+add_library(talkface::platform_audio ALIAS talkface_platform_audio)
+target_include_directories(talkface_platform_audio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+find_package(Threads REQUIRED)
+target_link_libraries(talkface_platform_audio PUBLIC talkface::core Threads::Threads
+  PRIVATE PkgConfig::TALKFACE_ALSA)
+talkface_warnings(talkface_platform_audio)
+
 # Service manager: readiness, status and the watchdog through sd_notify (libsystemd), for the
 # Type=notify unit in packaging/. Does nothing when not started by systemd.
 pkg_check_modules(TALKFACE_SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)

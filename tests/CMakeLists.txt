@@ -40,6 +40,10 @@ talkface_test(face_loader_test platform/face_loader_test.cpp LIBS talkface::plat
 talkface_test(default_face_test platform/default_face_test.cpp LIBS talkface::platform_face)
 add_dependencies(face_loader_test talkface_default_face)
 add_dependencies(default_face_test talkface_default_face)
+# Sound out: the sound's clock against a simulated device (ten minutes, no drift), and the
+# ALSA output through the `file` plugin, so the real thread runs without a card.
+talkface_test(sound_clock_test platform/sound_clock_test.cpp LIBS talkface::platform_audio)
+talkface_test(alsa_output_test platform/alsa_output_test.cpp LIBS talkface::platform_audio)
 
 # The talkface binary as tests start it (through a shell or execute_process). In a cross build
 # that is a wrapper running it through CMAKE_CROSSCOMPILING_EMULATOR (qemu-user), which CTest
