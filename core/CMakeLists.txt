@@ -8,6 +8,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 add_library(talkface_core STATIC
   src/utf8.cpp
   src/viseme.cpp
+  text/src/coarticulation.cpp
   text/src/cmudict_reader.cpp
   text/src/letter_to_sound.cpp
   text/src/lexicon.cpp

@@ -1,6 +1,7 @@
 #include "talkface/core/text/track.hpp"
 
 #include <algorithm>
+#include <array>
 
 namespace talkface::core {
 
@@ -54,6 +55,68 @@ TrackSample Track::sample(double t) const {
   double c = span > 0 ? (t - a.time) / span : 1.0;
   c = c * c * (3.0 - 2.0 * c);  // smoothstep: zero velocity at each target
   return {a.viseme, b.viseme, static_cast<float>(c)};
+}
+
+VisemeBlend Track::sample(double t, Coarticulation mode) const {
+  VisemeBlend out;
+  if (mode == Coarticulation::Off) {
+    const TrackSample s = sample(t);
+    out.count = 2;
+    out.keys[0] = {s.a, 1.0f - s.c};
+    out.keys[1] = {s.b, s.c};
+    return out;
+  }
+  if (keys_.empty()) {
+    out.count = 1;
+    out.keys[0] = {Viseme::CM, 1.0f};
+    return out;
+  }
+  t = std::clamp(t, keys_.front().time, keys_.back().time);
+  // The dominance of every viseme among the targets within the horizon, equal visemes summed
+  // (the track repeats CM through long pauses): at most one entry per class, no allocation.
+  std::array<float, kVisemeCount> dom{};
+  const auto first = std::lower_bound(keys_.begin(), keys_.end(), t - kDominanceHorizon,
+                                      [](const TrackKey& k, double v) { return k.time < v; });
+  for (auto it = first; it != keys_.end() && it->time <= t + kDominanceHorizon; ++it)
+    dom[std::size_t(it->viseme)] += dominance(dominance_of(it->viseme), t - it->time);
+  // The 5 largest, by insertion (26 classes, most of them 0).
+  constexpr int kKept = kMaxVisemeBlend + 1;
+  std::array<VisemeWeight, kKept> top{};
+  int n = 0;
+  for (int v = 0; v < kVisemeCount; ++v) {
+    const float d = dom[std::size_t(v)];
+    if (d <= 0) continue;
+    int i = n < kKept ? n++ : kKept;
+    if (i == kKept) {
+      if (d <= top[kKept - 1].weight) continue;
+      i = kKept - 1;
+    }
+    while (i > 0 && top[i - 1].weight < d) {
+      top[i] = top[i - 1];
+      --i;
+    }
+    top[i] = {Viseme(v), d};
+  }
+  if (n == 0) {  // far from every target (cannot happen on a built track: t is clamped)
+    out.count = 1;
+    out.keys[0] = {keys_.front().viseme, 1.0f};
+    return out;
+  }
+  // Keep 4 and renormalise. The fifth's dominance is taken off the four, so that a key enters
+  // and leaves the four at weight 0 and the weights stay continuous in t.
+  const float fifth = n > kMaxVisemeBlend ? top[kMaxVisemeBlend].weight : 0.0f;
+  float sum = 0;
+  out.count = std::uint8_t(std::min(n, kMaxVisemeBlend));
+  for (int i = 0; i < out.count; ++i) {
+    out.keys[i] = {top[i].viseme, top[i].weight - fifth};
+    sum += out.keys[i].weight;
+  }
+  if (sum <= 0) {  // four equal to the fifth: keep the four as they are
+    sum = 0;
+    for (int i = 0; i < out.count; ++i) sum += (out.keys[i].weight = top[i].weight);
+  }
+  for (int i = 0; i < out.count; ++i) out.keys[i].weight /= sum;
+  return out;
 }
 
 }  // namespace talkface::core

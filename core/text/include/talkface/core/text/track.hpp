@@ -3,13 +3,15 @@
 /// Track: the timed viseme keys of an utterance, from rest (CM) to rest. Each phoneme's viseme
 /// reaches its target at a defined point of the phoneme (vowels at the middle, consonants at
 /// 40 %, where the constriction has formed); in between, the face moves from one target to the
-/// next. sample(t) gives the pair of keys and the blend position c of the paper's equation.
+/// next. sample(t) gives the pair of keys and the blend position c of the paper's equation;
+/// sample(t, Coarticulation::On) up to 4 weighted keys from dominance functions.
 /// Times are seconds from the start of the utterance; the caller owns the clock.
 
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "talkface/core/text/coarticulation.hpp"
 #include "talkface/core/text/timing_model.hpp"
 #include "talkface/core/viseme.hpp"
 
@@ -50,6 +52,12 @@ class Track {
   /// The keys and blend position at time t (clamped to the track). c follows an ease-in-out
   /// curve between targets, as lips accelerate and slow down. Allocates nothing.
   TrackSample sample(double t) const;
+
+  /// The weighted keys at time t (clamped to the track). Off: the pairwise sample above as
+  /// two keys, A with 1 - c then B with c (A = B included), exactly. On: the dominance model
+  /// (coarticulation.hpp) over the targets within kDominanceHorizon of t, equal visemes
+  /// merged, the 4 most dominant kept, heaviest first. Allocates nothing.
+  VisemeBlend sample(double t, Coarticulation mode) const;
 
  private:
   std::vector<TrackKey> keys_;
