@@ -166,5 +166,9 @@ find_program(TALKFACE_SYSTEMD_ANALYZE systemd-analyze DOC "systemd-analyze (Debi
 add_test(NAME packaging_unit_verify
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/packaging/verify_unit.sh ${PROJECT_SOURCE_DIR}/packaging/talkface.service
           $<TARGET_FILE:talkface>)
+# The unit's hardening as `systemd-analyze security` rates it: at most 3.0 (issue 16).
+add_test(NAME packaging_unit_security
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/packaging/security_unit.sh ${PROJECT_SOURCE_DIR}/packaging/talkface.service
+          $<TARGET_FILE:talkface> 3.0)
 # The virtual board under qemu (label vboard, not in the default run): tests/vboard.
 add_subdirectory(vboard)
