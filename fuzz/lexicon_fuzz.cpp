@@ -1,6 +1,7 @@
 // Lexicon::view on any bytes, searched in place as the app searches a mapped lexicon.bin (a
 // corrupt or truncated one); when it accepts them, every word can be looked up and every
-// pronunciation read without leaving the buffer.
+// pronunciation read without leaving the buffer (load reads only the header, so lookups meet the
+// damage themselves); then verify() reads it all.
 #include <span>
 #include <string>
 #include <vector>
@@ -24,5 +25,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)lex.first(w);
     (void)lex.contains(w);
   }
+  const talkface::core::Status v = lex.verify();
+  TALKFACE_FUZZ_CHECK(v.ok() || v.error().message.rfind("fuzz.bin: corrupt lexicon: ", 0) == 0);
   return 0;
 }

@@ -43,6 +43,14 @@ class MappedFile {
   /// The file's bytes, valid while this object (or the one it is moved into) lives.
   std::span<const std::uint8_t> bytes() const { return {data_, size_}; }
 
+  /// Drops the pages read so far from this process (madvise MADV_DONTNEED): after a whole-file
+  /// check they would otherwise stay resident although the searches need only a few. The bytes
+  /// stay valid: a page touched again is read back from the page cache (the mapping is a
+  /// read-only copy of the file, so nothing is lost).
+  void release_pages() const {
+    if (data_ != nullptr) ::madvise(const_cast<std::uint8_t*>(data_), size_, MADV_DONTNEED);
+  }
+
  private:
   void reset() {
     if (data_ != nullptr) ::munmap(const_cast<std::uint8_t*>(data_), size_);

@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstring>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <functional>
 #include <iterator>
@@ -126,7 +126,8 @@ const std::vector<CorruptCase> kCorrupt{
     {"graphones out of letter order",  // the decoder relies on each letter chunk being one id range
      [](auto& b) {
        for (int i = 0; i < 4; ++i)
-         std::swap(b[lts_format::kHeaderSize + 4 * 2 + i], b[lts_format::kHeaderSize + 4 * 300 + i]);
+         std::swap(b[lts_format::kHeaderSize + 4 * 2 + i],
+                   b[lts_format::kHeaderSize + 4 * 300 + i]);
        reseal(b);
      },
      "graphones not sorted by their letters"},
@@ -180,15 +181,31 @@ const std::vector<CorruptCase> kCorrupt{
 
 class LetterToSoundCorruptTest : public ::testing::TestWithParam<CorruptCase> {};
 
+// Loading reads the header and the small tables; verify() reads the rest. Every damage is
+// refused by one or the other, with the file's name and the reason; a model that loads in spite
+// of its damage still answers every word with phonemes, and ends.
 TEST_P(LetterToSoundCorruptTest, RejectsWithFileAndReason) {
   auto bytes = read_bytes(kAssets + "/lts.bin");
   ASSERT_GT(bytes.size(), 100000u) << "build the talkface_lts_assets target first";
-  ASSERT_TRUE(LetterToSound::from_bytes(bytes, "lts.bin").ok());
+  {
+    auto good = LetterToSound::from_bytes(bytes, "lts.bin");
+    ASSERT_TRUE(good.ok()) << good.error().message;
+    ASSERT_TRUE(good.value().verify().ok());
+  }
   GetParam().damage(bytes);
   auto r = LetterToSound::from_bytes(std::move(bytes), "damaged-lts.bin");
-  ASSERT_FALSE(r.ok()) << GetParam().what;
-  EXPECT_EQ(r.error().message.rfind("damaged-lts.bin: ", 0), 0u) << r.error().message;
-  EXPECT_NE(r.error().message.find(GetParam().reason), std::string::npos) << r.error().message;
+  std::string error;
+  if (!r.ok()) {
+    error = r.error().message;
+  } else {
+    for (const char* w : {"cat", "blorptastic", "don't", "zzzzzzzzzzzzzzzzzzzzzzzzzzzzzzzzzzzz"})
+      for (Phoneme ph : r.value().pronounce(w)) EXPECT_LT(int(ph), kPhonemeCount) << w;
+    const Status v = r.value().verify();
+    ASSERT_FALSE(v.ok()) << GetParam().what << ": loads and verifies";
+    error = v.error().message;
+  }
+  EXPECT_EQ(error.rfind("damaged-lts.bin: ", 0), 0u) << error;
+  EXPECT_NE(error.find(GetParam().reason), std::string::npos) << error;
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, LetterToSoundCorruptTest, ::testing::ValuesIn(kCorrupt),
@@ -205,10 +222,18 @@ struct WordCase {
   const char* phones;
 };
 const std::vector<WordCase> kRegular{
-    {"cat", "K AE T"},         {"ship", "SH IH P"},        {"string", "S T R IH NG"},
-    {"blick", "B L IH K"},     {"thrip", "TH R IH P"},     {"snork", "S N AO R K"},
-    {"plimming", "P L IH M IH NG"}, {"chumped", "CH AH M P T"}, {"fleep", "F L IY P"},
-    {"don't", "D OW N T"},     {"grake", "G R EY K"},      {"quist", "K W IH S T"},
+    {"cat", "K AE T"},
+    {"ship", "SH IH P"},
+    {"string", "S T R IH NG"},
+    {"blick", "B L IH K"},
+    {"thrip", "TH R IH P"},
+    {"snork", "S N AO R K"},
+    {"plimming", "P L IH M IH NG"},
+    {"chumped", "CH AH M P T"},
+    {"fleep", "F L IY P"},
+    {"don't", "D OW N T"},
+    {"grake", "G R EY K"},
+    {"quist", "K W IH S T"},
 };
 
 // A view searches the caller's bytes in place, at any alignment, and reads as the adopted copy.
@@ -226,8 +251,10 @@ TEST(LetterToSoundTest, ViewOfUnalignedBytesReadsAsTheCopy) {
   auto damaged = shifted;
   damaged[1 + bytes.size() / 2] ^= 0x40;
   auto bad = LetterToSound::view(std::span(damaged).subspan(1), "view.bin");
-  ASSERT_FALSE(bad.ok());
-  EXPECT_EQ(bad.error().message, "view.bin: checksum mismatch");
+  ASSERT_TRUE(bad.ok()) << "a trie node's damage is not read at load";
+  const Status v = bad.value().verify();
+  ASSERT_FALSE(v.ok());
+  EXPECT_EQ(v.error().message, "view.bin: checksum mismatch");
 }
 
 TEST(LetterToSoundTest, RegularWords) {
@@ -287,14 +314,18 @@ TEST(LetterToSoundTest, HeldoutAccuracy) {
     edits_first += d0;
     phones_first += refs.front().size();
   }
-  const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
-  const auto ratio = [](std::size_t a, std::size_t b) { return static_cast<double>(a) / static_cast<double>(b); };
+  const double us =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+  const auto ratio = [](std::size_t a, std::size_t b) {
+    return static_cast<double>(a) / static_cast<double>(b);
+  };
   const double acc = ratio(right, words.size());
   const double per = ratio(edits, phones);
-  std::printf("held-out words %zu: word accuracy %.4f, PER %.4f (any variant); "
-              "%.4f, %.4f (first pronunciation only); %.1f us/word\n",
-              words.size(), acc, per, ratio(right_first, words.size()), ratio(edits_first, phones_first),
-              us / static_cast<double>(words.size()));
+  std::printf(
+      "held-out words %zu: word accuracy %.4f, PER %.4f (any variant); "
+      "%.4f, %.4f (first pronunciation only); %.1f us/word\n",
+      words.size(), acc, per, ratio(right_first, words.size()), ratio(edits_first, phones_first),
+      us / static_cast<double>(words.size()));
   EXPECT_GE(acc, 0.68);
   EXPECT_LE(per, 0.08);
 }

@@ -27,7 +27,8 @@ const Lexicon& built_lexicon() {
   static const Lexicon lex = [] {
     const std::string path = std::string(TALKFACE_BUILD_ASSETS_DIR) + "/lexicon.bin";
     std::ifstream in(path, std::ios::binary);
-    std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                                    std::istreambuf_iterator<char>());
     auto r = Lexicon::from_bytes(std::move(bytes), path);
     if (!r) {
       ADD_FAILURE() << r.error().message;
@@ -44,10 +45,10 @@ struct LookupCase {
 };
 
 const LookupCase kLookups[] = {
-    {"hello", "HH AH L OW"},      {"HELLO", "HH AH L OW"},        {"Hello", "HH AH L OW"},
-    {"the", "DH AH"},             {"don't", "D OW N T"},           {"o'clock", "AH K L AA K"},
-    {"it's", "IH T S"},           {"face", "F EY S"},              {"talking", "T AO K IH NG"},
-    {"zebra", "Z IY B R AH"},     {"'cause", "K AH Z"},            {"mother", "M AH DH ER"},
+    {"hello", "HH AH L OW"},  {"HELLO", "HH AH L OW"}, {"Hello", "HH AH L OW"},
+    {"the", "DH AH"},         {"don't", "D OW N T"},   {"o'clock", "AH K L AA K"},
+    {"it's", "IH T S"},       {"face", "F EY S"},      {"talking", "T AO K IH NG"},
+    {"zebra", "Z IY B R AH"}, {"'cause", "K AH Z"},    {"mother", "M AH DH ER"},
 };
 
 TEST(LexiconTest, KnownWordsCaseInsensitive) {
@@ -103,8 +104,8 @@ TEST(LexiconTest, CompileRoundTrip) {
 // A view searches the caller's bytes in place (here at an odd address, as a mapping of a file
 // inside a bigger one could be), survives a move of the Lexicon, and is checked as from_bytes is.
 TEST(LexiconTest, ViewSearchesTheCallersBytesInPlace) {
-  const auto compiled = Lexicon::compile({{"alpha", {{Phoneme::AE, Phoneme::L}}},
-                                          {"beta", {{Phoneme::B, Phoneme::EY}}}});
+  const auto compiled = Lexicon::compile(
+      {{"alpha", {{Phoneme::AE, Phoneme::L}}}, {"beta", {{Phoneme::B, Phoneme::EY}}}});
   std::vector<std::uint8_t> buffer(compiled.size() + 1);
   std::copy(compiled.begin(), compiled.end(), buffer.begin() + 1);
   const std::span<const std::uint8_t> bytes = std::span(buffer).subspan(1);
@@ -140,15 +141,29 @@ const CorruptCase kCorrupt[] = {
     {"offset out of order", [](auto& b) { b[24 + 4] = 0xFF; }, "word offsets"},
 };
 
+// The error of loading (which reads the header) or else of verify() (which reads the rest);
+// a lexicon that loads in spite of damage is searched first, which must stay inside its bytes
+// and give only phonemes.
+std::string load_or_verify_error(std::vector<std::uint8_t> bytes, const char* name) {
+  auto r = Lexicon::from_bytes(std::move(bytes), name);
+  if (!r) return r.error().message;
+  for (const char* w : {"aa", "bb", "ab", "ba", "zz", ""})
+    for (const Pronunciation& p : r.value().lookup(w))
+      for (Phoneme ph : p) EXPECT_LT(int(ph), kPhonemeCount) << w;
+  const Status v = r.value().verify();
+  return v.ok() ? std::string() : v.error().message;
+}
+
 TEST(LexiconTest, CorruptBytesGiveNamedErrors) {
   const auto good = Lexicon::compile({{"aa", {{Phoneme::AA}}}, {"bb", {{Phoneme::B}}}});
+  ASSERT_EQ(load_or_verify_error(good, "/data/lexicon.bin"), "");
   for (const auto& c : kCorrupt) {
     auto bytes = good;
     c.damage(bytes);
-    auto r = Lexicon::from_bytes(std::move(bytes), "/data/lexicon.bin");
-    ASSERT_FALSE(r) << c.what;
-    EXPECT_NE(r.error().message.find("/data/lexicon.bin"), std::string::npos) << r.error().message;
-    EXPECT_NE(r.error().message.find(c.expect), std::string::npos) << c.what << ": " << r.error().message;
+    const std::string e = load_or_verify_error(std::move(bytes), "/data/lexicon.bin");
+    ASSERT_FALSE(e.empty()) << c.what;
+    EXPECT_NE(e.find("/data/lexicon.bin"), std::string::npos) << e;
+    EXPECT_NE(e.find(c.expect), std::string::npos) << c.what << ": " << e;
   }
 }
 
@@ -158,9 +173,19 @@ TEST(LexiconTest, UnsortedWordsRejected) {
   const std::size_t pool = bytes.size() - 4 - 2;  // 4 string bytes, 2 phone bytes
   std::swap(bytes[pool], bytes[pool + 2]);
   std::swap(bytes[pool + 1], bytes[pool + 3]);
+  const std::string e = load_or_verify_error(std::move(bytes), "x.bin");
+  EXPECT_NE(e.find("x.bin: corrupt lexicon: words not sorted"), std::string::npos) << e;
+}
+
+// What a damaged pronunciation reads as before verify() finds it: nothing, not a bad phoneme.
+TEST(LexiconTest, DamagedPhoneReadsAsNoPronunciation) {
+  auto bytes = Lexicon::compile({{"aa", {{Phoneme::AA}}}, {"bb", {{Phoneme::B}}}});
+  bytes.back() = 200;  // bb's phone
   auto r = Lexicon::from_bytes(std::move(bytes), "x.bin");
-  ASSERT_FALSE(r);
-  EXPECT_NE(r.error().message.find("not sorted"), std::string::npos) << r.error().message;
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_EQ(joined(r.value().first("aa")), "AA");
+  EXPECT_TRUE(r.value().first("bb").empty());
+  EXPECT_TRUE(r.value().lookup("bb").empty());
 }
 
 TEST(CmudictReaderTest, ParsesVariantsAndReportsBadLines) {

@@ -131,9 +131,13 @@ struct LetterToSound::Model {
   static constexpr std::uint32_t kLinearChildren = 8;  // up to this many: scanned, else bisected
 
   std::vector<std::uint8_t> owned;          // from_bytes: the adopted bytes; empty for a view
+  std::span<const std::uint8_t> bytes;      // the whole file, for verify()
+  std::string file_name;                    // labels verify()'s errors
   const std::uint8_t* graphones = nullptr;  // G x u8[4], inside the bytes
   const std::uint8_t* nodes = nullptr;      // N node records, inside the bytes
   std::uint32_t order = 0;
+  std::uint32_t graphone_count = 0;
+  std::uint32_t node_count = 0;
   std::uint32_t start_state = 0;          // the state after <s>
   std::vector<std::uint32_t> root_child;  // unigram node of each graphone, 0 if none
   // Graphones by letter chunk: the file lists graphones sorted by their letters (checked at
@@ -141,7 +145,9 @@ struct LetterToSound::Model {
   // and the children of a trie node that fit a chunk are one contiguous run of its children.
   std::array<std::uint16_t, kChunks + 1> chunk_begin{};
 
-  Node node(std::uint32_t i) const { return layout::node_at(nodes, i); }
+  /// Node i; past the end (only a damaged file points there, as load does not read every node)
+  /// an empty leaf linked to the root, so the search stays inside the file and ends.
+  Node node(std::uint32_t i) const { return i < node_count ? layout::node_at(nodes, i) : Node{}; }
   const std::uint8_t* graphone(std::uint32_t g) const { return graphones + 4 * std::size_t{g}; }
 
   /// The first child of `p` whose token is >= tok (or its end).
@@ -176,14 +182,17 @@ struct LetterToSound::Model {
     return n.child_count != 0 ? c : n.link;
   }
 
-  /// Load-time checks (LetterToSound::check); check_graphones also fills chunk_begin.
-  std::optional<Error> check_graphones(std::uint32_t g_count, std::string_view name);
-  std::optional<Error> check_trie(std::uint32_t g_count, std::uint32_t n_count,
-                                  std::string_view name) const;
+  /// Load-time checks (LetterToSound::check); check_graphones also fills chunk_begin,
+  /// check_root fills root_child.
+  std::optional<Error> check_graphones(std::string_view name);
+  std::optional<Error> check_root(std::string_view name);
+  /// verify()'s walk over every node.
+  std::optional<Error> check_trie(std::string_view name) const;
 
   std::vector<Phoneme> pronounce(std::string_view word) const;
   /// The histories tried for a state, longest first, ending at the root; returns their count
-  /// (at most the order: links of histories shorten by one graphone, checked at load).
+  /// (at most the order + 1: links of histories shorten by one graphone, which verify()
+  /// checks; a damaged file's longer or circular path is cut there).
   std::size_t backoff_path(std::uint32_t state, BackoffPath& path) const;
   /// Extends every hypothesis at letter position i by the graphones that cover the next one
   /// or two letters, into the beams of positions i + 1 and i + 2.
@@ -236,29 +245,28 @@ Result<LetterToSound> LetterToSound::check(std::vector<std::uint8_t> owned,
     return fail(name, "size " + std::to_string(bytes.size()) +
                           " does not match its header (expected " + std::to_string(sum_at + 4) +
                           ")");
-  if (layout::checksum(b, sum_at) != read_u32(b + sum_at)) return fail(name, "checksum mismatch");
   for (std::size_t at = g_end; at < nodes_at; ++at)
     if (b[at] != 0) return fail(name, "padding before the trie not zero");
 
   auto m = std::make_unique<Model>();
   m->owned = std::move(owned);
+  m->bytes = bytes;
+  m->file_name = std::string(name);
   m->graphones = b + layout::kHeaderSize;
   m->nodes = b + nodes_at;
   m->order = order;
-  if (auto e = m->check_graphones(g_count, name)) return std::move(*e);
-  if (auto e = m->check_trie(g_count, n_count, name)) return std::move(*e);
-  m->root_child.assign(g_count, 0);
-  const Node root = m->node(0);
-  for (std::uint32_t c = root.child_begin; c < root.child_begin + root.child_count; ++c)
-    m->root_child[m->node(c).token] = c;
+  m->graphone_count = g_count;
+  m->node_count = n_count;
+  if (auto e = m->check_graphones(name)) return std::move(*e);
+  if (auto e = m->check_root(name)) return std::move(*e);
   m->start_state = m->child(0, static_cast<std::uint16_t>(layout::kStartToken));
   if (m->start_state == 0) return fail(name, "no start-of-word history");
   m->start_state = m->state_after(m->start_state);
   return LetterToSound(std::move(m));
 }
 
-std::optional<Error> LetterToSound::Model::check_graphones(std::uint32_t g_count,
-                                                           std::string_view name) {
+std::optional<Error> LetterToSound::Model::check_graphones(std::string_view name) {
+  const std::uint32_t g_count = graphone_count;
   for (std::uint32_t g = 0; g < g_count; ++g) {
     const std::uint8_t* x = graphone(g);
     const bool special = g < 2;
@@ -292,8 +300,33 @@ std::optional<Error> LetterToSound::Model::check_graphones(std::uint32_t g_count
 // (the child of its parent's link with its own token): a backoff model without it cannot back
 // off, and a link one level up is what bounds the backoff path by the order. A leaf's link must
 // be a history (or the root) before it.
-std::optional<Error> LetterToSound::Model::check_trie(std::uint32_t g_count, std::uint32_t n_count,
-                                                      std::string_view name) const {
+// The root's children are read at load to index them by graphone (root_child): they must be a
+// range of the nodes after the root, with tokens in range.
+std::optional<Error> LetterToSound::Model::check_root(std::string_view name) {
+  const Node root = node(0);
+  if (root.child_begin != 1 || std::uint64_t{1} + root.child_count > node_count)
+    return fail(name, "trie child ranges do not cover the nodes");
+  root_child.assign(graphone_count, 0);
+  for (std::uint32_t c = 1; c < 1u + root.child_count; ++c) {
+    const std::uint16_t tok = node(c).token;
+    if (tok >= graphone_count)
+      return fail(name, "trie token out of range at node " + std::to_string(c));
+    root_child[tok] = c;
+  }
+  return std::nullopt;
+}
+
+Status LetterToSound::verify() const {
+  const Model& m = *model_;
+  const std::size_t sum_at = m.bytes.size() - 4;
+  if (layout::checksum(m.bytes.data(), sum_at) != read_u32(m.bytes.data() + sum_at))
+    return fail(m.file_name, "checksum mismatch");
+  if (auto e = m.check_trie(m.file_name)) return std::move(*e);
+  return {};
+}
+
+std::optional<Error> LetterToSound::Model::check_trie(std::string_view name) const {
+  const std::uint32_t g_count = graphone_count, n_count = node_count;
   std::uint32_t end = 1;        // where the next node's children must begin
   std::uint32_t level_end = 1;  // nodes before it are at `depth` or above
   std::uint32_t depth = 0;
@@ -355,11 +388,12 @@ std::vector<Phoneme> LetterToSound::Model::pronounce(std::string_view word) cons
 
 std::size_t LetterToSound::Model::backoff_path(std::uint32_t state, BackoffPath& path) const {
   std::size_t levels = 0;
-  for (std::uint32_t at = state, bow = 0;; at = node(at).link) {
+  std::uint32_t at = state, bow = 0;
+  for (; at != 0 && levels + 1 < path.size(); at = node(at).link) {
     path[levels++] = {at, bow};
-    if (at == 0) break;
     bow += node(at).backoff;
   }
+  path[levels++] = {0, bow};
   return levels;
 }
 
@@ -415,6 +449,7 @@ void LetterToSound::Model::expand_chunk(const Hyp& h, std::int32_t from, const B
     for (std::uint32_t c = lower_child(p, lo); c < end; ++c) {
       const Node x = node(c);
       if (x.token >= hi) break;
+      if (x.token < lo) continue;  // only in a damaged file: lower_child found no run
       const std::uint64_t bit = std::uint64_t{1} << (x.token - lo);
       if ((open & bit) == 0) continue;
       open &= ~bit;
@@ -427,12 +462,15 @@ void LetterToSound::Model::expand_chunk(const Hyp& h, std::int32_t from, const B
 
 std::uint32_t LetterToSound::Model::end_cost(std::uint32_t state) const {
   std::uint32_t cost = 0;
-  for (std::uint32_t at = state;; at = node(at).link) {
+  // At most order + 1 levels (backoff_path); a damaged file's longer path is cut.
+  std::uint32_t at = state;
+  for (std::uint32_t level = 0; at != 0 && level < layout::kMaxOrder; ++level, at = node(at).link) {
     if (const std::uint32_t c = child(at, static_cast<std::uint16_t>(layout::kEndToken)))
       return cost + node(c).cost;
-    if (at == 0) return cost + layout::kMaxCost;
     cost += node(at).backoff;
   }
+  const std::uint32_t c = child(0, static_cast<std::uint16_t>(layout::kEndToken));
+  return cost + (c != 0 ? node(c).cost : layout::kMaxCost);
 }
 
 std::int32_t LetterToSound::Model::best_final(Scratch& s, std::size_t n) const {

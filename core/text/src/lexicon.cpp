@@ -69,37 +69,42 @@ Result<Lexicon> Lexicon::check(std::vector<std::uint8_t> owned, std::span<const 
   Lexicon lex;
   lex.word_count_ = std::uint32_t(w);
   lex.pron_count_ = std::uint32_t(np);
+  lex.string_bytes_ = std::uint32_t(s);
+  lex.phone_bytes_ = std::uint32_t(f);
   lex.word_offset_at_ = kHeaderWords * 4;
   lex.pron_first_at_ = lex.word_offset_at_ + 4 * (w + 1);
   lex.pron_offset_at_ = lex.pron_first_at_ + 4 * (w + 1);
   lex.strings_at_ = lex.pron_offset_at_ + 4 * (np + 1);
   lex.phones_at_ = lex.strings_at_ + s;
-
-  // Every offset array must start at 0, never decrease and end at its pool's size; words must
-  // be non-empty, sorted and unique; every phone byte a phoneme. Checked once here so that
-  // lookups can trust the data.
-  auto u32_at = [&](std::size_t base, std::size_t i) { return read_u32(p + base + 4 * i); };
-  auto monotone = [&](std::size_t base, std::uint64_t count, std::uint64_t end, bool strict) {
-    if (u32_at(base, 0) != 0 || u32_at(base, count) != end) return false;
-    for (std::size_t i = 0; i < count; ++i) {
-      const auto a = u32_at(base, i), b = u32_at(base, i + 1);
-      if (strict ? b <= a : b < a) return false;
-    }
-    return true;
-  };
-  if (!monotone(lex.word_offset_at_, w, s, true))
-    return bad(name, "word offsets out of order or out of range");
-  if (!monotone(lex.pron_first_at_, w, np, true))
-    return bad(name, "pronunciation index out of order or out of range");
-  if (!monotone(lex.pron_offset_at_, np, f, true))
-    return bad(name, "phone offsets out of order or out of range");
-  for (std::uint64_t i = 0; i < f; ++i)
-    if (p[lex.phones_at_ + i] >= kPhonemeCount) return bad(name, "phone byte out of range");
+  lex.name_ = std::string(name);
   lex.owned_ = std::move(owned);
   lex.bytes_ = bytes;
-  for (std::size_t i = 1; i < w; ++i)
-    if (!(lex.word_at(i - 1) < lex.word_at(i))) return bad(name, "words not sorted or not unique");
   return lex;
+}
+
+// Every offset array must start at 0, never decrease and end at its pool's size; words must be
+// non-empty, sorted and unique; every phone byte a phoneme. Lookups do not rely on it (they
+// bound what they read), but a file that fails it is damaged and would give wrong answers.
+Status Lexicon::verify() const {
+  const std::uint8_t* p = bytes_.data();
+  auto u32_at = [&](std::size_t base, std::size_t i) { return read_u32(p + base + 4 * i); };
+  auto monotone = [&](std::size_t base, std::uint64_t count, std::uint64_t end) {
+    if (u32_at(base, 0) != 0 || u32_at(base, count) != end) return false;
+    for (std::size_t i = 0; i < count; ++i)
+      if (u32_at(base, i + 1) <= u32_at(base, i)) return false;
+    return true;
+  };
+  if (!monotone(word_offset_at_, word_count_, string_bytes_))
+    return bad(name_, "word offsets out of order or out of range");
+  if (!monotone(pron_first_at_, word_count_, pron_count_))
+    return bad(name_, "pronunciation index out of order or out of range");
+  if (!monotone(pron_offset_at_, pron_count_, phone_bytes_))
+    return bad(name_, "phone offsets out of order or out of range");
+  for (std::uint64_t i = 0; i < phone_bytes_; ++i)
+    if (p[phones_at_ + i] >= kPhonemeCount) return bad(name_, "phone byte out of range");
+  for (std::size_t i = 1; i < word_count_; ++i)
+    if (!(word_at(i - 1) < word_at(i))) return bad(name_, "words not sorted or not unique");
+  return {};
 }
 
 std::vector<std::uint8_t> Lexicon::compile(
@@ -140,17 +145,24 @@ std::vector<std::uint8_t> Lexicon::compile(
   return out;
 }
 
+// The accessors bound every offset they read by its pool (only a damaged file, which verify()
+// would refuse, breaks them): a bad word reads as empty, a bad pronunciation as none.
 std::string_view Lexicon::word_at(std::size_t i) const {
   const auto* p = bytes_.data();
   const auto a = read_u32(p + word_offset_at_ + 4 * i),
              b = read_u32(p + word_offset_at_ + 4 * (i + 1));
+  if (a > b || b > string_bytes_) return {};
   return {reinterpret_cast<const char*>(p + strings_at_ + a), std::size_t(b - a)};
 }
 
 Pronunciation Lexicon::pron_at(std::size_t k) const {
+  if (k >= pron_count_) return {};
   const auto* p = bytes_.data();
   const auto a = read_u32(p + pron_offset_at_ + 4 * k),
              b = read_u32(p + pron_offset_at_ + 4 * (k + 1));
+  if (a > b || b > phone_bytes_) return {};
+  for (auto at = a; at < b; ++at)
+    if (p[phones_at_ + at] >= kPhonemeCount) return {};
   return {reinterpret_cast<const Phoneme*>(p + phones_at_ + a), std::size_t(b - a)};
 }
 
@@ -175,8 +187,9 @@ std::vector<Pronunciation> Lexicon::lookup(std::string_view word) const {
   if (i < 0) return out;
   const auto* p = bytes_.data();
   const auto a = read_u32(p + pron_first_at_ + 4 * std::size_t(i));
-  const auto b = read_u32(p + pron_first_at_ + 4 * std::size_t(i + 1));
-  for (auto k = a; k < b; ++k) out.push_back(pron_at(k));
+  const auto b = std::min(read_u32(p + pron_first_at_ + 4 * std::size_t(i + 1)), pron_count_);
+  for (auto k = a; k < b; ++k)
+    if (const Pronunciation pr = pron_at(k); !pr.empty()) out.push_back(pr);
   return out;
 }
 

@@ -1,8 +1,11 @@
 #pragma once
 /// \file lexicon.hpp
 /// The pronunciation lexicon: CMUdict compiled at build time (tools/lexicon_compile) into a
-/// compact, sorted binary form that is checked once and searched in place: the app maps the
-/// file (platform::MappedFile) and hands the bytes to Lexicon::view, so nothing is copied.
+/// compact, sorted binary form that is searched in place: the app maps the file
+/// (platform::MappedFile) and hands the bytes to Lexicon::view, so nothing is copied and loading
+/// reads only the header. Lookups bound every offset they read, so a damaged file gives wrong
+/// answers but never a read outside it; verify() reads it all and finds the damage, once (the
+/// kiosk at start).
 ///
 /// Binary layout (all integers little-endian u32, arrays packed, no padding):
 ///   magic "TFLX", version (1), word_count W, pron_count P, string_bytes S, phone_bytes F
@@ -31,14 +34,18 @@ class Lexicon {
  public:
   static constexpr std::uint32_t kVersion = 1;
 
-  /// Validates and adopts compiled lexicon bytes (tests, fuzzers, tools). `name` (the file's
-  /// path) labels errors: "NAME: corrupt lexicon: REASON".
+  /// Checks the header and size of compiled lexicon bytes and adopts them (tests, fuzzers,
+  /// tools). `name` (the file's path) labels errors: "NAME: corrupt lexicon: REASON".
   static Result<Lexicon> from_bytes(std::vector<std::uint8_t> bytes, std::string_view name);
 
-  /// Validates lexicon bytes and searches them in place, without copying: `bytes` (typically a
-  /// read-only mapping of lexicon.bin) are owned by the caller and must outlive the Lexicon and
-  /// every move of it. Any alignment. The checks are those of from_bytes.
+  /// Checks lexicon bytes as from_bytes does and searches them in place, without copying: `bytes`
+  /// (typically a read-only mapping of lexicon.bin) are owned by the caller and must outlive the
+  /// Lexicon and every move of it. Any alignment.
   static Result<Lexicon> view(std::span<const std::uint8_t> bytes, std::string_view name);
+
+  /// The whole check, reading every byte: offsets in order and inside their pools, every phone
+  /// byte a phoneme, words sorted and unique. Errors as from_bytes's.
+  Status verify() const;
 
   /// Serialises (word, pronunciations) entries into the binary form. Entries need not be
   /// sorted; words are lower-cased; a word given twice keeps the variants of both in order.
@@ -69,6 +76,9 @@ class Lexicon {
   std::span<const std::uint8_t> bytes_;  // the lexicon, in owned_ or the caller's memory
   std::uint32_t word_count_ = 0;
   std::uint32_t pron_count_ = 0;
+  std::uint32_t string_bytes_ = 0;
+  std::uint32_t phone_bytes_ = 0;
+  std::string name_;                // labels verify()'s errors
   std::size_t word_offset_at_ = 0;  // byte positions of the arrays inside bytes_
   std::size_t pron_first_at_ = 0;
   std::size_t pron_offset_at_ = 0;
