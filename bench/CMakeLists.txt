@@ -1,10 +1,11 @@
 find_package(benchmark REQUIRED)
 
 # render_bench: GLES2 renderer vs a bare two-texture blend, and the CPU renderer; prints figures.
-# It speaks its sentence with the app's pipeline (compiled in) and draws the generated default face.
-add_executable(render_bench render_bench.cpp ${PROJECT_SOURCE_DIR}/firmware_app/speech_pipeline.cpp)
-target_include_directories(render_bench PRIVATE ${PROJECT_SOURCE_DIR}/firmware_app)
-target_link_libraries(render_bench PRIVATE talkface::platform_render talkface::platform_face talkface::platform_io)
+# It speaks its sentence with the app's pipeline (talkface::app_speech) and draws the generated
+# default face.
+add_executable(render_bench render_bench.cpp)
+target_link_libraries(render_bench PRIVATE talkface::platform_render talkface::platform_face talkface::platform_io
+  talkface::app_speech)
 target_compile_definitions(render_bench PRIVATE TALKFACE_BUILD_ASSETS_DIR="${PROJECT_BINARY_DIR}/assets")
 add_dependencies(render_bench talkface_lexicon talkface_lts_assets talkface_default_face)
 talkface_warnings(render_bench)

@@ -15,10 +15,19 @@ add_executable(talkface
   kiosk_backend_headless.cpp
   kiosk_backend_kms.cpp
   main.cpp
-  speech_pipeline.cpp
   text_input.cpp
 )
 target_link_libraries(talkface PRIVATE talkface::core talkface::platform_io CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+# Text to track and voice, as every subcommand and the benchmarks do it: the data files, the
+# engine (Flite or none), the user's pronunciations (docs/speech.md).
+add_library(talkface_app_speech STATIC speech_pipeline.cpp speech_pipeline_flite.cpp)
+add_library(talkface::app_speech ALIAS talkface_app_speech)
+target_include_directories(talkface_app_speech PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(talkface_app_speech PUBLIC talkface::core talkface::platform_io
+  talkface::platform_speech)
+talkface_warnings(talkface_app_speech)
+target_link_libraries(talkface PRIVATE talkface::app_speech)
 target_compile_definitions(talkface PRIVATE
   TALKFACE_VERSION="${PROJECT_VERSION}"
   TALKFACE_INSTALL_DATADIR="${CMAKE_INSTALL_FULL_DATADIR}/talkface")

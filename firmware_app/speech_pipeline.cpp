@@ -123,6 +123,18 @@ core::Result<SpeechPipeline> SpeechPipeline::load(const std::string& data_dir,
   auto lts = core::LetterToSound::view(p.lts_file_.bytes(), lts_path);
   if (!lts) return core::Error{"letter-to-sound model: " + lts.error().message};
   p.lts_ = std::make_unique<core::LetterToSound>(std::move(lts).value());
+
+  if (!options.pronunciations.empty()) {
+    auto user = platform::speech::load_pronunciations(options.pronunciations);
+    if (!user) return user.error();
+    p.user_ = std::move(user).value();
+    for (const auto& [word, pron] : p.user_) p.user_phonemes_.emplace(word, pron.phonemes);
+  }
+  if (options.engine == SpeechEngine::Flite) {
+    auto voice = platform::speech::FliteVoice::load(options.voice);
+    if (!voice) return voice.error();
+    p.voice_ = std::make_unique<platform::speech::FliteVoice>(std::move(voice).value());
+  }
   return p;
 }
 
@@ -131,10 +143,12 @@ SpokenText SpeechPipeline::speak(std::string_view text, const core::NormalizeOpt
                                  const AudioPieceFn& on_piece) const {
   SpokenText s;
   s.normalized = core::normalize_text(text, norm);
-  s.utterance = core::phonemize(s.normalized, *lexicon_, lts_.get());
+  s.utterance = core::phonemize(s.normalized, *lexicon_, lts_.get(),
+                                user_phonemes_.empty() ? nullptr : &user_phonemes_);
+  if (voice_) return speak_flite(std::move(s), timing, on_piece);
+  // SpeechEngine::None: Klatt's timing, and no audio, so no piece to hand out.
   s.timed = core::time_utterance(s.utterance, timing);
   s.track = core::Track(s.timed);
-  (void)on_piece;  // SpeechEngine::None makes no audio, so there is no piece to hand out
   return s;
 }
 

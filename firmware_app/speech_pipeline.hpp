@@ -28,6 +28,8 @@
 #include <vector>
 
 #include "io/mapped_file.hpp"
+#include "speech/flite_voice.hpp"
+#include "speech/pronunciation_file.hpp"
 #include "speech/speech_audio.hpp"
 #include "talkface/core/result.hpp"
 #include "talkface/core/text/letter_to_sound.hpp"
@@ -103,6 +105,12 @@ class SpeechPipeline {
   std::unique_ptr<core::Lexicon> lexicon_;
   std::unique_ptr<core::LetterToSound> lts_;
   SpeechOptions options_;
+  platform::speech::PronunciationTable user_;  // with the phones Flite is given
+  core::UserPronunciations user_phonemes_;     // the same, as core::phonemize takes them
+  std::unique_ptr<platform::speech::FliteVoice> voice_;  // SpeechEngine::Flite only
+
+  SpokenText speak_flite(SpokenText s, const core::TimingOptions& timing,
+                         const AudioPieceFn& on_piece) const;
 };
 
 }  // namespace talkface::app

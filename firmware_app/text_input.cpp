@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <iostream>
 #include <iterator>
+#include <map>
 
 #include "data_paths.hpp"
 #include "exit_codes.hpp"
@@ -23,10 +24,30 @@ void TextInput::add_to(CLI::App& app, bool positional) {
   app.add_option("--wpm", wpm, "Speech rate in words per minute")
       ->check(CLI::Range(60.0, 400.0))
       ->capture_default_str();
+  add_speech_options(app, speech);
+}
+
+void add_speech_options(CLI::App& app, SpeechOptions& options) {
+  static const std::map<std::string, SpeechEngine> kEngines{{"flite", SpeechEngine::Flite},
+                                                            {"none", SpeechEngine::None}};
+  app.add_option("--speech", options.engine,
+                 "Speech engine: flite (the voice) or none (silent, Klatt's timing)")
+      ->transform(CLI::CheckedTransformer(kEngines, CLI::ignore_case));
+  app.add_option("--voice", options.voice,
+                 "Flite voice: slt, awb, rms, kal16, or the path of a .flitevox file")
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            const auto ok = platform::speech::FliteVoice::check_name(v);
+            return ok ? std::string() : ok.error().message;
+          },
+          "VOICE"))
+      ->capture_default_str();
+  app.add_option("--pronunciations", options.pronunciations,
+                 "File of WORD PH ON EMES lines (CMU phonemes) said over both engines");
 }
 
 std::optional<SpokenText> TextInput::speak(const char* who, int& exit_code) const {
-  auto pipeline = SpeechPipeline::load(app::data_dir(data_dir));
+  auto pipeline = SpeechPipeline::load(app::data_dir(data_dir), speech);
   if (!pipeline) {
     std::fprintf(stderr, "%s: %s\n", who, pipeline.error().message.c_str());
     exit_code = kExitData;

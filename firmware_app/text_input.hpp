@@ -1,7 +1,8 @@
 #pragma once
 /// \file text_input.hpp
 /// The options every text-speaking subcommand shares (TEXT or '-', --data-dir, --max-chars,
-/// --wpm), added to a CLI11 app, and the step that turns them into a spoken track.
+/// --wpm, --speech, --voice, --pronunciations), added to a CLI11 app, and the step that turns
+/// them into a spoken track and its voice.
 
 #include <CLI/CLI.hpp>
 #include <optional>
@@ -16,13 +17,18 @@ struct TextInput {
   std::string data_dir;
   std::size_t max_chars = 1000;
   double wpm = 165;
+  SpeechOptions speech;
 
-  /// Adds TEXT (positional when `positional`, else --text), --data-dir, --max-chars, --wpm.
+  /// Adds TEXT (positional when `positional`, else --text), --data-dir, --max-chars, --wpm,
+  /// --speech, --voice and --pronunciations. An unknown voice is a parse error (exit 2).
   void add_to(CLI::App& app, bool positional = true);
 
   /// Loads the pipeline and speaks the text. On failure prints the reason (prefixed with
   /// `who`) and sets `exit_code`.
   std::optional<SpokenText> speak(const char* who, int& exit_code) const;
 };
+
+/// Adds --speech flite|none, --voice NAME|FILE and --pronunciations FILE over `options`.
+void add_speech_options(CLI::App& app, SpeechOptions& options);
 
 }  // namespace talkface::app

@@ -24,6 +24,14 @@ for i, t in enumerate(["\xffHello, world. Don't stop!", "\x40Dr. Smith paid $5 f
                        "\x10caf\u00e9 na\u00efve \U0001F600 \x00\x07 \u2019tis", "\xff?!... ,,; zorgle blorptastic"]):
     put("text_phonemize", f"seed{i}", t.encode("utf-8", "surrogatepass"))
 
+# control_line: the first byte picks where the input is cut in two (as a socket's reads split).
+for i, t in enumerate(['\x05{"cmd":"hello","id":1}\n{"cmd":"say","text":"Hello there.","interrupt":true}\n',
+                       '\x20{"cmd":"append","utterance":"a","text":"The first"}\r\n{"cmd":"append","utterance":7,"final":true}\n',
+                       '\x00{"cmd":"set","wpm":200,"captions":false,"volume":0.5,"voice":"kal"}\n{"cmd":"stop","clear_queue":false}\n',
+                       '\x40{"cmd":"subscribe","viseme":true}\n{"cmd":"status","id":"s"}\n{"cmd":"say",\n[1,2]\n{"cmd":5}\n',
+                       '\x10{"cmd":"say","text":"' + "x" * 600 + '"}\n' + "y" * 5000 + '\n{"cmd":"bogus"}\n']):
+    put("control_line", f"seed{i}", t)
+
 # config: the shipped config file and a few settings.
 put("config", "talkface.conf", open(os.path.join(ROOT, "packaging", "talkface.conf")).read())
 put("config", "headless", "[display]\nbackend = headless\nfit = fill\n[input]\nsources = hid,gpio,stdin\n")

@@ -139,3 +139,27 @@ add_library(talkface::platform_service ALIAS talkface_platform_service)
 target_include_directories(talkface_platform_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(talkface_platform_service PUBLIC talkface::platform_io PRIVATE PkgConfig::TALKFACE_SYSTEMD)
 talkface_warnings(talkface_platform_service)
+
+# Speech: the Flite voice (built-in slt, awb, rms, kal16 or a .flitevox file), its phone set
+# mapped onto the 39 phonemes, the user's pronunciation file (docs/speech.md). Debian's
+# flite1-dev has no pkg-config file: the headers and libraries are found by name, in the
+# target's multiarch folders when cross-building.
+find_path(TALKFACE_FLITE_INCLUDE_DIR flite.h PATH_SUFFIXES flite REQUIRED
+          DOC "Flite's headers (Debian package flite1-dev)")
+set(TALKFACE_FLITE_LIBRARIES)
+foreach(_lib flite_cmu_us_slt flite_cmu_us_awb flite_cmu_us_rms flite_cmu_us_kal16
+             flite_usenglish flite_cmulex flite)
+  find_library(TALKFACE_LIB_${_lib} ${_lib} REQUIRED DOC "Flite library (Debian package flite1-dev)")
+  list(APPEND TALKFACE_FLITE_LIBRARIES ${TALKFACE_LIB_${_lib}})
+endforeach()
+add_library(talkface_platform_speech STATIC
+  speech/flite_phones.cpp
+  speech/flite_voice.cpp
+  speech/pronunciation_file.cpp
+)
+add_library(talkface::platform_speech ALIAS talkface_platform_speech)
+target_include_directories(talkface_platform_speech PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(talkface_platform_speech SYSTEM PRIVATE ${TALKFACE_FLITE_INCLUDE_DIR})
+target_link_libraries(talkface_platform_speech PUBLIC talkface::core PRIVATE talkface::platform_io
+  ${TALKFACE_FLITE_LIBRARIES})
+talkface_warnings(talkface_platform_speech)

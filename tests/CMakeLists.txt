@@ -78,14 +78,22 @@ function(talkface_cli_golden name)
                    -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/cli/golden/${name}.out ${extra}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_golden.cmake)
 endfunction()
-talkface_cli_golden(phonemes_sources ARGS phonemes "Dr. Smith paid $5 for 21st-century NASA tech at the café, XYZ! Blorptastic zorgle.")
-talkface_cli_golden(phonemes_stdin ARGS phonemes - STDIN stdin.txt)
-talkface_cli_golden(track_json ARGS track "Hello, world. Don't stop!")
-talkface_cli_golden(track_tsv_slow ARGS track --format tsv --wpm 120 "I'm at 10% of 1,999 o'clock.")
-talkface_cli_golden(track_empty ARGS track - STDIN empty.txt)  # CMake drops an empty argument; stdin carries it
-talkface_cli_golden(track_punctuation_only ARGS track "?!... ,,;")
+talkface_cli_golden(phonemes_sources ARGS phonemes --speech none "Dr. Smith paid $5 for 21st-century NASA tech at the café, XYZ! Blorptastic zorgle.")
+talkface_cli_golden(phonemes_stdin ARGS phonemes --speech none - STDIN stdin.txt)
+talkface_cli_golden(track_json ARGS track --speech none "Hello, world. Don't stop!")
+talkface_cli_golden(track_tsv_slow ARGS track --speech none --format tsv --wpm 120 "I'm at 10% of 1,999 o'clock.")
+talkface_cli_golden(track_empty ARGS track --speech none - STDIN empty.txt)  # CMake drops an empty argument; stdin carries it
+talkface_cli_golden(track_punctuation_only ARGS track --speech none "?!... ,,;")
 talkface_cli_golden(track_bad_format ARGS track --format xml hello EXIT 2)
 talkface_cli_golden(unknown_command ARGS frobnicate EXIT 2 STDERR "'frobnicate' is not a command")
+# The voice (docs/speech.md): Flite's lexicon, talkface's letter-to-sound and spelling, each
+# word's source; the track timed by Flite's segments; an unknown voice is a usage error.
+talkface_cli_golden(phonemes_flite ARGS phonemes "Dr. Smith paid $5 for NASA tech, XYZ! Blorptastic zorgle.")
+talkface_cli_golden(track_flite_tsv ARGS track --format tsv "Hello, world. Don't stop!")
+talkface_cli_golden(track_unknown_voice ARGS track --voice robot hello EXIT 2
+                    STDERR "unknown voice 'robot' \\(built-in voices: slt, awb, rms, kal16; or a path to a .flitevox file\\)")
+talkface_cli_golden(track_bad_voice_file ARGS track --voice ${CMAKE_CURRENT_SOURCE_DIR}/cli/empty.txt hello
+                    EXIT 3 STDERR "voice .*/cli/empty.txt: not a Flite voice file that loads")
 # Bad data: a missing lexicon and a corrupt one name the file and the reason, exit 3.
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/cli-data/missing ${CMAKE_CURRENT_BINARY_DIR}/cli-data/corrupt)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/cli-data/corrupt/lexicon.bin "TFLX not really a lexicon")
@@ -117,7 +125,7 @@ talkface_cli_golden(old_version_lts ARGS track --data-dir ${_lts_cli}/version hi
 set_tests_properties(cli_missing_lts cli_truncated_lts cli_corrupt_lts cli_old_version_lts
                      PROPERTIES FIXTURES_REQUIRED lts_cli_data)
 # Text over --max-chars is cut at a word boundary, and the cut is said on stderr.
-talkface_cli_golden(phonemes_truncated ARGS phonemes --max-chars 20 "one two three four five six seven"
+talkface_cli_golden(phonemes_truncated ARGS phonemes --speech none --max-chars 20 "one two three four five six seven"
                     STDERR "text of 33 characters cut at a word boundary before 20")
 # GLES2 renderer on headless EGL (llvmpipe in CI): against the key images, the CPU reference
 # renderer, and for leaks.

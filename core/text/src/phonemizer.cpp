@@ -108,6 +108,8 @@ std::string_view source_name(PronunciationSource s) {
     case PronunciationSource::Dictionary: return "dict";
     case PronunciationSource::LetterToSound: return "lts";
     case PronunciationSource::Spelled: return "spelled";
+    case PronunciationSource::User: return "user";
+    case PronunciationSource::VoiceLexicon: return "flite-lexicon";
   }
   return "?";
 }
@@ -118,7 +120,8 @@ std::vector<Phoneme> letter_name(char letter) {
   return letter_names()[std::size_t(letter - 'a')];
 }
 
-Utterance phonemize(const NormalizedText& text, const Lexicon& lexicon, const LetterToSound* lts) {
+Utterance phonemize(const NormalizedText& text, const Lexicon& lexicon, const LetterToSound* lts,
+                    const UserPronunciations* user) {
   Utterance u;
   for (const TextToken& tok : text.tokens) {
     if (tok.kind == TextToken::Kind::Pause) {
@@ -131,8 +134,15 @@ Utterance phonemize(const NormalizedText& text, const Lexicon& lexicon, const Le
     if (u.words.size() >= 0xFFFF) break;  // word index is 16-bit; text is bounded long before
     UtteranceWord word;
     word.text = tok.text;
-    const Pronunciation known = lexicon.first(tok.text);
-    if (!known.empty()) {
+    const std::vector<Phoneme>* mine = nullptr;
+    if (user != nullptr)
+      if (const auto it = user->find(tok.text); it != user->end() && !it->second.empty())
+        mine = &it->second;
+    const Pronunciation known = mine ? Pronunciation{} : lexicon.first(tok.text);
+    if (mine) {
+      word.phonemes = *mine;
+      word.source = PronunciationSource::User;
+    } else if (!known.empty()) {
       word.phonemes.assign(known.begin(), known.end());
       word.source = PronunciationSource::Dictionary;
     } else if (!tok.all_caps && lts != nullptr &&

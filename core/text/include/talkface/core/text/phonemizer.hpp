@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "talkface/core/text/letter_to_sound.hpp"
@@ -15,10 +16,17 @@
 
 namespace talkface::core {
 
-/// Where a word's phonemes came from.
-enum class PronunciationSource : std::uint8_t { Dictionary, LetterToSound, Spelled };
+/// Where a word's phonemes came from: talkface's dictionary, letter-to-sound model or spelling,
+/// the user's pronunciation file, or the voice's own lexicon (Flite's, with `--speech flite`).
+enum class PronunciationSource : std::uint8_t {
+  Dictionary,
+  LetterToSound,
+  Spelled,
+  User,
+  VoiceLexicon
+};
 
-/// "dict", "lts" or "spelled", as `talkface phonemes` prints it.
+/// "dict", "lts", "spelled", "user" or "flite-lexicon", as `talkface phonemes` prints it.
 std::string_view source_name(PronunciationSource s);
 
 /// One phoneme of an utterance, with the facts the timing model needs.
@@ -55,7 +63,12 @@ struct Utterance {
 /// The phonemes of a letter's name ("b" -> B IY), for spelling. Empty for a non-letter.
 std::vector<Phoneme> letter_name(char letter);
 
-/// Phonemizes normalised text. `lts` may be null: unknown words are then spelled.
-Utterance phonemize(const NormalizedText& text, const Lexicon& lexicon, const LetterToSound* lts);
+/// The user's pronunciations: word (lower case) → phonemes, over the dictionary and the model.
+using UserPronunciations = std::unordered_map<std::string, std::vector<Phoneme>>;
+
+/// Phonemizes normalised text. `lts` may be null: unknown words are then spelled. A word in
+/// `user` (may be null) is said as it says.
+Utterance phonemize(const NormalizedText& text, const Lexicon& lexicon, const LetterToSound* lts,
+                    const UserPronunciations* user = nullptr);
 
 }  // namespace talkface::core
