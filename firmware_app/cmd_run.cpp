@@ -183,6 +183,8 @@ int cmd_run(int argc, char** argv) {
   k.config = std::move(config.value());
   auto speech = SpeechPipeline::load(data_dir(a.data_dir));
   if (!speech) return fail(kExitData, speech.error());
+  if (auto checked = speech.value().verify_data(); !checked.ok())
+    return fail(kExitData, checked.error());
   k.speech = std::move(speech.value());
   auto face = load_playable_face(k.config.face_dir);
   if (!face) return fail(kExitData, face.error());

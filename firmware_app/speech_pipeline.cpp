@@ -138,6 +138,17 @@ core::Result<SpeechPipeline> SpeechPipeline::load(const std::string& data_dir,
   return p;
 }
 
+core::Status SpeechPipeline::verify_data() const {
+  core::Status lex = lexicon_->verify();
+  core::Status lts = lex.ok() ? lts_->verify() : core::Status{};
+  // verify() read every page; the searches need a few, read again from the page cache.
+  lexicon_file_.release_pages();
+  lts_file_.release_pages();
+  if (!lex.ok()) return core::Error{"lexicon: " + lex.error().message};
+  if (!lts.ok()) return core::Error{"letter-to-sound model: " + lts.error().message};
+  return {};
+}
+
 SpokenText SpeechPipeline::speak(std::string_view text, const core::NormalizeOptions& norm,
                                  const core::TimingOptions& timing,
                                  const AudioPieceFn& on_piece) const {

@@ -95,6 +95,11 @@ class SpeechPipeline {
   SpokenText speak(std::string_view text, const core::NormalizeOptions& norm,
                    const core::TimingOptions& timing, const AudioPieceFn& on_piece = {}) const;
 
+  /// Reads both data files whole and checks everything load does not (Lexicon::verify,
+  /// LetterToSound::verify), then gives their pages back: a kiosk that runs for months from an
+  /// SD card does this at start; a one-shot command, which touches a few pages, does not.
+  core::Status verify_data() const;
+
   const core::Lexicon& lexicon() const { return *lexicon_; }
   const SpeechOptions& options() const { return options_; }
 
