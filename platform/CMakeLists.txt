@@ -140,6 +140,20 @@ target_include_directories(talkface_platform_service PUBLIC ${CMAKE_CURRENT_SOUR
 target_link_libraries(talkface_platform_service PUBLIC talkface::platform_io PRIVATE PkgConfig::TALKFACE_SYSTEMD)
 talkface_warnings(talkface_platform_service)
 
+# The control socket (docs/control.md): the line protocol (pure: lines to typed requests,
+# replies and events as lines; nlohmann-json) and the non-blocking Unix socket server the frame
+# loop polls.
+add_library(talkface_platform_control STATIC
+  control/control_protocol.cpp
+  control/control_server.cpp
+  control/line_reader.cpp
+)
+add_library(talkface::platform_control ALIAS talkface_platform_control)
+target_include_directories(talkface_platform_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(talkface_platform_control
+  PUBLIC talkface::core talkface::platform_io nlohmann_json::nlohmann_json)
+talkface_warnings(talkface_platform_control)
+
 # Speech: the Flite voice (built-in slt, awb, rms, kal16 or a .flitevox file), its phone set
 # mapped onto the 39 phonemes, the user's pronunciation file (docs/speech.md). Debian's
 # flite1-dev has no pkg-config file: the headers and libraries are found by name, in the

@@ -169,6 +169,9 @@ add_dependencies(run_cli_gl_test talkface talkface_default_face)
 talkface_test(faults_test app/faults_test.cpp LIBS talkface::platform_video)
 target_compile_definitions(faults_test PRIVATE TALKFACE_BIN="${TALKFACE_TEST_BIN}")
 add_dependencies(faults_test talkface talkface_default_face talkface_lts_assets)
+# The control socket: the line protocol's table of errors and the server on a real socket.
+talkface_test(control_protocol_test platform/control_protocol_test.cpp LIBS talkface::platform_control)
+talkface_test(control_server_test platform/control_server_test.cpp LIBS talkface::platform_control)
 # The kiosk's systemd unit as systemd reads it (Type=notify, the watchdog): no message at all.
 find_program(TALKFACE_SYSTEMD_ANALYZE systemd-analyze DOC "systemd-analyze (Debian package systemd)" REQUIRED)
 add_test(NAME packaging_unit_verify
