@@ -1,5 +1,6 @@
 // text_bench: the text half of the pipeline. Lexicon load (from memory and from the file), the
-// app's load of both data files (mapped and searched in place, against read into the heap),
+// app's load of both data files (mapped and searched in place, against read into the heap;
+// and with the whole check `run` makes at start),
 // text normalisation, and text → track for a 200-character sentence (target ≤ 200 µs here).
 #include <benchmark/benchmark.h>
 
@@ -85,8 +86,9 @@ void load_both(benchmark::State& state, Load load, MakeLexicon lexicon, MakeMode
   }
 }
 
-// What SpeechPipeline::load does: map lexicon.bin and lts.bin, check both once, search in place
-// (goal: both in 5 ms or less). Every iteration maps afresh, so the page faults are counted.
+// What SpeechPipeline::load does: map lexicon.bin and lts.bin, check their headers and small
+// tables, search in place (goal: both in 5 ms or less). Every iteration maps afresh, so the page
+// faults are counted.
 void BM_LoadBothMapped(benchmark::State& state) {
   using talkface::platform::MappedFile;
   load_both(
@@ -96,7 +98,24 @@ void BM_LoadBothMapped(benchmark::State& state) {
 }
 BENCHMARK(BM_LoadBothMapped)->Unit(benchmark::kMillisecond);
 
+// What `run` adds at start (SpeechPipeline::verify_data): both files read whole and checked,
+// then their pages released.
+void BM_LoadAndVerifyBothMapped(benchmark::State& state) {
+  using talkface::platform::MappedFile;
+  auto verified = [&state](auto made, const MappedFile& f) {
+    if (made && !made.value().verify().ok()) state.SkipWithError("data files fail verify()");
+    f.release_pages();
+    return made;
+  };
+  load_both(
+      state, [](const std::string& path) { return MappedFile::open(path); },
+      [&](const MappedFile& f) { return verified(Lexicon::view(f.bytes(), "lexicon.bin"), f); },
+      [&](const MappedFile& f) { return verified(LetterToSound::view(f.bytes(), "lts.bin"), f); });
+}
+BENCHMARK(BM_LoadAndVerifyBothMapped)->Unit(benchmark::kMillisecond);
+
 // The same two files read whole into the heap first (the way before mapping), same checks.
+// (Since load checks only headers, this is now the cost of the copy.)
 void BM_LoadBothRead(benchmark::State& state) {
   using Bytes = std::vector<std::uint8_t>;
   load_both(
