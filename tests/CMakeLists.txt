@@ -107,12 +107,14 @@ talkface_cli_golden(corrupt_lexicon ARGS phonemes --data-dir ${CMAKE_CURRENT_BIN
 set(_lts_cli ${CMAKE_CURRENT_BINARY_DIR}/cli-data/lts)
 set(_assets ${PROJECT_BINARY_DIR}/assets)
 add_test(NAME cli_lts_data_setup COMMAND sh -c "set -e
-  for k in missing truncated magic version; do
+  for k in missing truncated magic version flipped; do
     mkdir -p ${_lts_cli}/$k && ln -sf ${_assets}/lexicon.bin ${_lts_cli}/$k/lexicon.bin; done
   rm -f ${_lts_cli}/missing/lts.bin
   head -c 100000 ${_assets}/lts.bin > ${_lts_cli}/truncated/lts.bin
   { printf XFLTSMDL; tail -c +9 ${_assets}/lts.bin; } > ${_lts_cli}/magic/lts.bin
-  { head -c 8 ${_assets}/lts.bin; printf '\\001\\000\\000\\000'; tail -c +13 ${_assets}/lts.bin; } > ${_lts_cli}/version/lts.bin")
+  { head -c 8 ${_assets}/lts.bin; printf '\\001\\000\\000\\000'; tail -c +13 ${_assets}/lts.bin; } > ${_lts_cli}/version/lts.bin
+  { head -c 9000000 ${_assets}/lts.bin; printf XXXXXXXX; tail -c +9000009 ${_assets}/lts.bin; } > ${_lts_cli}/flipped/lts.bin
+  ! cmp -s ${_assets}/lts.bin ${_lts_cli}/flipped/lts.bin")
 set_tests_properties(cli_lts_data_setup PROPERTIES FIXTURES_SETUP lts_cli_data)
 talkface_cli_golden(missing_lts ARGS phonemes --data-dir ${_lts_cli}/missing hi EXIT 3
                     STDERR "letter-to-sound model: .*/missing/lts.bin: cannot open: No such file or directory")
@@ -122,8 +124,14 @@ talkface_cli_golden(corrupt_lts ARGS phonemes --data-dir ${_lts_cli}/magic hi EX
                     STDERR "letter-to-sound model: .*/magic/lts.bin: bad magic \\(not a letter-to-sound model\\)")
 talkface_cli_golden(old_version_lts ARGS track --data-dir ${_lts_cli}/version hi EXIT 3
                     STDERR "letter-to-sound model: .*/version/lts.bin: unsupported version 1, expected 2")
+# Eight bytes overwritten inside the trie: loading reads only the header and small tables, so a
+# one-shot command runs (the search stays inside the file); the kiosk verifies at start and
+# refuses it (docs/letter-to-sound.md).
+talkface_cli_golden(flipped_lts_phonemes ARGS phonemes --speech none --data-dir ${_lts_cli}/flipped hello)
+talkface_cli_golden(flipped_lts_run ARGS run --display headless --data-dir ${_lts_cli}/flipped EXIT 3
+                    STDERR "letter-to-sound model: .*/flipped/lts.bin: checksum mismatch")
 set_tests_properties(cli_missing_lts cli_truncated_lts cli_corrupt_lts cli_old_version_lts
-                     PROPERTIES FIXTURES_REQUIRED lts_cli_data)
+                     cli_flipped_lts_phonemes cli_flipped_lts_run PROPERTIES FIXTURES_REQUIRED lts_cli_data)
 # Text over --max-chars is cut at a word boundary, and the cut is said on stderr.
 talkface_cli_golden(phonemes_truncated ARGS phonemes --speech none --max-chars 20 "one two three four five six seven"
                     STDERR "text of 33 characters cut at a word boundary before 20")
