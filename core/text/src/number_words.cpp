@@ -1,6 +1,7 @@
 #include "talkface/core/text/number_words.hpp"
 
 #include <array>
+#include <string>
 
 namespace talkface::core {
 namespace {
@@ -152,6 +153,45 @@ bool append_decimal(std::string_view numeral, Words& out) {
     append_digits(frac_part, out);
   }
   return true;
+}
+
+// Summed with the subtractive rule, then checked by writing the value back in standard form,
+// so each value has exactly one accepted spelling.
+unsigned roman_value(std::string_view letters) {
+  struct Symbol {
+    std::string_view text;
+    unsigned value;
+  };
+  static constexpr std::array<Symbol, 13> kSymbols{{{"m", 1000},
+                                                    {"cm", 900},
+                                                    {"d", 500},
+                                                    {"cd", 400},
+                                                    {"c", 100},
+                                                    {"xc", 90},
+                                                    {"l", 50},
+                                                    {"xl", 40},
+                                                    {"x", 10},
+                                                    {"ix", 9},
+                                                    {"v", 5},
+                                                    {"iv", 4},
+                                                    {"i", 1}}};
+  if (letters.empty() || letters.size() > 15) return 0;  // MMMDCCCLXXXVIII is the longest
+  std::string lower;
+  for (char c : letters) lower += c >= 'A' && c <= 'Z' ? static_cast<char>(c + ('a' - 'A')) : c;
+  unsigned value = 0;
+  std::string_view rest = lower;
+  for (const Symbol& s : kSymbols) {
+    while (rest.starts_with(s.text)) {
+      value += s.value;
+      rest.remove_prefix(s.text.size());
+    }
+  }
+  if (!rest.empty() || value == 0 || value > 3999) return 0;
+  std::string standard;
+  for (unsigned left = value; const Symbol& s : kSymbols) {
+    for (; left >= s.value; left -= s.value) standard += s.text;
+  }
+  return standard == lower ? value : 0;
 }
 
 std::string join_words(const Words& words) {

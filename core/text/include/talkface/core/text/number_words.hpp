@@ -43,6 +43,11 @@ std::string plural_number_word(std::string_view word);
 /// this form.
 bool append_decimal(std::string_view numeral, Words& out);
 
+/// The value of a Roman numeral in standard form, in either case: "VIII" → 8, "xiv" → 14,
+/// "MCMXCIX" → 1999, up to 3999. Returns 0 for anything else: an empty string, another letter,
+/// or a form no one writes ("IIII", "IC", "VX", "LCD").
+unsigned roman_value(std::string_view letters);
+
 /// Words joined by single spaces (for tests and logs).
 std::string join_words(const Words& words);
 
