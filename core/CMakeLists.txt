@@ -18,6 +18,8 @@ add_library(talkface_core STATIC
   text/src/text_normalizer.cpp
   text/src/text_normalizer_scanner.cpp
   text/src/text_normalizer_scanner_numbers.cpp
+  text/src/text_normalizer_scanner_phone.cpp
+  text/src/text_normalizer_scanner_roman.cpp
   text/src/timing_model.cpp
   text/src/track.cpp
   warp/src/cpu_renderer.cpp

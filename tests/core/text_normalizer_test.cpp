@@ -49,8 +49,9 @@ const std::vector<Case> kCases{
     {"1,2,3", "one , two , three"},
     {"1,000,0000", "one thousand , zero zero zero zero"},  // a fourth digit ends the groups
     {"12345", "twelve thousand three hundred forty five"},
-    {"123456789", "one hundred twenty three million four hundred fifty six thousand seven hundred "
-                  "eighty nine"},
+    {"123456789",
+     "one hundred twenty three million four hundred fifty six thousand seven hundred "
+     "eighty nine"},
     {"3000000000", "three billion"},
     {"-7 degrees", "minus seven degrees"},
     {"It is -3.5 out", "it is minus three point five out"},
@@ -59,10 +60,11 @@ const std::vector<Case> kCases{
     {".25", "point two five"},
     {"version 1.2.3", "version one point two point three"},
     {"007", "zero zero seven"},
-    {"1234567890123456", "one two three four five six seven eight nine zero one two three four "
-                         "five six"},
-    {"3-4", "three four"},
-    {"555-1234", "five hundred fifty five twelve thirty four"},  // known limit: read as a year
+    {"1234567890123456",
+     "one two three four five six seven eight nine zero one two three four "
+     "five six"},
+    {"3-4", "three to four"},
+    {"555-1234", "five five five , one two three four"},
     {"1990–1995", "nineteen ninety to nineteen ninety five"},
     // Years.
     {"1999", "nineteen ninety nine"},
@@ -82,8 +84,9 @@ const std::vector<Case> kCases{
     {"100th", "one hundredth"},
     {"the 1999th", "the one thousand nine hundred ninety ninth"},
     {"1,000th", "one thousandth"},
-    {"1234567890123456th", "one two three four five six seven eight nine zero one two three "
-                           "four five six"},
+    {"1234567890123456th",
+     "one two three four five six seven eight nine zero one two three "
+     "four five six"},
     {"1900s", "nineteen hundreds"},
     // Times.
     {"10:30", "ten thirty"},
@@ -134,8 +137,9 @@ const std::vector<Case> kCases{
     {"-1999", "minus one thousand nine hundred ninety nine"},
     // Past the cardinal reading (more than 15 digits) the amount is digits; before, the whole
     // units wrapped around uint64 and 2^64 dollars were taken for none ("fifty cents").
-    {"$18446744073709551616.50", "one eight four four six seven four four zero seven three "
-                                 "seven zero nine five five one six one six dollars fifty cents"},
+    {"$18446744073709551616.50",
+     "one eight four four six seven four four zero seven three "
+     "seven zero nine five five one six one six dollars fifty cents"},
     // Abbreviations.
     {"Dr. Smith", "doctor smith"},
     {"Mr. and Mrs. Jones", "mister and missus jones"},
@@ -232,19 +236,201 @@ const std::vector<Case> kCases{
     // Control characters, tabs, newlines, NUL, invalid UTF-8.
     {"tab\there", "tab here"},
     {"line\nbreak\r\nend", "line break end"},
-    {"a\x01" "b", "ab"},
-    {"caf\xE9", "cafe"},                        // Latin-1 byte repaired
-    {"\x93quoted\x94", "quoted"},               // CP1252 curly quotes
-    {"bad\x81zone", "bad zone"},              // undefined in CP1252: U+FFFD, a separator
-    {"bad\xFF\xFEzone", "badythzone"},         // CP1252 ÿ þ are letters
-    {"x\xC0\xAFy", "xa y"},                     // overlong '/': À, then a stray macron
-    {"non\xC2\xA0" "breaking", "non breaking"},  // NBSP
-    {"soft\xC2\xAD" "hyphen", "softhyphen"},
+    {"a\x01"
+     "b",
+     "ab"},
+    {"caf\xE9", "cafe"},                // Latin-1 byte repaired
+    {"\x93quoted\x94", "quoted"},       // CP1252 curly quotes
+    {"bad\x81zone", "bad zone"},        // undefined in CP1252: U+FFFD, a separator
+    {"bad\xFF\xFEzone", "badythzone"},  // CP1252 ÿ þ are letters
+    {"x\xC0\xAFy", "xa y"},             // overlong '/': À, then a stray macron
+    {"non\xC2\xA0"
+     "breaking",
+     "non breaking"},  // NBSP
+    {"soft\xC2\xAD"
+     "hyphen",
+     "softhyphen"},
     {"zero\xE2\x80\x8Bwidth", "zerowidth"},
 };
 
 TEST(TextNormalizerTest, DataTable) {
   for (const auto& c : kCases) {
+    EXPECT_EQ(render(normalize_text(c.input)), c.expected) << "input: " << c.input;
+  }
+}
+
+// What the voice says aloud: telephone numbers, ranges, Roman numerals, temperatures and
+// acronyms with an s (issue 15), with the readings around them that must not change.
+const std::vector<Case> kSpokenCases{
+    // Telephone numbers: group by group, digit by digit, a short pause between groups.
+    {"call 555-0123", "call five five five , zero one two three"},
+    {"555-0123.", "five five five , zero one two three ."},
+    {"555-123-4567", "five five five , one two three , four five six seven"},
+    {"(555) 123-4567", "five five five , one two three , four five six seven"},
+    {"(555)123-4567", "five five five , one two three , four five six seven"},
+    {"555.123.4567", "five five five , one two three , four five six seven"},
+    {"1-555-123-4567", "one , five five five , one two three , four five six seven"},
+    {"1 (555) 123-4567", "one , five five five , one two three , four five six seven"},
+    {"1-800-555-0199", "one , eight hundred , five five five , zero one nine nine"},
+    {"(900) 555-0100", "nine hundred , five five five , zero one zero zero"},
+    {"555-800-1234", "five five five , eight zero zero , one two three four"},
+    {"+1 555 123 4567", "plus one , five five five , one two three , four five six seven"},
+    {"+1-800-555-0199", "plus one , eight hundred , five five five , zero one nine nine"},
+    {"+1 (555) 123-4567", "plus one , five five five , one two three , four five six seven"},
+    {"+44 20 7946 0958", "plus four four , two zero , seven nine four six , zero nine five eight"},
+    {"+15551234567", "plus one five five five one two three four five six seven"},
+    {"+1 555 123 4567 3 times",
+     "plus one , five five five , one two three , four five six seven "
+     "three times"},
+    {"Call 555-0123, or 555-0199",
+     "call five five five , zero one two three , or five five five "
+     ", zero one nine nine"},
+    {"(555) 123-4567!", "five five five , one two three , four five six seven ."},
+    {"(555) 123 4567", "five five five , one two three , four five six seven"},
+    {"Tel: 555-0123.", "tel , five five five , zero one two three ."},
+    // Not telephone numbers.
+    {"+5 degrees", "plus five degrees"},
+    {"+100000", "plus one hundred thousand"},
+    {"2+2", "two plus two"},
+    {"555.1234", "five hundred fifty five point one two three four"},
+    {"555 123 4567",
+     "five hundred fifty five one hundred twenty three four thousand five hundred "
+     "sixty seven"},
+    {"12-555-1234", "twelve five hundred fifty five twelve thirty four"},
+    {"555-1234-5", "five hundred fifty five twelve thirty four five"},
+    {"555-12345", "five hundred fifty five to twelve thousand three hundred forty five"},
+    {"x555-1234", "x five hundred fifty five to twelve thirty four"},
+    {"192.168.1.1", "one hundred ninety two point one six eight point one point one"},
+    {"(see 555)", "see five hundred fifty five"},
+    // Ranges: two numbers joined by '-' read "to"; a chain of three does not.
+    {"2023-2024", "twenty twenty three to twenty twenty four"},
+    {"3-4 people", "three to four people"},
+    {"500-1000 people", "five hundred to one thousand people"},
+    {"pages 10-20", "pages ten to twenty"},
+    {"10:30-11:30", "ten thirty to eleven thirty"},
+    {"5%-10%", "five percent to ten percent"},
+    {"1.5-2.5 kg", "one point five to two point five kg"},
+    {"ages 18-25.", "ages eighteen to twenty five ."},
+    {"$5-10", "five dollars to ten"},
+    {"1-2-3", "one two three"},
+    {"1-800-FLOWERS", "one eight hundred FLOWERS"},
+    {"in 1914-1918", "in nineteen fourteen to nineteen eighteen"},
+    {"2024-05-06", "twenty twenty four zero five zero six"},
+    {"-3-4", "minus three to four"},
+    {"3 - 4", "three , four"},
+    {"1990–1995", "nineteen ninety to nineteen ninety five"},
+    {"COVID-19", "COVID nineteen"},
+    {"mp3-4", "mp three to four"},
+    // Roman numerals after regnal names: "the" and the ordinal.
+    {"Henry VIII", "henry the eighth"},
+    {"Louis XIV", "louis the fourteenth"},
+    {"Elizabeth II", "elizabeth the second"},
+    {"Henry I", "henry the first"},
+    {"Henry V was king", "henry the fifth was king"},
+    {"Pope John Paul II", "pope john paul the second"},
+    {"Henry VIII, Edward VI and Mary I", "henry the eighth , edward the sixth and mary the first"},
+    {"Pope Benedict XVI spoke", "pope benedict the sixteenth spoke"},
+    {"Louis XVIII", "louis the eighteenth"},
+    {"Henry VIII's wives", "henry the eighth's wives"},
+    {"At Henry I's court", "at henry the first's court"},
+    {"Henry the VIII", "henry the eighth"},
+    {"the the VIII", "the the VIII"},
+    {"King Charles III.", "king charles the third ."},
+    {"HENRY VIII", "HENRY the eighth"},
+    {"under Ramesses II", "under ramesses the second"},
+    {"the Emperor Mehmed II", "the emperor mehmed the second"},
+    // After counted nouns: the cardinal.
+    {"World War II", "world war two"},
+    {"World War I", "world war one"},
+    {"WORLD WAR II", "WORLD WAR two"},
+    {"Chapter IV", "chapter four"},
+    {"Part I", "part one"},
+    {"Act III, Scene II", "act three , scene two"},
+    {"Super Bowl LVII", "super bowl fifty seven"},
+    {"Type II diabetes", "type two diabetes"},
+    {"Title IX", "title nine"},
+    {"Volume XII", "volume twelve"},
+    {"Chapter MCMXCIX", "chapter one thousand nine hundred ninety nine"},
+    // Not numerals: the pronoun, initials, acronyms, other cases and forms.
+    {"Then I went", "then i went"},
+    {"I think so", "i think so"},
+    {"When I was", "when i was"},
+    {"Malcolm X", "malcolm x"},
+    {"Generation X", "generation x"},
+    {"Give IV fluids", "give IV fluids"},
+    {"a VIII", "a VIII"},
+    {"Henry viii", "henry viii"},
+    {"Henry IIII", "henry IIII"},
+    {"Henry IC", "henry IC"},
+    {"DJ MIX", "DJ MIX"},
+    {"Big MIX", "big MIX"},
+    {"John CV", "john CV"},
+    {"Washington DC", "washington DC"},
+    {"John Smith MD", "john smith MD"},
+    {"Part D", "part d"},
+    {"George C. Marshall", "george c . marshall"},
+    {"Henry, VIII", "henry , VIII"},
+    {"Sony LCD", "sony LCD"},
+    {"Apple II", "apple II"},  // a sentence start is not a name,
+    // Temperatures.
+    {"It's 72°F", "it's seventy two degrees fahrenheit"},
+    {"72 °F", "seventy two degrees fahrenheit"},
+    {"72° F.", "seventy two degrees fahrenheit ."},
+    {"-5°C", "minus five degrees celsius"},
+    {"1°C", "one degree celsius"},
+    {"-1°F", "minus one degree fahrenheit"},
+    {"0.5°C", "zero point five degrees celsius"},
+    {"72°f", "seventy two degrees fahrenheit"},
+    {"20℃", "twenty degrees celsius"},
+    {"68℉", "sixty eight degrees fahrenheit"},
+    {"30°", "thirty degrees"},
+    {"1°", "one degree"},
+    {"90° turn", "ninety degrees turn"},
+    {"30° Celsius", "thirty degrees celsius"},
+    {"90° Clockwise", "ninety degrees clockwise"},
+    {"72F", "seventy two f"},
+    {"°C", "degrees celsius"},
+    {"°", "degrees"},
+    {"2024°F", "two thousand twenty four degrees fahrenheit"},
+    {"15-20°C", "fifteen to twenty degrees celsius"},
+    // All-caps acronyms with a plural or possessive s: spelled, the s on the last letter.
+    {"GPUs", "g p u's"},
+    {"CEO's", "c e o's"},
+    {"the GPU's fan", "the g p u's fan"},
+    {"CDs and DVDs", "c d's and d v d's"},
+    {"two PCs", "two p c's"},
+    {"HTMLs", "h t m l's"},
+    {"JPEGs", "j p e g's"},
+    {"XYZ's", "x y z's"},
+    {"NASA's rocket", "NASA'S rocket"},
+    {"NATOs", "natos"},
+    {"GPU", "GPU"},
+    {"GPUS", "GPUS"},
+    {"Is", "is"},
+    {"ISs", "i s's"},
+    // Regressions: what already worked reads the same.
+    {"Dr. Smith paid $5.50 at 10:30", "doctor smith paid five dollars fifty cents at ten thirty"},
+    {"the 21st of May, 1999", "the twenty first of may , nineteen ninety nine"},
+    {"$5 million", "five million dollars"},
+    {"10%", "ten percent"},
+    {"St. Louis", "saint louis"},
+    {"NASA is here", "NASA is here"},
+    {"I saw a cat", "i saw a cat"},
+    {"the 1990s", "the nineteen nineties"},
+    {"No. 5", "number five"},
+    {"1,000,000", "one million"},
+    // Edge cases: nothing to say, control characters.
+    {"...", ""},
+    {"°°", "degrees degrees"},
+    {"- - -", ""},
+    {"\x01\x02\x7F", ""},
+    {"555\x01-0123", "five five five , zero one two three"},
+    {"Henry\tVIII", "henry the eighth"},
+};
+
+TEST(TextNormalizerTest, SpokenDataTable) {
+  EXPECT_GE(kSpokenCases.size(), 100u);
+  for (const auto& c : kSpokenCases) {
     EXPECT_EQ(render(normalize_text(c.input)), c.expected) << "input: " << c.input;
   }
 }
@@ -276,7 +462,7 @@ TEST(TextNormalizerTest, TruncatesAtTheLastWordBoundary) {
       {"hello world again", 10, "hello", true},
       {"hello world again", 5, "hello", true},
       {"hello world again", 4, "hell", true},  // one word longer than the bound: hard cut
-      {"café au lait", 6, "cafe", true},         // counted in code points, not bytes
+      {"café au lait", 6, "cafe", true},       // counted in code points, not bytes
       {"abc", 0, "", true},
   };
   for (const auto& t : table) {
@@ -312,13 +498,15 @@ TEST(NumberWordsTest, Cardinals) {
       {1001, "one thousand one"},
       {1000000, "one million"},
       {1000001, "one million one"},
-      {123456789, "one hundred twenty three million four hundred fifty six thousand seven "
-                  "hundred eighty nine"},
+      {123456789,
+       "one hundred twenty three million four hundred fifty six thousand seven "
+       "hundred eighty nine"},
       {2000000000, "two billion"},
       {-7, "minus seven"},
-      {INT64_MIN, "minus nine quintillion two hundred twenty three quadrillion three hundred "
-                  "seventy two trillion thirty six billion eight hundred fifty four million "
-                  "seven hundred seventy five thousand eight hundred eight"},
+      {INT64_MIN,
+       "minus nine quintillion two hundred twenty three quadrillion three hundred "
+       "seventy two trillion thirty six billion eight hundred fifty four million "
+       "seven hundred seventy five thousand eight hundred eight"},
   };
   for (const auto& r : table) {
     Words w;
@@ -328,29 +516,84 @@ TEST(NumberWordsTest, Cardinals) {
 }
 
 TEST(NumberWordsTest, OrdinalsYearsDecimals) {
-  auto ord = [](std::uint64_t n) { Words w; append_ordinal(n, w); return join_words(w); };
-  auto year = [](std::uint32_t y) { Words w; append_year(y, w); return join_words(w); };
+  auto ord = [](std::uint64_t n) {
+    Words w;
+    append_ordinal(n, w);
+    return join_words(w);
+  };
+  auto year = [](std::uint32_t y) {
+    Words w;
+    append_year(y, w);
+    return join_words(w);
+  };
   auto dec = [](const char* s) {
     Words w;
     return append_decimal(s, w) ? join_words(w) : std::string("<invalid>");
   };
   const std::vector<std::pair<std::string, std::string>> table{
-      {ord(1), "first"},        {ord(2), "second"},        {ord(3), "third"},
-      {ord(5), "fifth"},        {ord(8), "eighth"},        {ord(9), "ninth"},
-      {ord(11), "eleventh"},    {ord(12), "twelfth"},      {ord(20), "twentieth"},
-      {ord(21), "twenty first"}, {ord(100), "one hundredth"}, {ord(1000000), "one millionth"},
-      {year(1999), "nineteen ninety nine"}, {year(1905), "nineteen oh five"},
-      {year(1900), "nineteen hundred"},     {year(2000), "two thousand"},
-      {year(2005), "two thousand five"},    {year(2010), "twenty ten"},
+      {ord(1), "first"},
+      {ord(2), "second"},
+      {ord(3), "third"},
+      {ord(5), "fifth"},
+      {ord(8), "eighth"},
+      {ord(9), "ninth"},
+      {ord(11), "eleventh"},
+      {ord(12), "twelfth"},
+      {ord(20), "twentieth"},
+      {ord(21), "twenty first"},
+      {ord(100), "one hundredth"},
+      {ord(1000000), "one millionth"},
+      {year(1999), "nineteen ninety nine"},
+      {year(1905), "nineteen oh five"},
+      {year(1900), "nineteen hundred"},
+      {year(2000), "two thousand"},
+      {year(2005), "two thousand five"},
+      {year(2010), "twenty ten"},
       {year(1066), "one thousand sixty six"},
-      {dec("3.5"), "three point five"},     {dec("-7"), "minus seven"},
-      {dec("3.14"), "three point one four"}, {dec(".5"), "point five"},
-      {dec("0012"), "zero zero one two"},   {dec("1."), "<invalid>"},
-      {dec("1a"), "<invalid>"},             {dec("-"), "<invalid>"},
-      {plural_number_word("ninety"), "nineties"}, {plural_number_word("six"), "sixes"},
+      {dec("3.5"), "three point five"},
+      {dec("-7"), "minus seven"},
+      {dec("3.14"), "three point one four"},
+      {dec(".5"), "point five"},
+      {dec("0012"), "zero zero one two"},
+      {dec("1."), "<invalid>"},
+      {dec("1a"), "<invalid>"},
+      {dec("-"), "<invalid>"},
+      {plural_number_word("ninety"), "nineties"},
+      {plural_number_word("six"), "sixes"},
       {plural_number_word("hundred"), "hundreds"},
   };
   for (const auto& [got, want] : table) EXPECT_EQ(got, want);
+}
+
+TEST(NumberWordsTest, RomanValues) {
+  const std::vector<std::pair<const char*, unsigned>> table{
+      {"I", 1},
+      {"IV", 4},
+      {"VIII", 8},
+      {"ix", 9},
+      {"XIV", 14},
+      {"XL", 40},
+      {"LVII", 57},
+      {"XC", 90},
+      {"CD", 400},
+      {"MIX", 1009},
+      {"MCMXCIX", 1999},
+      {"MMMCMXCIX", 3999},
+      {"MMMDCCCLXXXVIII", 3888},
+      {"", 0},
+      {"IIII", 0},
+      {"IC", 0},
+      {"VX", 0},
+      {"LCD", 0},
+      {"MMMM", 0},
+      {"VV", 0},
+      {"IIX", 0},
+      {"XIIII", 0},
+      {"ABC", 0},
+      {"I'S", 0},
+      {"MMMDCCCLXXXVIIII", 0},
+  };
+  for (const auto& [letters, value] : table) EXPECT_EQ(roman_value(letters), value) << letters;
 }
 
 // Invariants on arbitrary input: every word non-empty, only a-z and ', apostrophes only
@@ -392,12 +635,58 @@ TEST(TextNormalizerTest, RandomBytesKeepInvariants) {
 
 TEST(TextNormalizerTest, RandomFragmentsKeepInvariants) {
   // Random bytes rarely form numbers or abbreviations; shuffled fragments reach those paths.
-  const std::vector<std::string> fragments{
-      "1",  "9",   "0",  ",",  ".",  "-",  "$",  "\xE2\x82\xAC", "%", ":",  "'",  "st", "nd",
-      "s",  "Dr",  "St", "No", "e",  "g",  "U",  " ",            "!", "\xC3\xA9",
-      "\xF0\x9F\x98\x80",
-      "\xE2\x80\x99", "&", "#", "\xC2\xA2", "\xE2\x80\x93", "A", "\t", "\xFF", "1999", "million",
-      "etc", "pm", "\xCC\x81"};
+  const std::vector<std::string> fragments{"1",
+                                           "9",
+                                           "0",
+                                           ",",
+                                           ".",
+                                           "-",
+                                           "$",
+                                           "\xE2\x82\xAC",
+                                           "%",
+                                           ":",
+                                           "'",
+                                           "st",
+                                           "nd",
+                                           "s",
+                                           "Dr",
+                                           "St",
+                                           "No",
+                                           "e",
+                                           "g",
+                                           "U",
+                                           " ",
+                                           "!",
+                                           "\xC3\xA9",
+                                           "\xF0\x9F\x98\x80",
+                                           "\xE2\x80\x99",
+                                           "&",
+                                           "#",
+                                           "\xC2\xA2",
+                                           "\xE2\x80\x93",
+                                           "A",
+                                           "\t",
+                                           "\xFF",
+                                           "1999",
+                                           "million",
+                                           "etc",
+                                           "pm",
+                                           "\xCC\x81",
+                                           "(",
+                                           ")",
+                                           "+",
+                                           "555",
+                                           "\xC2\xB0",
+                                           "F",
+                                           "C",
+                                           "VIII",
+                                           "I",
+                                           "MIX",
+                                           "Henry",
+                                           "War",
+                                           "the",
+                                           "GPU",
+                                           "'s"};
   std::mt19937 rng(777);
   std::uniform_int_distribution<std::size_t> pick(0, fragments.size() - 1);
   std::uniform_int_distribution<int> len(0, 40);
@@ -407,6 +696,29 @@ TEST(TextNormalizerTest, RandomFragmentsKeepInvariants) {
     check_invariants(normalize_text(s), s);
     if (HasFatalFailure()) return;
   }
+}
+
+// 5,000 characters of what a visitor may paste: cut where the bound of today cuts (1000 code
+// points, at the last space), no crash, and what is said is what the kept part says alone.
+TEST(TextNormalizerTest, LongSpokenTextIsCut) {
+  std::string text;
+  while (text.size() < 5000)
+    text +=
+        "Call 555-0123 at 72\xC2\xB0"
+        "F, Henry VIII's GPUs. ";
+  text.resize(5000);
+  std::size_t code_points = 0, bound_byte = 0;
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    if ((static_cast<unsigned char>(text[k]) & 0xC0) == 0x80) continue;
+    if (code_points++ == 1000) bound_byte = k;
+  }
+  const NormalizedText n = normalize_text(text);
+  EXPECT_TRUE(n.truncated);
+  EXPECT_EQ(n.input_chars, code_points);
+  check_invariants(n, text);
+  const std::string kept = text.substr(0, text.rfind(' ', bound_byte));
+  EXPECT_EQ(render(n), render(normalize_text(kept)));
+  EXPECT_FALSE(n.tokens.empty());
 }
 
 }  // namespace

@@ -14,7 +14,10 @@
 //   ends the word, so "well-known" → well known, "mp3" → mp three. Letters of scripts outside
 //   the fold table (Greek, Cyrillic, CJK) are dropped like symbols.
 // - all_caps: two or more capital letters and no lower-case ones, except a possessive 's
-//   ("NASA's"). Single letters are plain words.
+//   ("NASA's"). Single letters are plain words. An all-caps acronym with a plural or
+//   possessive s is spelled as single letters with the s on the last ("GPUs", "CEO's" → g p
+//   u's, c e o's), which the lexicon says as letters and a "z"; one that reads as a word (four
+//   letters or more, two vowels, no run of three consonants: "NASA's") stays one word.
 // - Pauses: , ; : and dashes (— – or a free-standing '-') are Short; . ! ? … are Long. A run of
 //   pauses with no word between collapses into one, the longer; no leading pause; a trailing
 //   one stays. Quotes, brackets and other symbols are dropped.
@@ -25,14 +28,26 @@
 //   preceded by a letter or digit before a number is "minus"; ordinals 1st 2nd 3rd 4th, 21st
 //   (any of st/nd/rd/th is accepted after any number); plurals "1990s" / "80's" → nineteen
 //   nineties / eighties; times H:MM / HH:MM (hour ≤ 24) → "ten thirty", "ten oh five",
-//   "ten o'clock" (no o'clock before am/pm); en dash between digits → "to".
+//   "ten o'clock" (no o'clock before am/pm); en dash between digits → "to", and so is a '-'
+//   joining two numbers ("3-4", "2023-2024"), but not in a chain of three ("1-2-3",
+//   "2024-05-06") or before a word ("1-800-FLOWERS").
+// - Telephone numbers (text_normalizer_scanner_phone.cpp has the shapes): 3-4 and 3-3-4 groups
+//   joined by '-' (or 3-3-4 by '.'), "(555) 123-4567", with a leading 1 or '+': each group digit
+//   by digit with a short pause between ("five five five , zero one two three"); an area code
+//   800 or 900 is "eight hundred". A 3-4 of round numbers ("500-1000") is a range.
+// - Roman numerals (text_normalizer_scanner_roman.cpp has the rules and tables): in capitals
+//   and standard form right after a capitalised name: "Henry VIII" → henry the eighth (regnal
+//   names, and other names not at a sentence start, with numerals of I V X only), "World War
+//   II" → world war two (counted nouns). A lone "I" is the pronoun unless a regnal name comes
+//   before it; acronyms made of Roman letters ("MIX", "CV", "DC", "MD") stay words.
+// - Degrees: "72°F", "72 °F", "72° F", "72°f", "68℉" → seventy two degrees fahrenheit; °C and
+//   ℃ celsius; "1°" one degree; a bare ° degrees. "72F" (no sign) stays "seventy two f": a
+//   seat, a flat or a size as often as a temperature.
 // - Years: a standalone 4-digit integer 1100-2099 (no sign, commas, decimals, currency, %,
 //   ordinal suffix) reads as a year: 1999 → nineteen ninety nine, 1905 → nineteen oh five,
 //   1900 → nineteen hundred, 2005 → two thousand five, 2024 → twenty twenty four. Outside that
 //   range (1066, 2100, 3000) it is a cardinal. "1999 people" is therefore read as a year too:
 //   without grammar we cannot tell, and years are the more common 4-digit number in speech.
-//   Known limit: digit groups joined by '-' are separate numbers, so "555-1234" ends in
-//   "twelve thirty four"; phone numbers are not recognised.
 // - Currency (table in text_normalizer_scanner_numbers.cpp): $ € £ ¥ before (or right after) a
 //   number: $1 → one dollar, $5.50 → five dollars fifty cents, $0.99 → ninety nine cents,
 //   $5.00 → five dollars; three or more decimals read as a decimal ("five point one two five
@@ -49,7 +64,7 @@
 //   pause unless nothing but punctuation follows it, or the abbreviation can end a sentence
 //   (etc., Inc., Jr., street ...) and the next word is capitalised.
 // - Symbols read as words: & and, + plus, @ at, = equals, × times, ÷ divided by, % percent,
-//   ° degrees, '#' before a digit number.
+//   ° degrees, '#' before a digit number, '+' before a number that is not a phone number.
 
 #include "talkface/core/text/text_normalizer.hpp"
 

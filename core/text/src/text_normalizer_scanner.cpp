@@ -69,6 +69,22 @@ struct Dotted {
 constexpr std::array<Dotted, 3> kDotted{
     {{"e.g", "for example"}, {"i.e", "that is"}, {"ph.d", "p h d"}}};
 
+// Whether an all-caps word is more likely said as a word ("NASA", "NATO", "UNESCO") than
+// spelled ("GPU", "CEO", "HTML", "JPEG"): four letters or more, two vowels or more, and no run
+// of three consonants. The lexicon still decides how the word itself is said; this guess only
+// decides whether its s is split off onto its last letter.
+bool reads_as_word(std::string_view stem) {
+  if (stem.size() < 4) return false;
+  std::size_t vowels = 0, consonant_run = 0;
+  for (char c : stem) {
+    const bool vowel = c == 'a' || c == 'e' || c == 'i' || c == 'o' || c == 'u';
+    vowels += vowel ? 1 : 0;
+    consonant_run = vowel ? 0 : consonant_run + 1;
+    if (consonant_run >= 3) return false;
+  }
+  return vowels >= 2;
+}
+
 }  // namespace
 
 TextScanner::TextScanner(const std::vector<char32_t>& text, std::vector<TextToken>& out)
@@ -87,6 +103,8 @@ void TextScanner::run() {
     const char32_t c = text_[i];
     if (c == ' ') {
       ++i;
+    } else if (const std::size_t phone_end = scan_phone(i); phone_end != i) {
+      i = phone_end;
     } else if (starts_number(i)) {
       i = scan_number(i);
     } else if (is_letter(c)) {
@@ -284,10 +302,25 @@ std::size_t TextScanner::scan_word(std::size_t i) {
     emit_phrase(a.expansion);
     return abbreviation_period(j, a.can_end_sentence);
   }
+  const bool in_capitals = upper + (possessive ? 1 : 0) == letters;  // "I", "VIII", "VIII's"
+  if (in_capitals && say_roman(text, possessive)) return j;
+  const bool caps_then_s = !last_upper && upper >= 2 && upper + 1 == letters && text.back() == 's';
+  if (caps_then_s && spell_acronym_with_s(text)) return j;
   emit_word(std::move(text), all_caps      ? WordCase::AllCaps
                              : capitalised ? WordCase::Capitalised
                                            : WordCase::Plain);
   return j;
+}
+
+// The letters as single-letter words and the s on the last one ("u's"): the lexicon has every
+// letter with 's (Y UW Z), so the s is said as the "z" of a plural, not as the letter "es".
+bool TextScanner::spell_acronym_with_s(std::string_view word) {
+  std::string_view stem = word.substr(0, word.size() - 1);
+  if (stem.ends_with('\'')) stem.remove_suffix(1);
+  if (stem.find('\'') != std::string_view::npos || reads_as_word(stem)) return false;
+  for (std::size_t k = 0; k + 1 < stem.size(); ++k) emit_word(std::string(1, stem[k]));
+  emit_word(std::string(1, stem.back()) + "'s");
+  return true;
 }
 
 // ---------------------------------------------------------------------------------- symbols
@@ -316,6 +349,10 @@ std::size_t TextScanner::scan_symbol(std::size_t i) {
       emit_pause(PauseKind::Long);
       return i + 1;
     case '-': {
+      if (range_dash(i)) {
+        emit_word("to");
+        return i + 1;
+      }
       // A free-standing hyphen or a run of them is a dash; inside a word it only separates.
       std::size_t j = i;
       while (at(j) == '-') ++j;
@@ -340,7 +377,15 @@ std::size_t TextScanner::scan_symbol(std::size_t i) {
     case 0xD7: emit_word("times"); return i + 1;
     case 0xF7: emit_phrase("divided by"); return i + 1;
     case '%': emit_word("percent"); return i + 1;
-    case 0xB0: emit_word("degrees"); return i + 1;
+    case 0xB0:
+    case 0x2103:    // ℃
+    case 0x2109: {  // ℉
+      std::string_view scale;
+      const std::size_t end = scan_degree_sign(i, scale);
+      emit_word("degrees");
+      emit_phrase(scale);
+      return end;
+    }
     case '#':
       if (is_digit(at(i + 1))) emit_word("number");
       return i + 1;

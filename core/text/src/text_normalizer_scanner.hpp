@@ -26,9 +26,10 @@ inline char32_t ascii_lower(char32_t c) { return c >= 'A' && c <= 'Z' ? c + ('a'
 /// "twenty") are Plain.
 enum class WordCase : std::uint8_t { Plain, Capitalised, AllCaps };
 
-// Defined in text_normalizer_scanner_numbers.cpp.
+// Defined in text_normalizer_scanner_numbers.cpp and text_normalizer_scanner_phone.cpp.
 struct DigitRun;
 struct WrittenNumber;
+struct PhoneNumber;
 
 /// Scans `text` once, left to right, appending to `out`. Holds references: both must outlive
 /// the scanner. Work is linear in the text size.
@@ -54,6 +55,29 @@ class TextScanner {
   std::size_t scan_suffix(std::size_t j, WrittenNumber& n) const;
   std::size_t scan_sign(std::size_t j, WrittenNumber& n) const;
   std::size_t scan_scale(std::size_t j, WrittenNumber& n) const;
+  /// "°F", "°C", "℉", "℃" or a bare "°" at j, spaces before the sign allowed; sets the
+  /// temperature scale word ("" for a bare °) and returns the end, or j when no degree sign.
+  std::size_t scan_degree_sign(std::size_t j, std::string_view& scale) const;
+  /// A '-' at i between two numbers, neither part of a longer chain ("3-4", not "1-2-3").
+  bool range_dash(std::size_t i) const;
+
+  // Telephone numbers (text_normalizer_scanner_phone.cpp): said group by group, digit by
+  // digit; scan_phone returns i when the text at i is not one.
+  std::size_t scan_phone(std::size_t i);
+  bool phone_starts_clear(std::size_t i) const;
+  bool phone_ends_clear(std::size_t k) const;
+  std::size_t scan_phone_group(std::size_t j, std::size_t size, PhoneNumber& p) const;
+  std::size_t scan_international(std::size_t j, PhoneNumber& p) const;
+  std::size_t scan_north_american(std::size_t j, PhoneNumber& p, bool local_allowed) const;
+  void say_phone(const PhoneNumber& p);
+
+  // Roman numerals after a name (text_normalizer_scanner_roman.cpp): "Henry VIII" → henry the
+  // eighth, "World War II" → world war two. Emits and returns true when `word` (lower case,
+  // written in capitals) reads as a numeral after the previous word.
+  bool say_roman(std::string_view word, bool possessive);
+  /// An all-caps acronym with a plural or possessive s ("GPUs", "CEO's"), spelled: g p u's.
+  /// Returns false, emitting nothing, when `word` is not one or reads as a word ("NASA's").
+  bool spell_acronym_with_s(std::string_view word);
 
   std::size_t scan_word(std::size_t i);
   std::size_t scan_dotted(std::size_t i);

@@ -1,9 +1,9 @@
 // Numbers in running text, the part of TextScanner that reads "-$1,234.50", "10:05", "21st",
-// "1990s", "50¢", "10%" and "5€". It works in two steps, so that each character is read once:
-// scan what is written, left to right, into a WrittenNumber (sign, currency, digit run,
-// fractions, suffix, unit sign, scale word), then say it by the one rule that fits: a time
-// (which is said as soon as it is seen), a year, an ordinal, money, or a plain number. The
-// rules themselves are listed at the top of text_normalizer.cpp.
+// "1990s", "50¢", "10%", "5€", "72°F" and the dash of "3-4". It works in two steps, so that each
+// character is read once: scan what is written, left to right, into a WrittenNumber (sign,
+// currency, digit run, fractions, suffix, unit sign, scale word), then say it by the one rule that
+// fits: a time (which is said as soon as it is seen), a year, an ordinal, money, or a plain number.
+// The rules themselves are listed at the top of text_normalizer.cpp.
 
 #include <array>
 #include <cstdint>
@@ -44,7 +44,7 @@ struct Currency {
 enum class NumberSuffix : std::uint8_t { None, Ordinal, Plural };
 
 /// A unit sign right after the number (a currency sign after it is kept as the currency).
-enum class NumberSign : std::uint8_t { None, Percent, Cents };
+enum class NumberSign : std::uint8_t { None, Percent, Cents, Degrees };
 
 /// A number as written, before any of it is said.
 struct WrittenNumber {
@@ -54,7 +54,8 @@ struct WrittenNumber {
   std::vector<std::string> fractions;  ///< the digits after each '.': "1.2.3" has two
   NumberSuffix suffix = NumberSuffix::None;
   NumberSign sign = NumberSign::None;
-  std::string scale;  ///< money only: "million" in "$5 million"; empty when none
+  std::string scale;             ///< money only: "million" in "$5 million"; empty when none
+  std::string_view temperature;  ///< Degrees: "fahrenheit" or "celsius"; empty for a bare °
 };
 
 namespace {
@@ -176,6 +177,10 @@ Words say_number(const WrittenNumber& n) {
   }
   if (n.suffix == NumberSuffix::Plural && !w.empty()) w.back() = plural_number_word(w.back());
   if (n.sign == NumberSign::Percent) w.emplace_back("percent");
+  if (n.sign == NumberSign::Degrees) {
+    w.emplace_back(n.integer.digits == "1" && n.fractions.empty() ? "degree" : "degrees");
+    if (!n.temperature.empty()) w.emplace_back(n.temperature);
+  }
   return w;
 }
 
@@ -301,6 +306,10 @@ std::size_t TextScanner::scan_sign(std::size_t j, WrittenNumber& n) const {
     n.sign = NumberSign::Percent;
     return j + 1;
   }
+  if (const std::size_t end = scan_degree_sign(j, n.temperature); end != j) {
+    n.sign = NumberSign::Degrees;
+    return end;
+  }
   if (n.currency != nullptr) return j;
   if (const Currency* after = currency_of(at(j)); after != nullptr) {
     n.currency = after;  // "5€"
@@ -321,6 +330,49 @@ std::size_t TextScanner::scan_scale(std::size_t j, WrittenNumber& n) const {
   if (!is_scale_word(word)) return j;
   n.scale = std::move(word);
   return end;
+}
+
+// A lower-case c or f is the scale only right after the sign ("72°c"); a capital may follow
+// a space ("72° F"). A letter after it ("30° Celsius", "90° Clockwise") is a word of its own.
+std::size_t TextScanner::scan_degree_sign(std::size_t j, std::string_view& scale) const {
+  std::size_t k = j;
+  while (at(k) == ' ') ++k;
+  if (at(k) == 0x2109 || at(k) == 0x2103) {  // ℉ ℃
+    scale = at(k) == 0x2109 ? "fahrenheit" : "celsius";
+    return k + 1;
+  }
+  if (at(k) != 0xB0) return j;
+  const std::size_t after_sign = ++k;
+  while (at(k) == ' ') ++k;
+  const char32_t unit = at(k);
+  const bool attached = k == after_sign;
+  if (is_word_char(at(k + 1)) ||
+      !(unit == 'F' || unit == 'C' || (attached && (unit == 'f' || unit == 'c')))) {
+    scale = {};
+    return after_sign;
+  }
+  scale = ascii_lower(unit) == 'f' ? "fahrenheit" : "celsius";
+  return k + 1;
+}
+
+// "3-4", "2023-2024", "10:30-11:30", "5%-10%" are ranges, read "to"; a chain of three numbers
+// or more ("1-2-3", "2024-05-06"), or of numbers and words ("1-800-FLOWERS"), is a code, a date
+// or a compound, and its dashes only separate.
+bool TextScanner::range_dash(std::size_t i) const {
+  if (!prev_number_ || i == 0 || !(is_digit(text_[i - 1]) || text_[i - 1] == '%') ||
+      !is_digit(at(i + 1)))
+    return false;
+  auto inside_number = [&](std::size_t k) {
+    return is_digit(at(k)) || at(k) == '%' ||
+           ((at(k) == '.' || at(k) == ',' || at(k) == ':') && k > 0 && is_digit(at(k - 1)) &&
+            is_digit(at(k + 1)));
+  };
+  std::size_t end = i + 1;
+  while (inside_number(end)) ++end;
+  if (at(end) == '-' && is_word_char(at(end + 1))) return false;  // "1-800-FLOWERS" too
+  std::size_t start = i;
+  while (start > 0 && inside_number(start - 1)) --start;
+  return !(start >= 2 && text_[start - 1] == '-' && is_digit(text_[start - 2]));
 }
 
 }  // namespace talkface::core::detail
