@@ -21,7 +21,9 @@ def put(target, name, data):
 # text_phonemize: the first byte picks the cut-off (max_chars = 4 * byte + 1).
 for i, t in enumerate(["\xffHello, world. Don't stop!", "\x40Dr. Smith paid $5 for 21st-century NASA tech, XYZ!",
                        "\xffI'm at 10% of 1,999 o'clock... 3.14 1000000000000000000000",
-                       "\x10caf\u00e9 na\u00efve \U0001F600 \x00\x07 \u2019tis", "\xff?!... ,,; zorgle blorptastic"]):
+                       "\x10caf\u00e9 na\u00efve \U0001F600 \x00\x07 \u2019tis", "\xff?!... ,,; zorgle blorptastic",
+                       "\xffCall 555-0123 or +1 (800) 555-0199. It's 72\u00b0F, -5 \u00b0C. Henry VIII's GPUs, "
+                       "World War II, 2023-2024, 3-4 people, CEO's MIX."]):
     put("text_phonemize", f"seed{i}", t.encode("utf-8", "surrogatepass"))
 
 # control_line: the first byte picks where the input is cut in two (as a socket's reads split).
