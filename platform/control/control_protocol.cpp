@@ -140,8 +140,8 @@ std::variant<Request, RequestError> parse_request(std::string_view line,
   r.cmd = known->second;
 
   Fields f(obj, r.cmd);
-  for (const auto& [key, value] : obj.items()) {
-    (void)value;
+  for (auto field = obj.begin(); field != obj.end(); ++field) {
+    const std::string& key = field.key();  // not a structured binding: clang 14 cannot capture one
     const auto& allowed = fields_of(r.cmd);
     if (key != "cmd" && key != "id" &&
         std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; }))
