@@ -40,6 +40,12 @@ talkface_test(face_loader_test platform/face_loader_test.cpp LIBS talkface::plat
 talkface_test(default_face_test platform/default_face_test.cpp LIBS talkface::platform_face)
 add_dependencies(face_loader_test talkface_default_face)
 add_dependencies(default_face_test talkface_default_face)
+# Co-articulation (docs/timing.md): the dominance model on tracks made by hand (the binary counts
+# allocations), and measured on the default face's lip nodes over a table of sentences.
+talkface_test(coarticulation_test core/coarticulation_test.cpp LIBS talkface::core)
+talkface_test(coarticulation_face_test platform/coarticulation_face_test.cpp
+  LIBS talkface::platform_render talkface::platform_face)
+add_dependencies(coarticulation_face_test talkface_default_face talkface_lexicon)
 # Sound out: the sound's clock against a simulated device (ten minutes, no drift), and the
 # ALSA output through the `file` plugin, so the real thread runs without a card.
 talkface_test(sound_clock_test platform/sound_clock_test.cpp LIBS talkface::platform_audio)

@@ -1,53 +1,52 @@
 #include "talkface/core/text/coarticulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace talkface::core {
 
 namespace {
 
-// The dominance table: one row per viseme class, in seconds. The form is Cohen & Massaro's
-// (M. M. Cohen and D. W. Massaro, "Modeling coarticulation in synthetic visual speech", in
-// N. Magnenat Thalmann and D. Thalmann (eds.), Models and Techniques in Computer Animation,
-// Springer, 1993, pp. 139-156), after Löfqvist's gestural dominance (A. Löfqvist, "Speech as
-// audible gestures", in W. J. Hardcastle and A. Marchal (eds.), Speech Production and Speech
-// Modelling, Kluwer, 1990). Which classes dominate, and which lean on their neighbours, follows
-// the phonetics:
+// The dominance table: one row per viseme class; alpha relative to a vowel's, the widths in
+// local spacings (coarticulation.hpp). The form is Cohen & Massaro's (M. M. Cohen and
+// D. W. Massaro, "Modeling coarticulation in synthetic visual speech", in N. Magnenat Thalmann
+// and D. Thalmann (eds.), Models and Techniques in Computer Animation, Springer, 1993,
+// pp. 139-156), after Lofqvist's gestural dominance (A. Lofqvist, "Speech as audible gestures",
+// in W. J. Hardcastle and A. Marchal (eds.), Speech Production and Speech Modelling, Kluwer,
+// 1990). Which classes dominate and which lean on their neighbours follows the phonetics:
 // - P/B/M and F/V: the lips must close (or meet the teeth) at every one of them, whatever the
-//   vowels around do; so a peak 20 times a vowel's. c = 1 (Cohen & Massaro's peaked shape) keeps
-//   them narrow: e^(-16.7 |tau|) has fallen to 0.43 at 50 ms, so two labials 70 ms apart
-//   ("of Boston") each still close at their own time.
-// - W, UW, OW, OY: lip rounding is anticipated across the consonants before a rounded vowel
-//   (Daniloff & Moll, "Coarticulation of lip rounding", J. Speech Hear. Res. 11, 1968: up to
-//   four consonants ahead in English; Benguerel & Cowan, Phonetica 30, 1974, for French); so a
-//   slow rise (half-width 0.2 s, e^-1 at 200 ms ahead) and a quicker fall (0.11 s). W (with R)
-//   is the consonant of the class and weaker than the vowels.
-// - The tongue consonants (T D S Z, K G N L, NG, HH, Y) and CH, TH: the lips are free, so they
-//   take the shape of their vowels (Öhman, "Coarticulation in VCV utterances", JASA 39, 1966:
-//   the vowels run through the consonant); about a tenth of a vowel's peak.
-// - Vowels: the reference, alpha = 1, a Gaussian of half-width 70 ms (c = 2, smooth at its
-//   peak, so the lips glide through it).
-// - CM (rest and pauses): the mouth closes at a pause but need not snap shut; a quarter of a
-//   vowel, narrow (60 ms).
-// The values themselves were chosen by measurement on the default face (docs/timing.md): the
-// smallest set that meets the closure, rounding and smoothness tests of
-// tests/platform/coarticulation_face_test.cpp with a margin.
-constexpr Dominance kVowel{1.0f, 204.f, 204.f, 2.f};          // (1 / 0.07 s)^2
-constexpr Dominance kLabial{20.0f, 16.7f, 16.7f, 1.f};        // 1 / 0.06 s
-constexpr Dominance kRoundedVowel{1.5f, 25.f, 83.f, 2.f};     // (1 / 0.2 s)^2, (1 / 0.11 s)^2
-constexpr Dominance kRoundedGlide{0.46f, 25.f, 83.f, 2.f};    // W, R
-constexpr Dominance kTongue{0.09f, 204.f, 204.f, 2.f};        // lips free: the vowel's shape
-constexpr Dominance kTongueShaped{0.08f, 204.f, 204.f, 2.f};  // CH (SH...), TH (DH)
-constexpr Dominance kRest{0.24f, 278.f, 278.f, 2.f};          // (1 / 0.06 s)^2
+//   vowels around do: a peak 15 times a vowel's, narrow (0.36 spacings) and peaked (c = 1, as
+//   Cohen & Massaro's labials), so it yields quickly and two labials 70 ms apart ("of Boston")
+//   each still close at their own time.
+// - UW, OW, OY (and W, R): lip rounding is anticipated across the consonants before a rounded
+//   vowel (R. Daniloff and K. Moll, "Coarticulation of lip rounding", J. Speech Hear. Res. 11,
+//   1968: up to four consonants ahead in English; A.-P. Benguerel and H. A. Cowan, Phonetica 30,
+//   1974, for French): a rise 2.5 times as wide as the fall. W is weak, so "bread" closes at B.
+// - The tongue consonants (T D S Z, K G N L, NG, HH, Y) and CH, TH: the lips are free for them,
+//   so they take the shape of the vowels around (S. E. G. Öhman, "Coarticulation in VCV
+//   utterances", JASA 39, 1966: the vowels run through the consonant): under a fifth of a vowel.
+// - Vowels: the reference, alpha = 1, c = 1.6 (smooth at the peak, so the lips glide through);
+//   their undershoot next to dominant neighbours is the reduction of fluent speech
+//   (B. Lindblom, "Spectrographic study of vowel reduction", JASA 35, 1963).
+// - CM (rest and pauses): the mouth closes at a pause without snapping shut; weak and wide.
+// The values themselves were fitted on the default face (docs/timing.md): the set that meets
+// the closure, rounding and smoothness tests of tests/platform/coarticulation_face_test.cpp
+// with a margin while the vowels keep as much of their opening as those allow.
+constexpr Dominance kVowel{1.0f, 0.53f, 0.53f, 1.6f};
+constexpr Dominance kLabial{15.0f, 0.36f, 0.36f, 1.0f};
+constexpr Dominance kRoundedVowel{0.76f, 1.3f, 0.53f, 1.6f};
+constexpr Dominance kRoundedGlide{0.07f, 1.3f, 0.53f, 1.6f};  // W, R
+constexpr Dominance kTongue{0.18f, 0.53f, 0.53f, 1.6f};
+constexpr Dominance kRest{0.23f, 0.81f, 0.81f, 1.6f};
 
 // Indexed by Viseme (the paper's order).
 constexpr Dominance kTable[kVisemeCount] = {
-    kTongueShaped,  // CH: CH JH SH ZH
+    kTongue,        // CH: CH JH SH ZH
     kTongue,        // K: K G N L
     kTongue,        // T: T D S Z
     kLabial,        // P: P B M
     kLabial,        // F: F V
-    kTongueShaped,  // TH: TH DH
+    kTongue,        // TH: TH DH
     kRoundedGlide,  // W: W R
     kTongue,        // HH
     kTongue,        // Y
@@ -84,11 +83,23 @@ std::optional<Coarticulation> parse_coarticulation(std::string_view name) {
 
 const Dominance& dominance_of(Viseme v) { return kTable[static_cast<int>(v)]; }
 
-float dominance(const Dominance& d, double tau) {
-  const double theta = tau < 0 ? d.theta_rise : d.theta_fall;
+TargetDominance target_dominance(Viseme v, double spacing) {
+  const Dominance& d = dominance_of(v);
+  const double s = std::clamp(spacing, kMinSpacing, kMaxSpacing);
+  TargetDominance t;
+  t.alpha = d.alpha;
+  t.c = d.c;
+  t.theta_rise = std::pow(double(d.rise) * s, -t.c);
+  t.theta_fall = std::pow(double(d.fall) * s, -t.c);
+  // exp(-theta |tau|^c) = 1e-4 at |tau| = (ln 1e4 / theta)^(1/c), on the wider side.
+  t.reach = std::pow(std::log(1e4) / std::min(t.theta_rise, t.theta_fall), 1.0 / t.c);
+  return t;
+}
+
+double dominance(const TargetDominance& d, double tau) {
   const double a = std::fabs(tau);
-  const double p = d.c == 1.f ? a : (d.c == 2.f ? a * a : std::pow(a, double(d.c)));
-  return static_cast<float>(double(d.alpha) * std::exp(-theta * p));
+  if (a > d.reach) return 0;
+  return d.alpha * std::exp(-(tau < 0 ? d.theta_rise : d.theta_fall) * std::pow(a, d.c));
 }
 
 }  // namespace talkface::core

@@ -7,10 +7,19 @@ namespace talkface::core {
 
 double target_fraction(Phoneme p) { return is_vowel(p) ? 0.5 : 0.4; }
 
+namespace {
+double smoothstep(double x) {
+  x = std::clamp(x, 0.0, 1.0);
+  return x * x * (3.0 - 2.0 * x);
+}
+}  // namespace
+
 Track::Track(const TimedUtterance& timed) : duration_(timed.duration) {
   const auto& segs = timed.segments;
   const double speech_start = segs.empty() ? duration_ : segs.front().start;
   const double speech_end = segs.empty() ? duration_ : segs.back().end;
+  speech_start_ = speech_start;
+  speech_end_ = speech_end;
 
   keys_.push_back({Viseme::CM, 0.0});
   if (speech_start > 0) cues_.push_back({0.0, speech_start, Viseme::CM, std::nullopt, -1});
@@ -40,6 +49,14 @@ Track::Track(const TimedUtterance& timed) : duration_(timed.duration) {
   }
   if (keys_.back().time < duration_) keys_.push_back({Viseme::CM, duration_});
   if (cues_.empty()) cues_.push_back({0.0, duration_, Viseme::CM, std::nullopt, -1});
+  // Each target's dominance function, scaled by its local spacing (coarticulation.hpp).
+  dominance_.reserve(keys_.size());
+  for (std::size_t i = 0; i < keys_.size(); ++i) {
+    const double before = i > 0 ? keys_[i].time - keys_[i - 1].time : kMaxSpacing;
+    const double after = i + 1 < keys_.size() ? keys_[i + 1].time - keys_[i].time : kMaxSpacing;
+    dominance_.push_back(target_dominance(keys_[i].viseme, 0.5 * (before + after)));
+    reach_ = std::max(reach_, dominance_.back().reach);
+  }
 }
 
 TrackSample Track::sample(double t) const {
@@ -71,14 +88,27 @@ VisemeBlend Track::sample(double t, Coarticulation mode) const {
     out.keys[0] = {Viseme::CM, 1.0f};
     return out;
   }
+  // Every constructor makes one dominance function per key; a track without them has no model.
+  if (dominance_.size() != keys_.size()) return sample(t, Coarticulation::Off);
   t = std::clamp(t, keys_.front().time, keys_.back().time);
   // The dominance of every viseme among the targets within the horizon, equal visemes summed
   // (the track repeats CM through long pauses): at most one entry per class, no allocation.
   std::array<float, kVisemeCount> dom{};
-  const auto first = std::lower_bound(keys_.begin(), keys_.end(), t - kDominanceHorizon,
+  const auto first = std::lower_bound(keys_.begin(), keys_.end(), t - reach_,
                                       [](const TrackKey& k, double v) { return k.time < v; });
-  for (auto it = first; it != keys_.end() && it->time <= t + kDominanceHorizon; ++it)
-    dom[std::size_t(it->viseme)] += dominance(dominance_of(it->viseme), t - it->time);
+  // The utterance's envelope: over the lead-in and the tail every target but rest fades in and
+  // out (smoothstep) while rest gains kRestHold, so the blend starts and ends at rest exactly
+  // and the face leaves and rejoins the idle face without a jump.
+  double envelope = 1;
+  if (t < speech_start_ && speech_start_ > 0) envelope = smoothstep(t / speech_start_);
+  if (t > speech_end_ && duration_ > speech_end_)
+    envelope = std::min(envelope, smoothstep((duration_ - t) / (duration_ - speech_end_)));
+  for (auto it = first; it != keys_.end() && it->time <= t + reach_; ++it) {
+    const TargetDominance& d = dominance_[std::size_t(it - keys_.begin())];
+    const double e = it->viseme == Viseme::CM ? 1.0 : envelope;
+    dom[std::size_t(it->viseme)] += float(e * dominance(d, t - it->time));
+  }
+  dom[std::size_t(Viseme::CM)] += float((1 - envelope) * kRestHold);
   // The 5 largest, by insertion (26 classes, most of them 0).
   constexpr int kKept = kMaxVisemeBlend + 1;
   std::array<VisemeWeight, kKept> top{};

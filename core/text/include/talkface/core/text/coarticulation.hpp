@@ -10,7 +10,8 @@
 /// The dominance of a target at time t_k, seen at t (tau = t - t_k, seconds):
 ///     D(tau) = alpha * exp(-theta_rise * |tau|^c)   for tau < 0 (before the target)
 ///     D(tau) = alpha * exp(-theta_fall * |tau|^c)   for tau >= 0 (after it)
-/// The parameters, one row per viseme class, are in one table (coarticulation.cpp) with their
+/// with theta from the class's widths and the target's local spacing (target_dominance). The
+/// parameters, one row per viseme class, are in one table (coarticulation.cpp) with their
 /// sources; docs/timing.md describes the model and how the values were chosen.
 
 #include <array>
@@ -45,22 +46,42 @@ struct VisemeBlend {
   std::uint8_t count = 0;
 };
 
-/// The dominance function of one viseme class (seconds).
+/// The dominance function of one viseme class. Its widths are fractions of the target's local
+/// spacing (the mean of the intervals to the targets before and after it, seconds), so a class
+/// overlaps its neighbours by the same share at every speech rate, as the pairwise blend does.
 struct Dominance {
-  float alpha = 1;       ///< the peak, at the target
-  float theta_rise = 1;  ///< rate before the target (anticipation), 1/s^c
-  float theta_fall = 1;  ///< rate after it (carry-over), 1/s^c
-  float c = 1;           ///< the exponent of |tau|
+  float alpha = 1;  ///< the peak, at the target
+  float rise = 1;   ///< half-width before the target (anticipation), in local spacings
+  float fall = 1;   ///< half-width after it (carry-over), in local spacings
+  float c = 2;      ///< the exponent of |tau|
 };
 
 /// The row of the table for a viseme class.
 const Dominance& dominance_of(Viseme v);
 
-/// D(tau) of a class, tau = t - target time in seconds.
-float dominance(const Dominance& d, double tau);
+/// The local spacing is held to this range: a target next to a long pause does not spread
+/// over the pause, and two targets at nearly one time do not become spikes.
+inline constexpr double kMinSpacing = 0.03;
+inline constexpr double kMaxSpacing = 0.25;
 
-/// How far from a target (seconds) its dominance is still looked at. Beyond it every class is
-/// below 0.2 % of its peak (checked by the tests), so leaving it out changes no weight visibly.
-inline constexpr double kDominanceHorizon = 0.5;
+/// One target's dominance function, made once per target when the track is built:
+/// D(tau) = alpha * exp(-theta * |tau|^c), theta = (width * spacing)^-c on each side.
+struct TargetDominance {
+  double alpha = 1;
+  double theta_rise = 1;  ///< 1/s^c, for tau < 0 (before the target)
+  double theta_fall = 1;  ///< 1/s^c, for tau >= 0
+  double c = 2;
+  double reach = 0;  ///< |tau| (s) beyond which D < 1e-4 alpha: left out of the sum
+};
+
+/// What rest (CM) gains over the lead-in and the tail as the other targets fade out (x 1 - the
+/// envelope): ten times a vowel's peak, so the face is at rest well before the blend's ends.
+inline constexpr double kRestHold = 10;
+
+/// The dominance function of a target of class v whose local spacing is `spacing` seconds.
+TargetDominance target_dominance(Viseme v, double spacing);
+
+/// D(tau), tau = t - the target's time in seconds (0 beyond the reach).
+double dominance(const TargetDominance& d, double tau);
 
 }  // namespace talkface::core

@@ -55,12 +55,15 @@ class Track {
 
   /// The weighted keys at time t (clamped to the track). Off: the pairwise sample above as
   /// two keys, A with 1 - c then B with c (A = B included), exactly. On: the dominance model
-  /// (coarticulation.hpp) over the targets within kDominanceHorizon of t, equal visemes
-  /// merged, the 4 most dominant kept, heaviest first. Allocates nothing.
+  /// (coarticulation.hpp) over the targets that reach t, equal visemes merged, the 4 most
+  /// dominant kept, heaviest first. Allocates nothing.
   VisemeBlend sample(double t, Coarticulation mode) const;
 
  private:
   std::vector<TrackKey> keys_;
+  std::vector<TargetDominance> dominance_;    ///< one per key, made with the keys
+  double reach_ = 0;                          ///< the widest reach of any key
+  double speech_start_ = 0, speech_end_ = 0;  ///< the first phoneme's start, the last's end
   std::vector<TrackCue> cues_;
   double duration_ = 0;
 };

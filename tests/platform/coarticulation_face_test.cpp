@@ -1,0 +1,256 @@
+// Co-articulation measured on the default face's mesh: the lip nodes of the frames the
+// dominance model produces (through FrameSampler, as render and run draw them) against the
+// paper's pairwise blend, over a table of sentences read with the real lexicon.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "face/face_loader.hpp"
+#include "face_test_util.hpp"
+#include "render/frame_source.hpp"
+#include "talkface/core/text/lexicon.hpp"
+#include "talkface/core/text/phonemizer.hpp"
+#include "talkface/core/text/text_normalizer.hpp"
+#include "talkface/core/text/track.hpp"
+#include "talkface/core/warp/frame_sampler.hpp"
+
+namespace talkface {
+namespace {
+
+using core::Coarticulation;
+using FP = core::FeaturePoint;
+
+const platform::render::RenderFace& face() {
+  static const platform::render::RenderFace f = [] {
+    platform::face::FaceLoadOptions o;
+    o.check_fold_overs = false;
+    auto loaded = platform::face::load_face(test::default_face_dir().string(), o);
+    if (!loaded) ADD_FAILURE() << loaded.error().message;
+    auto prepared = platform::render::prepare_face(std::move(loaded).value());
+    if (!prepared) ADD_FAILURE() << prepared.error().message;
+    return std::move(prepared).value();
+  }();
+  return f;
+}
+
+const core::Lexicon& lexicon() {
+  static const core::Lexicon lex = [] {
+    const std::string path = std::string(TALKFACE_BUILD_ASSETS_DIR) + "/lexicon.bin";
+    std::ifstream in(path, std::ios::binary);
+    std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in), {}};
+    auto r = core::Lexicon::from_bytes(std::move(bytes), path);
+    if (!r) ADD_FAILURE() << r.error().message;
+    return std::move(r).value();
+  }();
+  return lex;
+}
+
+core::Track track_of(const std::string& text) {
+  const core::NormalizedText t = core::normalize_text(text);
+  return core::Track(core::time_utterance(core::phonemize(t, lexicon(), nullptr), {}));
+}
+
+// The sentences of the tests: bilabials and labiodentals next to open vowels, to the rounded W,
+// at the start and end of words and phrases, in clusters ("amp", "of Boston").
+const char* const kSentences[] = {
+    "Bob, pass me the bread and butter, please.",
+    "My mom made a map of Boston.",
+    "Five very fine violins.",
+    "A big puppy bit the mop.",
+    "Stew is brewing in the blue pot.",
+    "The spoon moved slowly over the bowl.",
+    "Please remember to bring your umbrella tomorrow.",
+    "Maybe baby, maybe.",
+    "Pop up, bump, amp.",
+    "Hello, how are you today?",
+    "We have a few very vivid photos of them.",
+    "The happy family moved far away from the farm.",
+};
+
+/// The lip geometry of one frame: each lip node at the blend of its passes' positions, which
+/// is where the picture shows it (docs/warp.md: the passes put a node in nearly one place).
+struct Lips {
+  float gap = 0;    ///< inner lip gap, lower_lip_top.y - upper_lip_bottom.y (px)
+  float width = 0;  ///< mouth_right.x - mouth_left.x (px)
+  std::array<float, 2 * core::kLipPointCount> nodes{};
+};
+
+class Frames {
+ public:
+  Frames() : sampler_(face().bank), geometry_(face().bank.node_count()) {
+    for (int v = 0; v < core::kVisemeCount; ++v)
+      key_of_[std::size_t(v)] = platform::render::key_of(face().face, core::Viseme(v));
+  }
+
+  core::BlendState state(const core::VisemeBlend& b) const {
+    core::BlendState s;
+    s.count = b.count;
+    for (int i = 0; i < b.count; ++i)
+      s.keys[i] = {std::uint16_t(key_of_[std::size_t(b.keys[i].viseme)]),
+                   std::uint16_t(std::lround(b.keys[i].weight * float(core::kQ15One)))};
+    return s;
+  }
+
+  /// Samples the sampler's frame for `b`; false when it refuses it.
+  bool sample(const core::VisemeBlend& b) {
+    if (!sampler_.describe(state(b), desc_)) return false;
+    sampler_.positions(desc_, geometry_);
+    return true;
+  }
+
+  Lips lips() const {
+    Lips l;
+    const auto& nodes = face().mesh.feature_nodes;
+    for (int p = 0; p < desc_.pass_count; ++p) {
+      const float w = float(desc_.passes[p].blend_q15) / float(core::kQ15One);
+      for (int f = 0; f < core::kLipPointCount; ++f) {
+        const std::size_t n = std::size_t(nodes[std::size_t(f)]);
+        l.nodes[std::size_t(2 * f)] += w * float(geometry_.positions[p][2 * n]) / 16.f;
+        l.nodes[std::size_t(2 * f + 1)] += w * float(geometry_.positions[p][2 * n + 1]) / 16.f;
+      }
+    }
+    auto at = [&](FP f, int c) { return l.nodes[std::size_t(2 * int(f) + c)]; };
+    l.gap = at(FP::LowerLipTop, 1) - at(FP::UpperLipBottom, 1);
+    l.width = at(FP::MouthRight, 0) - at(FP::MouthLeft, 0);
+    return l;
+  }
+
+  Lips lips_at(const core::Track& track, double t, Coarticulation mode) {
+    EXPECT_TRUE(sample(track.sample(t, mode))) << t;
+    return lips();
+  }
+
+  /// Triangles of the mesh that are inverted (area <= 0) in any pass of the last frame.
+  int inverted() const {
+    const auto& mesh = face().mesh;
+    int n = 0;
+    for (int p = 0; p < desc_.pass_count; ++p) {
+      const auto& pos = geometry_.positions[std::size_t(p)];
+      for (const auto& t : mesh.triangles) {
+        auto x = [&](int i) { return std::int64_t(pos[std::size_t(2 * t[std::size_t(i)])]); };
+        auto y = [&](int i) { return std::int64_t(pos[std::size_t(2 * t[std::size_t(i)] + 1)]); };
+        const std::int64_t a2 = (x(1) - x(0)) * (y(2) - y(0)) - (y(1) - y(0)) * (x(2) - x(0));
+        n += a2 <= 0;
+      }
+    }
+    return n;
+  }
+
+ private:
+  core::FrameSampler sampler_;
+  core::FrameGeometry geometry_;
+  core::FrameDescription desc_;
+  std::array<int, core::kVisemeCount> key_of_{};
+};
+
+float key_gap(core::Viseme v) {
+  const auto& p = face().face.keys[std::size_t(platform::render::key_of(face().face, v))].points;
+  return p[std::size_t(FP::LowerLipTop)].y - p[std::size_t(FP::UpperLipBottom)].y;
+}
+float key_width(core::Viseme v) {
+  const auto& p = face().face.keys[std::size_t(platform::render::key_of(face().face, v))].points;
+  return p[std::size_t(FP::MouthRight)].x - p[std::size_t(FP::MouthLeft)].x;
+}
+
+// At the target of every P/B/M (and F/V) of every sentence the lips close to within 1 px of
+// the key's own lip gap: the labials dominate their neighbours, open vowels included.
+TEST(CoarticulationFaceTest, EveryLabialCloses) {
+  Frames frames;
+  int labials = 0;
+  for (const char* s : kSentences) {
+    const core::Track track = track_of(s);
+    for (const core::TrackKey& k : track.keys()) {
+      if (k.viseme != core::Viseme::P && k.viseme != core::Viseme::F) continue;
+      ++labials;
+      const Lips l = frames.lips_at(track, k.time, Coarticulation::On);
+      EXPECT_LE(std::abs(l.gap - key_gap(k.viseme)), 1.0f)
+          << s << ": " << core::viseme_name(k.viseme) << " at " << k.time << " s, gap " << l.gap
+          << " px, key " << key_gap(k.viseme) << " px";
+    }
+  }
+  EXPECT_GE(labials, 40);
+}
+
+// Lip rounding is anticipated across the consonants before a rounded vowel: at the consonant
+// right before UW the mouth is narrower than at the same consonant before IY, by at least a
+// third of the UW-IY width difference of the keys ("stew" is rounded at its t, "stee" is not).
+TEST(CoarticulationFaceTest, RoundingIsAnticipated) {
+  struct Pair {
+    const char* rounded;
+    const char* spread;
+  };
+  const Pair pairs[] = {{"stew", "stee"}, {"two", "tea"}, {"shoe", "she"},  {"who", "he"},
+                        {"do", "dee"},    {"zoo", "zee"}, {"soon", "seen"}, {"snoop", "sneep"}};
+  const float need = (key_width(core::Viseme::IY) - key_width(core::Viseme::UW)) / 3;
+  Frames frames;
+  auto width_before = [&](const char* word, core::Viseme vowel, Coarticulation mode) {
+    const core::Track track = track_of(word);
+    const auto& keys = track.keys();
+    for (std::size_t i = 1; i < keys.size(); ++i)
+      if (keys[i].viseme == vowel) return frames.lips_at(track, keys[i - 1].time, mode).width;
+    ADD_FAILURE() << word << " has no " << core::viseme_name(vowel);
+    return 0.f;
+  };
+  for (const Pair& p : pairs) {
+    const float r = width_before(p.rounded, core::Viseme::UW, Coarticulation::On);
+    const float s = width_before(p.spread, core::Viseme::IY, Coarticulation::On);
+    EXPECT_GE(s - r, need) << p.rounded << " " << r << " px, " << p.spread << " " << s << " px";
+    // The pairwise blend shows the consonant's own key there: no anticipation at all.
+    EXPECT_NEAR(width_before(p.rounded, core::Viseme::UW, Coarticulation::Off),
+                width_before(p.spread, core::Viseme::IY, Coarticulation::Off), 1.0f)
+        << p.rounded;
+  }
+}
+
+/// RMS of the third difference of the lip nodes over frames at 60 fps (px per frame^3).
+double rms_jerk(const core::Track& track, Coarticulation mode, Frames& frames) {
+  const int n = int(std::ceil(track.duration() * 60));
+  std::vector<Lips> l;
+  for (int i = 0; i <= n; ++i) l.push_back(frames.lips_at(track, i / 60.0, mode));
+  double sum = 0;
+  int count = 0;
+  for (std::size_t i = 3; i < l.size(); ++i)
+    for (std::size_t j = 0; j < l[i].nodes.size(); ++j) {
+      const double d =
+          l[i].nodes[j] - 3.0 * l[i - 1].nodes[j] + 3.0 * l[i - 2].nodes[j] - l[i - 3].nodes[j];
+      sum += d * d;
+      ++count;
+    }
+  return std::sqrt(sum / std::max(count, 1));
+}
+
+// Smoother than the pairwise blend: the RMS jerk of the lip nodes over each sentence is lower.
+TEST(CoarticulationFaceTest, LipsMoveMoreSmoothlyThanPairwise) {
+  Frames frames;
+  for (const char* s : kSentences) {
+    const core::Track track = track_of(s);
+    const double on = rms_jerk(track, Coarticulation::On, frames);
+    const double off = rms_jerk(track, Coarticulation::Off, frames);
+    EXPECT_LT(on, off) << s;
+    std::printf("jerk %.3f vs pairwise %.3f (%.2f)  %s\n", on, off, on / off, s);
+  }
+}
+
+// The blends of up to 4 keys the model produces fold no triangle of the mesh, in any pass,
+// at any frame (60 fps) of any sentence.
+TEST(CoarticulationFaceTest, NoFoldOversInTheBlends) {
+  Frames frames;
+  int four_key_frames = 0;
+  for (const char* s : kSentences) {
+    const core::Track track = track_of(s);
+    for (int i = 0; i <= int(std::ceil(track.duration() * 60)); ++i) {
+      const core::VisemeBlend b = track.sample(i / 60.0, Coarticulation::On);
+      ASSERT_TRUE(frames.sample(b)) << s << " frame " << i;
+      four_key_frames += b.count == 4;
+      EXPECT_EQ(frames.inverted(), 0) << s << " frame " << i;
+    }
+  }
+  EXPECT_GT(four_key_frames, 0);  // the corpus does exercise 4-key blends
+}
+
+}  // namespace
+}  // namespace talkface
