@@ -160,9 +160,10 @@ talkface_warnings(talkface_platform_control)
 # target's multiarch folders when cross-building.
 find_path(TALKFACE_FLITE_INCLUDE_DIR flite.h PATH_SUFFIXES flite REQUIRED
           DOC "Flite's headers (Debian package flite1-dev)")
-set(TALKFACE_FLITE_LIBRARIES)
-foreach(_lib flite_cmu_us_slt flite_cmu_us_awb flite_cmu_us_rms flite_cmu_us_kal16
-             flite_usenglish flite_cmulex flite)
+# The voices themselves are opened when asked for (speech/flite_voice.cpp says why), so only
+# the engine and the US English language and lexicon are linked.
+set(TALKFACE_FLITE_LIBRARIES ${CMAKE_DL_LIBS})
+foreach(_lib flite_usenglish flite_cmulex flite)
   find_library(TALKFACE_LIB_${_lib} ${_lib} REQUIRED DOC "Flite library (Debian package flite1-dev)")
   list(APPEND TALKFACE_FLITE_LIBRARIES ${TALKFACE_LIB_${_lib}})
 endforeach()

@@ -1,5 +1,6 @@
 #include "speech/flite_voice.hpp"
 
+#include <dlfcn.h>
 #include <flite.h>
 
 #include <map>
@@ -9,10 +10,6 @@
 // Flite's voice and language entry points; Debian's flite1-dev installs the libraries but not
 // the headers that declare them (lang/*/…h).
 extern "C" {
-cst_voice* register_cmu_us_slt(const char* voxdir);
-cst_voice* register_cmu_us_awb(const char* voxdir);
-cst_voice* register_cmu_us_rms(const char* voxdir);
-cst_voice* register_cmu_us_kal16(const char* voxdir);
 void usenglish_init(cst_voice* v);
 cst_lexicon* cmulex_init(void);
 }
@@ -22,14 +19,35 @@ namespace {
 
 using RegisterFn = cst_voice* (*)(const char*);
 
+// The built-in voices are opened when first asked for, not linked: each voice library's tables
+// are relocated when it is loaded, about 1.5 MB of memory a voice, so linking all four made every
+// start of talkface 5.6 MB bigger (measured: `talkface --version` 12.9 MB against 7.3 MB before
+// Flite), even one that says nothing or uses one voice. They come with libflite1, as libflite
+// does, so the package's dependency on it covers them.
 struct Builtin {
   const char* name;
-  RegisterFn reg;
+  const char* library;  // its soname
+  const char* entry;    // its register function
 };
-constexpr Builtin kBuiltins[] = {{"slt", register_cmu_us_slt},
-                                 {"awb", register_cmu_us_awb},
-                                 {"rms", register_cmu_us_rms},
-                                 {"kal16", register_cmu_us_kal16}};
+constexpr Builtin kBuiltins[] = {{"slt", "libflite_cmu_us_slt.so.1", "register_cmu_us_slt"},
+                                 {"awb", "libflite_cmu_us_awb.so.1", "register_cmu_us_awb"},
+                                 {"rms", "libflite_cmu_us_rms.so.1", "register_cmu_us_rms"},
+                                 {"kal16", "libflite_cmu_us_kal16.so.1", "register_cmu_us_kal16"}};
+
+// The library is never closed: Flite's registry keeps pointers into it for the process's life.
+core::Result<cst_voice*> register_builtin(const Builtin& b) {
+  void* lib = ::dlopen(b.library, RTLD_NOW | RTLD_LOCAL);
+  if (lib == nullptr)
+    return core::Error{std::string("voice ") + b.name + ": cannot load " + b.library + ": " +
+                       ::dlerror() + " (Debian package libflite1)"};
+  auto reg = reinterpret_cast<RegisterFn>(::dlsym(lib, b.entry));
+  if (reg == nullptr)
+    return core::Error{std::string("voice ") + b.name + ": " + b.library + " has no " + b.entry};
+  cst_voice* v = reg(nullptr);
+  if (v == nullptr)
+    return core::Error{std::string("voice ") + b.name + ": Flite did not register it"};
+  return v;
+}
 
 // Flite's globals (its language table, the voices it registered) are set up once per process
 // and live until it ends; FliteVoice objects only point at them.
@@ -164,10 +182,12 @@ core::Result<FliteVoice> FliteVoice::load(const std::string& voice) {
     if (impl->voice == nullptr)
       return core::Error{"voice " + voice + ": not a Flite voice file that loads (.flitevox)"};
   } else {
-    for (const Builtin& b : kBuiltins)
-      if (voice == b.name) impl->voice = b.reg(nullptr);
-    if (impl->voice == nullptr)
-      return core::Error{"voice " + voice + ": Flite did not register it"};
+    for (const Builtin& b : kBuiltins) {
+      if (voice != b.name) continue;
+      auto v = register_builtin(b);
+      if (!v) return v.error();
+      impl->voice = v.value();
+    }
   }
   if (voice_lexicon(impl->voice) == nullptr)
     return core::Error{"voice " + voice + ": it has no lexicon (not a US English voice?)"};
