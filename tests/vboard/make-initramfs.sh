@@ -82,6 +82,13 @@ dri=/usr/lib/$triple/dri
 cp -L "$dri/kms_swrast_dri.so" "$root$dri/kms_swrast_dri.so"
 ln "$root$dri/kms_swrast_dri.so" "$root$dri/swrast_dri.so"
 add_elf "$dri/kms_swrast_dri.so"
+# What talkface dlopens: Flite's default voice (platform/speech/flite_voice.cpp opens a voice's
+# library when it is chosen). The boards speak with slt, the default; the other voices are left
+# out to keep the image small.
+for n in libflite_cmu_us_slt.so.1; do
+  p=$(find_lib $n) || fail "no $n (install libflite1$pkgarch)"
+  cp -L "$p" "$root/usr/lib/$triple/$n"; seen[$n]=1; add_elf "$p"
+done
 
 # --- data --------------------------------------------------------------------------------
 mkdir -p "$root/talkface/data" "$root/usr/share/fonts/truetype/dejavu" "$root/usr/share/X11"
