@@ -142,6 +142,21 @@ std::string apply(AppConfig& c, std::string_view section, std::string_view key,
       return "";
     }
   } else if (section == "speech") {
+    if (key == "speech") {
+      const auto e = parse_speech_engine(v);
+      if (e) c.speech.engine = *e;
+      return e ? "" : "must be flite or none";
+    }
+    if (key == "voice") {
+      if (v.empty()) return "must name a voice (slt, awb, rms, kal16) or a .flitevox file";
+      c.speech.voice = v;
+      return "";
+    }
+    if (key == "volume") return parse_int(v, 0, 100, c.speech.volume) ? "" : range(0, 100);
+    if (key == "pronunciations") {
+      c.speech.pronunciations = v;
+      return "";
+    }
     if (key == "wpm")
       return parse_double(v, 60, 400, c.wpm) ? "" : "must be a number from 60 to 400";
     if (key == "max_chars") return parse_int(v, 1, 100000, c.max_chars) ? "" : range(1, 100000);

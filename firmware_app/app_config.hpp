@@ -12,6 +12,7 @@
 
 #include "display/kms_display.hpp"
 #include "gl/fit_mode.hpp"
+#include "speech_options.hpp"
 #include "talkface/core/result.hpp"
 
 namespace talkface::app {
@@ -50,6 +51,7 @@ struct AppConfig {
   // [face]
   std::string face_dir;  ///< empty: the default face
   // [speech]
+  SpeechOptions speech;  ///< speech =, voice =, volume =, pronunciations = (docs/speech.md)
   double wpm = 165;
   int max_chars = 1000;
   int queue = 4;  ///< utterances waiting while one is spoken

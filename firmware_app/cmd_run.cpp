@@ -33,6 +33,7 @@ struct RunArgs {
   std::string config;
   std::string display, kms_api, input, layout, gpio_chip, gpio_line, face, data_dir;
   double wpm = 0;
+  std::string speech, voice, pronunciations;  ///< empty: the config's
   std::string script;
   BackendArgs backend;
   double stats_every = 0;  // seconds of the run between `stats:` lines (0: none)
@@ -75,6 +76,11 @@ core::Result<AppConfig> load_config(const RunArgs& a) {
   if (!a.gpio_line.empty()) c.gpio_line = a.gpio_line;
   if (!a.face.empty()) c.face_dir = a.face;
   if (a.wpm > 0) c.wpm = a.wpm;
+  if (!a.speech.empty()) c.speech.engine = *parse_speech_engine(a.speech);
+  if (!a.voice.empty()) c.speech.voice = a.voice;
+  if (!a.pronunciations.empty()) c.speech.pronunciations = a.pronunciations;
+  if (auto voice = platform::speech::FliteVoice::check_name(c.speech.voice); !voice.ok())
+    return voice.error();
   return c;
 }
 
@@ -145,6 +151,10 @@ int cmd_run(int argc, char** argv) {
   app.add_option("--face", a.face, "Face folder (default: the default face)");
   app.add_option("--data-dir", a.data_dir, "Folder with lexicon.bin and lts.bin");
   app.add_option("--wpm", a.wpm, "Speech rate in words per minute")->check(CLI::Range(60.0, 400.0));
+  app.add_option("--speech", a.speech, "Speech engine: flite (the voice) or none (silent)")
+      ->check(CLI::IsMember({"flite", "none"}));
+  app.add_option("--voice", a.voice, "Flite voice: slt, awb, rms, kal16 or a .flitevox file");
+  app.add_option("--pronunciations", a.pronunciations, "File of WORD PH ON EMES lines");
   app.add_option("--script", a.script, "Headless: a timed input script to replay (docs/cli.md)");
   app.add_option("--out", a.backend.out, "Headless: the Y4M video to write");
   app.add_option("--size", a.backend.size, "Headless: frame size WxH")->capture_default_str();
@@ -181,7 +191,7 @@ int cmd_run(int argc, char** argv) {
   if (!config) return fail(kExitUsage, config.error());
   Kiosk k;
   k.config = std::move(config.value());
-  auto speech = SpeechPipeline::load(data_dir(a.data_dir));
+  auto speech = SpeechPipeline::load(data_dir(a.data_dir), k.config.speech);
   if (!speech) return fail(kExitData, speech.error());
   if (auto checked = speech.value().verify_data(); !checked.ok())
     return fail(kExitData, checked.error());

@@ -31,6 +31,7 @@
 #include "speech/flite_voice.hpp"
 #include "speech/pronunciation_file.hpp"
 #include "speech/speech_audio.hpp"
+#include "speech_options.hpp"
 #include "talkface/core/result.hpp"
 #include "talkface/core/text/letter_to_sound.hpp"
 #include "talkface/core/text/lexicon.hpp"
@@ -41,17 +42,6 @@
 
 namespace talkface::app {
 
-/// `--speech`, config `speech =`: Flite's voice, or today's silent path with Klatt's timing.
-enum class SpeechEngine { Flite, None };
-
-/// How the pipeline speaks; from the config file and the command line.
-struct SpeechOptions {
-  SpeechEngine engine = SpeechEngine::Flite;
-  std::string voice = "slt";   ///< a built-in voice's name, or the path of a .flitevox file
-  int volume = 100;            ///< 0-100: scales the samples
-  std::string pronunciations;  ///< user pronunciation file (WORD PH ON EMES); empty: none
-};
-
 /// Everything one utterance became, kept for printing and playing.
 struct SpokenText {
   core::NormalizedText normalized;
@@ -59,6 +49,9 @@ struct SpokenText {
   core::TimedUtterance timed;
   core::Track track;
   platform::SpeechAudio audio;  ///< the voice; empty with SpeechEngine::None
+  /// Flite's Segment relation as the voice said it (the track is timed by it); empty with
+  /// SpeechEngine::None.
+  std::vector<platform::speech::FliteSegment> voice_segments;
 };
 
 /// A piece of a chunk's audio as the voice makes it. The pieces of one speak() are contiguous

@@ -153,6 +153,7 @@ SpokenText SpeechPipeline::speak_flite(SpokenText s, const core::TimingOptions& 
   sp::FliteSpeech f = voice_->synthesize(words, natural_wpm(voice_->name()) / wpm, listener);
   s.timed = timed_of(f);
   s.track = core::Track(s.timed);
+  s.voice_segments = std::move(f.segments);
   s.audio.sample_rate = f.audio.sample_rate;
   scale(f.audio.samples, volume, s.audio.samples);
   return s;

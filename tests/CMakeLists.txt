@@ -29,6 +29,12 @@ talkface_test(letter_to_sound_test core/letter_to_sound_test.cpp LIBS talkface::
 add_dependencies(letter_to_sound_test talkface_lts_assets)
 talkface_test(text_normalizer_test core/text_normalizer_test.cpp LIBS talkface::core)
 talkface_test(utf8_test core/utf8_test.cpp LIBS talkface::core)
+# Speech (docs/speech.md): Flite's phone table, the pronunciation file, the voices, and the
+# app's pipeline with Flite (the track timed by Flite's segments, chunks, pieces).
+talkface_test(speech_test speech/flite_phones_test.cpp speech/pronunciation_file_test.cpp
+  speech/flite_voice_test.cpp LIBS talkface::platform_speech)
+talkface_test(speech_pipeline_test speech/speech_pipeline_test.cpp LIBS talkface::app_speech)
+add_dependencies(speech_pipeline_test talkface_lexicon talkface_lts_assets)
 # The warp engine (rbf_warp, face_mesh, fold_check, displacement_bank, frame_sampler,
 # cpu_renderer) on the synthetic test face; one binary, since the face is drawn once per binary.
 # frame_sampler_test.cpp replaces the global operator new with a counting one for the binary.
