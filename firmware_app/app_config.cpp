@@ -161,6 +161,11 @@ std::string apply(AppConfig& c, std::string_view section, std::string_view key,
       return parse_double(v, 60, 400, c.wpm) ? "" : "must be a number from 60 to 400";
     if (key == "max_chars") return parse_int(v, 1, 100000, c.max_chars) ? "" : range(1, 100000);
     if (key == "queue") return parse_int(v, 0, 64, c.queue) ? "" : range(0, 64);
+    if (key == "coarticulation") {
+      const auto m = core::parse_coarticulation(v);
+      if (m) c.coarticulation = *m;
+      return m ? "" : "must be on or off";
+    }
   } else if (section == "caption") {
     if (key == "font") {
       c.font = v;

@@ -14,6 +14,7 @@
 #include "gl/fit_mode.hpp"
 #include "speech_options.hpp"
 #include "talkface/core/result.hpp"
+#include "talkface/core/text/coarticulation.hpp"
 
 namespace talkface::app {
 
@@ -55,6 +56,7 @@ struct AppConfig {
   double wpm = 165;
   int max_chars = 1000;
   int queue = 4;  ///< utterances waiting while one is spoken
+  core::Coarticulation coarticulation = core::Coarticulation::On;  ///< dominance model or pairwise
   // [caption]
   std::string font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
   int font_px = 36;

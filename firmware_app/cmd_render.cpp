@@ -45,6 +45,7 @@ struct RenderArgs {
   std::string renderer = "gles2";
   std::string fit = "fit";
   int sheet_tiles = 24;
+  std::string coarticulation = "on";
 };
 
 /// Frames of a track of `duration` seconds at `fps`: ceil(duration * fps), at least 1. The
@@ -73,8 +74,21 @@ int check_outputs(const RenderArgs& a) {
   return kExitOk;
 }
 
-std::string tile_label(double t, const core::TrackSample& s) {
+std::string tile_label(double t, const core::VisemeBlend& blend, core::Coarticulation mode) {
   char buf[96];
+  if (mode == core::Coarticulation::On) {
+    // The keys heaviest first, each with its weight; the three that a tile has room for, and
+    // only those that show (5 % or more).
+    int n = std::snprintf(buf, sizeof buf, "%.2f s ", t);
+    for (int i = 0; i < std::min<int>(blend.count, 3) &&
+                    (i == 0 || blend.keys[i].weight >= 0.05f) && n > 0 && n < int(sizeof buf);
+         ++i)
+      n += std::snprintf(buf + n, sizeof buf - std::size_t(n), " %s %.2f",
+                         std::string(core::viseme_name(blend.keys[i].viseme)).c_str(),
+                         double(blend.keys[i].weight));
+    return buf;
+  }
+  const core::TrackSample s{blend.keys[0].viseme, blend.keys[1].viseme, blend.keys[1].weight};
   const std::string a(core::viseme_name(s.a)), b(core::viseme_name(s.b));
   // The key that dominates the picture first; the transition and its position after it.
   const std::string& shown = s.c < 0.5f ? a : b;
@@ -111,6 +125,10 @@ int cmd_render(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--fit", a.fit, "fit: whole face visible; fill: target covered, face cropped")
       ->check(CLI::IsMember({"fit", "fill"}))
+      ->capture_default_str();
+  app.add_option("--coarticulation", a.coarticulation,
+                 "on: dominance functions over up to 4 keys; off: the paper's pairwise blend")
+      ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
   try {
     app.parse(argc, argv);
@@ -197,15 +215,15 @@ int cmd_render(int argc, char** argv) {
   core::ImageRgba8 frame;
   core::FrameSampler sampler(rf.bank);
   core::FrameDescription desc;
+  const core::Coarticulation coarticulation = *core::parse_coarticulation(a.coarticulation);
   std::size_t next_tile = 0;
   for (int i = 0; i < frames; ++i) {
     const double t = double(i) / double(a.fps);
-    const core::TrackSample s = track.sample(t);
-    const core::FrameState fs = face.state(s, /*blink=*/0.0f);  // render has no blinks
-    if (!sampler.describe(fs, desc)) {
-      std::fprintf(stderr,
-                   "%stalkface render: frame %d: the sampler refused keys %d, %d at c = %.3f\n",
-                   progress ? "\n" : "", i, int(fs.key_a), int(fs.key_b), double(s.c));
+    const core::VisemeBlend s = track.sample(t, coarticulation);
+    const core::BlendState bs = face.blend(s, /*blink=*/0.0f);  // render has no blinks
+    if (!sampler.describe(bs, desc)) {
+      std::fprintf(stderr, "%stalkface render: frame %d: the sampler refused %s\n",
+                   progress ? "\n" : "", i, tile_label(t, s, core::Coarticulation::On).c_str());
       return kExitFailure;
     }
     if (auto st = src.render(desc, frame); !st) {
@@ -230,7 +248,8 @@ int cmd_render(int argc, char** argv) {
       }
     }
     while (sheet && next_tile < sheet_frames.size() && sheet_frames[next_tile] == i) {
-      (void)sheet->add(frame, tile_label(t, s));  // every frame has the source's size
+      (void)sheet->add(frame,
+                       tile_label(t, s, coarticulation));  // every frame has the source's size
       ++next_tile;
     }
     if (progress && (i % 5 == 0 || i + 1 == frames))

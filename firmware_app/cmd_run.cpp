@@ -33,6 +33,7 @@ struct RunArgs {
   std::string config;
   std::string display, kms_api, input, layout, gpio_chip, gpio_line, face, data_dir;
   double wpm = 0;
+  std::string coarticulation;  ///< empty: the config's
   std::string speech, voice, pronunciations;  ///< empty: the config's
   std::string script;
   BackendArgs backend;
@@ -76,6 +77,7 @@ core::Result<AppConfig> load_config(const RunArgs& a) {
   if (!a.gpio_line.empty()) c.gpio_line = a.gpio_line;
   if (!a.face.empty()) c.face_dir = a.face;
   if (a.wpm > 0) c.wpm = a.wpm;
+  if (!a.coarticulation.empty()) c.coarticulation = *core::parse_coarticulation(a.coarticulation);
   if (!a.speech.empty()) c.speech.engine = *parse_speech_engine(a.speech);
   if (!a.voice.empty()) c.speech.voice = a.voice;
   if (!a.pronunciations.empty()) c.speech.pronunciations = a.pronunciations;
@@ -104,7 +106,7 @@ int run_loop(Kiosk& k, const RunArgs& a, DisplayBackend which) {
     // Sampled at the frame's clock (KMS: the predicted flip): what is drawn now is seen then,
     // so speech never drifts.
     const KioskFrame f = k.state->frame(ft.clock_s);
-    if (!sampler.describe(k.face.state(f.sample, f.blink), desc)) {
+    if (!sampler.describe(k.face.blend(f.sample, f.blink), desc)) {
       ++counts.refused;  // counted, not logged per frame; the face is drawn at rest instead
       (void)sampler.describe(core::FrameState{rest_key, rest_key, 0}, desc);
     }
@@ -151,6 +153,9 @@ int cmd_run(int argc, char** argv) {
   app.add_option("--face", a.face, "Face folder (default: the default face)");
   app.add_option("--data-dir", a.data_dir, "Folder with lexicon.bin and lts.bin");
   app.add_option("--wpm", a.wpm, "Speech rate in words per minute")->check(CLI::Range(60.0, 400.0));
+  app.add_option("--coarticulation", a.coarticulation,
+                 "on: dominance functions over up to 4 keys; off: the paper's pairwise blend")
+      ->check(CLI::IsMember({"on", "off"}));
   app.add_option("--speech", a.speech, "Speech engine: flite (the voice) or none (silent)")
       ->check(CLI::IsMember({"flite", "none"}));
   app.add_option("--voice", a.voice, "Flite voice: slt, awb, rms, kal16 or a .flitevox file");

@@ -23,6 +23,10 @@ struct PlayableFace {
   /// The frame state of a track sample, with a blink laid over rest: at rest (A = B = CM) a
   /// blink weight w shows CM → blink at c = w.
   core::FrameState state(const core::TrackSample& s, float blink) const;
+  /// The sampler's blend of weighted track keys, with a blink laid over rest the same way (at
+  /// rest every key is CM). Weights become Q15 with the first key taking the remainder, so
+  /// the pairwise form (A with 1 - c, B with c) gives exactly the state() of its sample.
+  core::BlendState blend(const core::VisemeBlend& s, float blink) const;
 };
 
 /// Loads `dir` (empty: the default face). The error names the folder and every problem.

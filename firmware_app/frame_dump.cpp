@@ -50,9 +50,10 @@ void FrameDump::frame(std::uint64_t index, double t_s, const KioskFrame& f, int 
   ++written_;
   std::fprintf(tsv_.get(), "%llu\t%.4f\t%s\t%s\t%s\t%.3f\t%.*s\t%.*s\n",
                static_cast<unsigned long long>(index), t_s, mode_name(f.mode),
-               std::string(core::viseme_name(f.sample.a)).c_str(),
-               std::string(core::viseme_name(f.sample.b)).c_str(), double(f.sample.c),
-               int(f.typed.size()), f.typed.data(), int(f.spoken.size()), f.spoken.data());
+               std::string(core::viseme_name(f.sample.keys[0].viseme)).c_str(),
+               std::string(core::viseme_name(second_key(f.sample).viseme)).c_str(),
+               double(second_key(f.sample).weight), int(f.typed.size()), f.typed.data(),
+               int(f.spoken.size()), f.spoken.data());
   std::fflush(tsv_.get());
 }
 

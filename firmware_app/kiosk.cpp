@@ -61,6 +61,7 @@ KioskOptions kiosk_options(const AppConfig& c, bool face_has_blink) {
   o.blink = c.blink && face_has_blink;
   o.blink_min_s = c.blink_min_s;
   o.blink_max_s = c.blink_max_s;
+  o.coarticulation = c.coarticulation;
   return o;
 }
 

@@ -72,8 +72,8 @@ class HeadlessBackend final : public KioskBackend {
     if (sheet_ && long(t.index) % sheet_step == 0 && sheet_->tile_count() < 120) {
       char label[64];
       std::snprintf(label, sizeof label, "%.2f s  %s  %s>%s", t.clock_s, mode_name(f.mode),
-                    std::string(core::viseme_name(f.sample.a)).c_str(),
-                    std::string(core::viseme_name(f.sample.b)).c_str());
+                    std::string(core::viseme_name(f.sample.keys[0].viseme)).c_str(),
+                    std::string(core::viseme_name(second_key(f.sample).viseme)).c_str());
       (void)sheet_->add(frame_, label);
     }
     return std::nullopt;

@@ -162,11 +162,13 @@ KioskFrame KioskState::frame(double now) {
   f.queued = queue_.size();
   f.cursor_on = std::fmod(now - last_key_time_, 1.0) < 0.5;  // solid while typing, then blinks
   if (speaking_) {
-    f.sample = track_.sample(now - speech_start_);
+    f.sample = track_.sample(now - speech_start_, opt_.coarticulation);
     f.spoken = speaking_text_;
     next_blink_ = -1;  // blink again some time after speech ends
   } else {
-    f.sample = {core::Viseme::CM, core::Viseme::CM, 0.f};
+    f.sample = {};  // CM alone
+    f.sample.count = 1;
+    f.sample.keys[0] = {core::Viseme::CM, 1.0f};
     f.blink = blink_weight(now);
   }
   if (now < notice_until_) f.notice = notice_;

@@ -25,7 +25,7 @@ const char* mode_name(KioskMode mode);
 /// What to draw at one instant. The views stay valid until the next call into KioskState.
 struct KioskFrame {
   KioskMode mode = KioskMode::Idle;
-  core::TrackSample sample;  ///< keys and blend of the speech track (CM at rest)
+  core::VisemeBlend sample;  ///< weighted keys of the speech track (CM alone at rest)
   float blink = 0;           ///< 0..1: how far the eyes are closed (blink key weight)
   std::string_view spoken;   ///< the utterance being said (Speaking)
   std::string_view typed;    ///< the text being typed, shown with a cursor
@@ -33,6 +33,12 @@ struct KioskFrame {
   std::string_view notice;   ///< a short message (dropped utterance, text limit), or empty
   std::size_t queued = 0;    ///< utterances waiting
 };
+
+/// The second key of a frame's blend (the first again when it has one): with `off` the
+/// pairwise B, whose weight is c; labels and frame dumps print A, B and that weight.
+inline core::VisemeWeight second_key(const core::VisemeBlend& b) {
+  return b.count > 1 ? b.keys[1] : core::VisemeWeight{b.keys[0].viseme, 0.0f};
+}
 
 struct KioskOptions {
   std::size_t queue_capacity = 4;
@@ -43,6 +49,7 @@ struct KioskOptions {
   double blink_min_s = 2.0;
   double blink_max_s = 6.0;
   std::uint32_t seed = 1;  ///< blink intervals are pseudo-random but reproducible
+  core::Coarticulation coarticulation = core::Coarticulation::On;  ///< how the track blends
 };
 
 /// Turns text into a track (the speech pipeline, or a stand-in in tests).

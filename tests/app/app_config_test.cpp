@@ -34,6 +34,7 @@ dir = /srv/faces/anna
 wpm = 150.5
 max_chars = 500
 queue = 2
+coarticulation = off
 [caption]
 font = /usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf
 size_px = 48
@@ -69,6 +70,7 @@ blink_max_s = 8
   EXPECT_DOUBLE_EQ(c.wpm, 150.5);
   EXPECT_EQ(c.max_chars, 500);
   EXPECT_EQ(c.queue, 2);
+  EXPECT_EQ(c.coarticulation, core::Coarticulation::Off);
   EXPECT_EQ(c.font_px, 48);
   EXPECT_FALSE(c.blink);
   EXPECT_DOUBLE_EQ(c.blink_max_s, 8);
@@ -80,6 +82,7 @@ TEST(AppConfigTest, EmptyTextKeepsDefaults) {
   EXPECT_EQ(r.value().display, DisplayBackend::Kms);
   EXPECT_EQ(r.value().kms_api, KmsApi::Automatic);
   EXPECT_EQ(r.value().queue, 4);
+  EXPECT_EQ(r.value().coarticulation, core::Coarticulation::On);
   EXPECT_EQ(r.value().debounce_ms, 20);
   EXPECT_EQ(r.value().long_press_ms, 800);
 }
@@ -97,6 +100,7 @@ const BadCase kBad[] = {
     {"[speech]\nwpm = 1000\n", "must be a number from 60 to 400"},
     {"[speech]\nqueue = -1\n", "[speech] queue = '-1': must be a whole number from 0 to 64"},
     {"[speech]\nmax_chars = 12abc\n", "must be a whole number from 1 to 100000"},
+    {"[speech]\ncoarticulation = yes\n", "[speech] coarticulation = 'yes': must be on or off"},
     {"[gpio]\nactive_low = maybe\n", "must be true or false"},
     {"[gpio]\nshort_press = dance\n", "must be say-or-repeat, say, repeat, clear or none"},
     {"[input]\nsources = hid,mouse\n", "unknown input 'mouse'"},

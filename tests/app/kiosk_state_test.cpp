@@ -158,11 +158,27 @@ TEST(KioskStateTest, MouthMovesWhileSpeakingAndRestsAfter) {
   KioskState k(KioskOptions{}, fake_track);
   for (char c : std::string("hello")) k.handle(text_event(char32_t(c)), 0);
   k.handle(key_event(Key::Enter), 1.0);
+  auto weight_of = [](const core::VisemeBlend& b, core::Viseme v) {
+    float w = 0;
+    for (int i = 0; i < b.count; ++i) w += b.keys[i].viseme == v ? b.keys[i].weight : 0.f;
+    return w;
+  };
   const auto mid = k.frame(1.25).sample;
-  EXPECT_TRUE(mid.a == core::Viseme::AA || mid.b == core::Viseme::AA) << "speaking shows the utterance's visemes";
+  EXPECT_GT(weight_of(mid, core::Viseme::AA), 0.f) << "speaking shows the utterance's visemes";
   const auto after = k.frame(2.0).sample;
-  EXPECT_EQ(after.a, core::Viseme::CM);
-  EXPECT_EQ(after.b, core::Viseme::CM);
+  EXPECT_FLOAT_EQ(weight_of(after, core::Viseme::CM), 1.f);
+}
+
+// `off` hands on the paper's pairwise sample of the track: two keys, A with 1 - c, B with c.
+TEST(KioskStateTest, PairwiseWhenCoarticulationIsOff) {
+  KioskOptions o;
+  o.coarticulation = core::Coarticulation::Off;
+  KioskState k(o, fake_track);
+  for (char c : std::string("hello")) k.handle(text_event(char32_t(c)), 0);
+  k.handle(key_event(Key::Enter), 1.0);
+  const auto mid = k.frame(1.25).sample;
+  ASSERT_EQ(mid.count, 2);
+  EXPECT_FLOAT_EQ(mid.keys[0].weight + mid.keys[1].weight, 1.f);
 }
 
 TEST(KioskStateTest, TextLimitAndUnicode) {
