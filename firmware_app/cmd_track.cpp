@@ -1,12 +1,15 @@
-// talkface track TEXT [--format json|tsv] [--wpm N]: the timed viseme track. The JSON has the
-// shape of Rhubarb Lip Sync's output (metadata, then mouthCues with start, end and value) plus
-// the phoneme of each cue, so tools that read Rhubarb can read it.
+// talkface track TEXT [--format json|tsv] [--wpm N] [--audio F.wav]: the timed viseme track. The
+// JSON has the shape of Rhubarb Lip Sync's output (metadata, then mouthCues with start, end and
+// value) plus the phoneme of each cue, so tools that read Rhubarb can read it. With --audio the
+// voice is written as a WAV and named in metadata.soundFile, as Rhubarb does for its input.
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "io/output_check.hpp"
+#include "speech/wav_writer.hpp"
 #include "text_input.hpp"
 
 namespace talkface::app {
@@ -27,14 +30,32 @@ int cmd_track(int argc, char** argv) {
   app.add_option("--format", format, "Output format")
       ->check(CLI::IsMember({"json", "tsv"}))
       ->capture_default_str();
+  std::string audio;
+  app.add_option("--audio", audio, "Write the voice to this WAV file (not with --speech none)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? kExitOk : kExitUsage;
   }
+  if (!audio.empty() && in.speech.engine == SpeechEngine::None) {
+    std::fprintf(stderr, "talkface track: --audio needs a voice; --speech none has no sound\n");
+    return kExitUsage;
+  }
+  if (!audio.empty()) {
+    if (auto ok = platform::check_output_file(audio); !ok.ok()) {
+      std::fprintf(stderr, "talkface track: %s\n", ok.error().message.c_str());
+      return kExitOutput;
+    }
+  }
   int code = kExitOk;
   const auto spoken = in.speak("talkface track", code);
   if (!spoken) return code;
+  if (!audio.empty()) {
+    if (auto ok = platform::speech::write_wav(audio, spoken->audio); !ok.ok()) {
+      std::fprintf(stderr, "talkface track: %s\n", ok.error().message.c_str());
+      return kExitOutput;
+    }
+  }
   const auto& words = spoken->utterance.words;
   const auto& track = spoken->track;
   if (format == "tsv") {
@@ -47,8 +68,10 @@ int cmd_track(int argc, char** argv) {
     return kExitOk;
   }
   nlohmann::ordered_json out;
-  out["metadata"] = {
-      {"soundFile", nullptr}, {"duration", ms(track.duration())}, {"wordsPerMinute", in.wpm}};
+  out["metadata"] = {{"soundFile", audio.empty() ? nlohmann::ordered_json(nullptr)
+                                                 : nlohmann::ordered_json(audio)},
+                     {"duration", ms(track.duration())},
+                     {"wordsPerMinute", in.wpm}};
   auto cues = nlohmann::ordered_json::array();
   for (const auto& c : track.cues()) {
     nlohmann::ordered_json j;

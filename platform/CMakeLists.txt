@@ -2,7 +2,8 @@
 
 # Files: whole reads and atomic writes, errors naming the path; output checks before a slow
 # start; UniqueFd (header only); the SIGINT/SIGTERM stop guard.
-add_library(talkface_platform_io STATIC io/file_io.cpp io/output_check.cpp io/stop_signal_guard.cpp)
+add_library(talkface_platform_io STATIC io/file_io.cpp io/output_check.cpp io/output_file.cpp
+  io/stop_signal_guard.cpp)
 add_library(talkface::platform_io ALIAS talkface_platform_io)
 target_include_directories(talkface_platform_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(talkface_platform_io PUBLIC talkface::core)
@@ -171,6 +172,7 @@ add_library(talkface_platform_speech STATIC
   speech/flite_phones.cpp
   speech/flite_voice.cpp
   speech/pronunciation_file.cpp
+  speech/wav_writer.cpp
 )
 add_library(talkface::platform_speech ALIAS talkface_platform_speech)
 target_include_directories(talkface_platform_speech PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

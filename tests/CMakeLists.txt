@@ -32,7 +32,7 @@ talkface_test(utf8_test core/utf8_test.cpp LIBS talkface::core)
 # Speech (docs/speech.md): Flite's phone table, the pronunciation file, the voices, and the
 # app's pipeline with Flite (the track timed by Flite's segments, chunks, pieces).
 talkface_test(speech_test speech/flite_phones_test.cpp speech/pronunciation_file_test.cpp
-  speech/flite_voice_test.cpp LIBS talkface::platform_speech)
+  speech/flite_voice_test.cpp speech/wav_writer_test.cpp LIBS talkface::platform_speech)
 talkface_test(speech_pipeline_test speech/speech_pipeline_test.cpp LIBS talkface::app_speech)
 add_dependencies(speech_pipeline_test talkface_lexicon talkface_lts_assets)
 # The warp engine (rbf_warp, face_mesh, fold_check, displacement_bank, frame_sampler,
