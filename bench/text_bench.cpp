@@ -37,11 +37,13 @@ const std::string kSentence =
     "tell us it all.";
 
 const Lexicon& lexicon() {
-  static const Lexicon lex = Lexicon::from_bytes(slurp(kAssets + "/lexicon.bin"), "lexicon.bin").value();
+  static const Lexicon lex =
+      Lexicon::from_bytes(slurp(kAssets + "/lexicon.bin"), "lexicon.bin").value();
   return lex;
 }
 const LetterToSound& lts() {
-  static const LetterToSound m = LetterToSound::from_bytes(slurp(kAssets + "/lts.bin"), "lts.bin").value();
+  static const LetterToSound m =
+      LetterToSound::from_bytes(slurp(kAssets + "/lts.bin"), "lts.bin").value();
   return m;
 }
 
@@ -164,6 +166,23 @@ void BM_TextToTrack200KnownWordsOnly(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_TextToTrack200KnownWordsOnly)->Unit(benchmark::kMicrosecond);
+
+// One sample of the track per frame, as render and run take it: the paper's pairwise blend
+// (Arg 0) against the dominance model over up to 4 keys (Arg 1), over the 200-character
+// sentence's track at 60 fps, so every kind of instant (targets, clusters, pauses) is timed.
+void BM_TrackSample(benchmark::State& state) {
+  const Track track(time_utterance(phonemize(normalize_text(kSentence), lexicon(), &lts())));
+  const Coarticulation mode = state.range(0) ? Coarticulation::On : Coarticulation::Off;
+  const int frames = int(track.duration() * 60);
+  int i = 0;
+  for (auto _ : state) {
+    const VisemeBlend b = track.sample(double(i) / 60.0, mode);
+    benchmark::DoNotOptimize(b);
+    i = i + 1 < frames ? i + 1 : 0;
+  }
+  state.SetLabel(std::string(coarticulation_name(mode)));
+}
+BENCHMARK(BM_TrackSample)->Arg(0)->Arg(1);
 
 }  // namespace
 
