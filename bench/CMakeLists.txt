@@ -18,6 +18,14 @@ target_compile_definitions(text_bench PRIVATE TALKFACE_BUILD_ASSETS_DIR="${PROJE
 add_dependencies(text_bench talkface_lexicon talkface_lts_assets)
 talkface_warnings(text_bench)
 
+# speech_bench: text → first sample of Flite's voice (5 and 60 words), each voice's rate and
+# real-time factor (docs/speech.md).
+add_executable(speech_bench speech_bench.cpp)
+target_link_libraries(speech_bench PRIVATE talkface::app_speech benchmark::benchmark)
+target_compile_definitions(speech_bench PRIVATE TALKFACE_BUILD_ASSETS_DIR="${PROJECT_BINARY_DIR}/assets")
+add_dependencies(speech_bench talkface_lexicon talkface_lts_assets)
+talkface_warnings(speech_bench)
+
 # lts_bench: letter-to-sound decoding per word (held-out and long words) and model load time.
 add_executable(lts_bench lts_bench.cpp)
 target_link_libraries(lts_bench PRIVATE talkface::core benchmark::benchmark)

@@ -11,14 +11,16 @@ namespace {
 namespace sp = platform::speech;
 
 // The speech rate at which each built-in voice speaks with duration_stretch 1, in words per
-// minute over the 60-word benchmark text (bench/speech_bench.cpp; docs/speech.md), so that
-// --wpm means the same for every voice. A voice file not listed is taken at 165.
+// minute over the 60-word benchmark text, pauses included (bench/speech_bench.cpp whole_text,
+// wpm_at_165 with this table all 165; docs/speech.md), so that --wpm means the same for every
+// voice. A voice file not listed is taken at 165.
 double natural_wpm(const std::string& voice) {
   struct Rate {
     const char* voice;
     double wpm;
   };
-  static constexpr Rate kRates[] = {{"slt", 165}, {"awb", 165}, {"rms", 165}, {"kal16", 165}};
+  static constexpr Rate kRates[] = {
+      {"slt", 178.7}, {"awb", 178.5}, {"rms", 147.1}, {"kal16", 199.2}};
   for (const Rate& r : kRates)
     if (voice == r.voice) return r.wpm;
   return 165;
