@@ -14,6 +14,7 @@ add_executable(talkface
   kiosk.cpp
   kiosk_backend_headless.cpp
   kiosk_backend_kms.cpp
+  kiosk_voice.cpp
   main.cpp
   text_input.cpp
 )
@@ -53,3 +54,5 @@ target_link_libraries(talkface PRIVATE talkface::app_logic)
 # talkface run: the kiosk (KMS display, input hub, captions).
 target_link_libraries(talkface PRIVATE talkface::platform_kms talkface::platform_input talkface::platform_caption
   talkface::platform_service)
+# The voice out: ALSA from its own thread, the synthesis worker (kiosk_voice).
+target_link_libraries(talkface PRIVATE talkface::platform_audio)

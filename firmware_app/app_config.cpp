@@ -142,6 +142,11 @@ std::string apply(AppConfig& c, std::string_view section, std::string_view key,
       return "";
     }
   } else if (section == "speech") {
+    if (key == "audio_device") {
+      if (v.empty()) return "must name an ALSA PCM, e.g. default or plughw:CARD=Device";
+      c.audio_device = v;
+      return "";
+    }
     if (key == "speech") {
       const auto e = parse_speech_engine(v);
       if (e) c.speech.engine = *e;

@@ -52,6 +52,7 @@ struct AppConfig {
   // [face]
   std::string face_dir;  ///< empty: the default face
   // [speech]
+  std::string audio_device = "default";  ///< the ALSA PCM the voice plays on (docs/speech.md)
   SpeechOptions speech;  ///< speech =, voice =, volume =, pronunciations = (docs/speech.md)
   double wpm = 165;
   int max_chars = 1000;

@@ -23,6 +23,7 @@
 #include "io/stop_signal_guard.hpp"
 #include "kiosk.hpp"
 #include "kiosk_backend.hpp"
+#include "kiosk_voice.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -31,7 +32,7 @@ namespace {
 
 struct RunArgs {
   std::string config;
-  std::string display, kms_api, input, layout, gpio_chip, gpio_line, face, data_dir;
+  std::string display, kms_api, input, layout, gpio_chip, gpio_line, face, data_dir, audio_device;
   double wpm = 0;
   std::string coarticulation;  ///< empty: the config's
   std::string speech, voice, pronunciations;  ///< empty: the config's
@@ -76,6 +77,7 @@ core::Result<AppConfig> load_config(const RunArgs& a) {
   if (!a.gpio_chip.empty()) c.gpio_chip = a.gpio_chip;
   if (!a.gpio_line.empty()) c.gpio_line = a.gpio_line;
   if (!a.face.empty()) c.face_dir = a.face;
+  if (!a.audio_device.empty()) c.audio_device = a.audio_device;
   if (a.wpm > 0) c.wpm = a.wpm;
   if (!a.coarticulation.empty()) c.coarticulation = *core::parse_coarticulation(a.coarticulation);
   if (!a.speech.empty()) c.speech.engine = *parse_speech_engine(a.speech);
@@ -93,6 +95,7 @@ int run_loop(Kiosk& k, const RunArgs& a, DisplayBackend which) {
                           ? open_kms_backend(k.config, a.backend, k.face.face, backend)
                           : open_headless_backend(k.config, a.backend, k.face.face, backend);
   if (opened) return fail(*opened);
+  open_voice(k, which == DisplayBackend::Kms, a.audio_device);  // synthesis off the loop
   const long stats_step =
       a.stats_every > 0 ? std::max(1L, std::lround(a.stats_every * backend->fps())) : 0;
   core::FrameSampler sampler(k.face.face.bank);
@@ -103,6 +106,7 @@ int run_loop(Kiosk& k, const RunArgs& a, DisplayBackend which) {
   auto outcome = backend->run([&](const platform::display::FrameTiming& ft) {
     if (k.script_over(ft.clock_s)) return false;
     k.pump(ft.input_s);
+    if (k.voice) k.voice->frame(*k.state, ft);  // the track so far; the sound's clock
     // Sampled at the frame's clock (KMS: the predicted flip): what is drawn now is seen then,
     // so speech never drifts.
     const KioskFrame f = k.state->frame(ft.clock_s);
@@ -131,6 +135,7 @@ int run_loop(Kiosk& k, const RunArgs& a, DisplayBackend which) {
   counts.dropped = k.state->dropped();
   counts.input_dropped = k.hub->dropped();
   backend->report(counts, outcome.has_value());
+  close_voice(k);
   return outcome ? fail(*outcome) : kExitOk;
 }
 
@@ -160,6 +165,7 @@ int cmd_run(int argc, char** argv) {
       ->check(CLI::IsMember({"flite", "none"}));
   app.add_option("--voice", a.voice, "Flite voice: slt, awb, rms, kal16 or a .flitevox file");
   app.add_option("--pronunciations", a.pronunciations, "File of WORD PH ON EMES lines");
+  app.add_option("--audio-device", a.audio_device, "ALSA PCM the voice plays on (docs/speech.md)");
   app.add_option("--script", a.script, "Headless: a timed input script to replay (docs/cli.md)");
   app.add_option("--out", a.backend.out, "Headless: the Y4M video to write");
   app.add_option("--size", a.backend.size, "Headless: frame size WxH")->capture_default_str();
@@ -208,14 +214,7 @@ int cmd_run(int argc, char** argv) {
                k.face.face.face.keys.size(), k.face.blink_key >= 0 ? ", blinks" : "",
                k.speech.lexicon().word_count());
 
-  core::NormalizeOptions norm;
-  norm.max_chars = std::size_t(k.config.max_chars);
-  core::TimingOptions timing;
-  timing.words_per_minute = k.config.wpm;
-  k.state = std::make_unique<KioskState>(kiosk_options(k.config, k.face.blink_key >= 0),
-                                         [&k, norm, timing](std::string_view text) {
-                                           return k.speech.speak(text, norm, timing).track;
-                                         });
+  start_speech(k);  // the state machine, speaking through the voice once a run opens it
   auto hub = platform::input::InputHub::create(input_config(k.config));
   if (!hub) return fail(kExitUsage, hub.error());
   k.hub.emplace(std::move(hub.value()));

@@ -20,11 +20,15 @@
 
 namespace talkface::app {
 
+class KioskVoice;  // kiosk_voice.hpp: the synthesis worker and the sound out
+
 struct Kiosk {
   AppConfig config;
   SpeechPipeline speech;
   PlayableFace face;
   std::unique_ptr<KioskState> state;
+  /// The voice while a run has one (kiosk_voice.hpp: open_voice); the state's Speaker uses it.
+  std::unique_ptr<KioskVoice> voice;
   std::optional<platform::input::InputHub> hub;
   platform::input::ScriptSource* script = nullptr;  ///< owned by the hub; null without --script
   std::optional<double> script_end;                 ///< the script's `end` line, if it has one

@@ -1,5 +1,6 @@
 #include "kiosk_state.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "talkface/core/utf8.hpp"
@@ -48,6 +49,8 @@ void KioskState::start(std::string text, double now) {
   speaking_ = true;
   speech_start_ = now;
   blink_start_ = -1;
+  complete_ = !opt_.growing_speech;
+  heard_.reset();
   ++spoken_count_;
 }
 
@@ -144,10 +147,24 @@ float KioskState::blink_weight(double now) {
   return float(1.0 - (t - kBlinkClose - kBlinkHold) / kBlinkOpen);
 }
 
+void KioskState::grow(std::size_t id, core::Track track, bool complete) {
+  if (!speaking_ || id != spoken_count_) return;
+  track_ = std::move(track);
+  complete_ = complete;
+}
+
+void KioskState::hear(std::size_t id, double seconds) {
+  if (speaking_ && id == spoken_count_) heard_ = seconds;
+}
+
 KioskFrame KioskState::frame(double now) {
   // An utterance that has ended gives way to the next in the queue, which starts where the
   // last one ended so that queued speech keeps its rhythm.
-  while (speaking_ && now - speech_start_ >= track_.duration()) {
+  // Growing speech: the sound says how far in the utterance is; what is not made yet holds.
+  if (speaking_ && heard_) speech_start_ = now - *heard_;
+  heard_.reset();
+  if (speaking_ && !complete_) speech_start_ = std::max(speech_start_, now - track_.duration());
+  while (speaking_ && complete_ && now - speech_start_ >= track_.duration()) {
     const double ended = speech_start_ + track_.duration();
     speaking_ = false;
     if (!queue_.empty()) {

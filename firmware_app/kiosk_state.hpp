@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <deque>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -48,6 +49,9 @@ struct KioskOptions {
   bool blink = true;  ///< only when the face has a blink key
   double blink_min_s = 2.0;
   double blink_max_s = 6.0;
+  /// Speech made while it is said (a voice, firmware_app/kiosk_voice.hpp): an utterance begins
+  /// with what the Speaker returns (often nothing yet) and grows through grow().
+  bool growing_speech = false;
   std::uint32_t seed = 1;  ///< blink intervals are pseudo-random but reproducible
   core::Coarticulation coarticulation = core::Coarticulation::On;  ///< how the track blends
 };
@@ -65,6 +69,15 @@ class KioskState {
   /// Advances to time `now` (ends utterances, starts queued ones, schedules blinks) and says
   /// what to draw. `now` must not go backwards.
   KioskFrame frame(double now);
+
+  /// With growing_speech: utterance `id` (spoken_count() once it began) now has `track`, its
+  /// chunks made so far joined, and `complete` once the last has come. Until then it holds at
+  /// the end of what is made instead of ending there. Ignored for an utterance not being said.
+  void grow(std::size_t id, core::Track track, bool complete);
+  /// The sound's clock for the next frame(): `seconds` of utterance `id` are heard when that
+  /// frame is seen, so frame() samples its track there (the utterance's start moves to match).
+  /// Without a call (no sound card) the frame clock runs on from where the sound left it.
+  void hear(std::size_t id, double seconds);
 
   KioskMode mode() const;
   const std::string& typed_utf8() const { return typed_utf8_; }
@@ -88,6 +101,8 @@ class KioskState {
   core::Track track_;
   bool speaking_ = false;
   double speech_start_ = 0;
+  bool complete_ = true;        // growing speech: the last chunk has come
+  std::optional<double> heard_;  // hear() for the next frame
   std::string notice_;
   double notice_until_ = 0;
   double last_key_time_ = 0;

@@ -154,6 +154,7 @@ talkface_test(gl_vs_cpu_gl_test platform/gl_vs_cpu_gl_test.cpp LIBS talkface::pl
 add_dependencies(gl_vs_cpu_gl_test talkface_default_face)
 talkface_test(app_config_test app/app_config_test.cpp LIBS talkface::app_logic)
 talkface_test(kiosk_state_test app/kiosk_state_test.cpp LIBS talkface::app_logic)
+talkface_test(kiosk_state_growing_test app/kiosk_state_growing_test.cpp LIBS talkface::app_logic)
 talkface_test(frame_size_test app/frame_size_test.cpp LIBS talkface::app_logic)
 # `talkface render` end to end: a sentence to Y4M, parsed back; determinism; exit codes.
 find_package(nlohmann_json 3 REQUIRED)
@@ -184,6 +185,11 @@ talkface_test(service_notifier_test platform/service_notifier_test.cpp LIBS talk
 talkface_test(run_cli_gl_test app/run_cli_gl_test.cpp LIBS talkface::platform_video)
 target_compile_definitions(run_cli_gl_test PRIVATE TALKFACE_BIN="${TALKFACE_TEST_BIN}")
 add_dependencies(run_cli_gl_test talkface talkface_default_face)
+# The kiosk's sound through ALSA's file plugin: recorded samples, lips and a missing device.
+talkface_test(run_audio_cli_test app/run_audio_cli_test.cpp
+  LIBS talkface::platform_video talkface::app_speech)
+target_compile_definitions(run_audio_cli_test PRIVATE TALKFACE_BIN="${TALKFACE_TEST_BIN}")
+add_dependencies(run_audio_cli_test talkface talkface_default_face talkface_lts_assets)
 # Faults through the binary (docs/reliability.md): bad data exits 3, missing devices run on,
 # unplug keeps the text, SIGTERM exits 0 with the video closed, a key flood neither crashes nor stalls.
 talkface_test(faults_test app/faults_test.cpp LIBS talkface::platform_video)

@@ -1,0 +1,98 @@
+#pragma once
+/// \file kiosk_voice.hpp
+/// KioskVoice: the kiosk's voice. Synthesis runs on a worker thread of its own, chunk by chunk
+/// (SpeechPipeline::chunks: sentences, long ones split at clause marks), each chunk's audio
+/// handed to the ALSA output as the voice makes it, so the first chunk plays while the rest is
+/// made; the frame loop picks up the track as it grows and, with a sound card, samples it on
+/// the sound's clock (platform/audio/sound_clock.hpp) at the frame's predicted flip.
+///
+/// Threading: speak() (the KioskState's Speaker), frame() and stop() are called on the frame
+/// loop's thread and never wait for synthesis or the device, except frame() on a simulated
+/// clock (headless), which waits for the chunk that the frame's time needs, so that the same
+/// script gives the same video however fast the voice is.
+
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "audio/alsa_output.hpp"
+#include "display/frame_timing.hpp"
+#include "kiosk.hpp"
+#include "kiosk_state.hpp"
+#include "speech_pipeline.hpp"
+
+namespace talkface::app {
+
+struct VoiceOptions {
+  core::NormalizeOptions norm;
+  core::TimingOptions timing;
+  /// Whether the frames' clock is real (KMS): then the track follows the sound's clock. A
+  /// simulated clock (headless) keeps the frame clock and waits for synthesis instead.
+  bool real_time = true;
+};
+
+class KioskVoice {
+ public:
+  /// Starts the worker. `pipeline` must outlive the voice; `audio` may be null (no sound out:
+  /// the lips on the frame clock).
+  KioskVoice(const SpeechPipeline& pipeline, std::unique_ptr<platform::audio::AlsaOutput> audio,
+             VoiceOptions options);
+  ~KioskVoice();
+  KioskVoice(const KioskVoice&) = delete;
+  KioskVoice& operator=(const KioskVoice&) = delete;
+
+  /// The Speaker of a KioskState with growing_speech: queues `text` for the worker as the next
+  /// utterance and returns its track so far (empty).
+  core::Track speak(std::string_view text);
+  /// Before the frame `t` is sampled: hands `state` the track made so far of the utterance
+  /// being said and, with a sound card playing it, the sound's time at the predicted flip.
+  void frame(KioskState& state, const platform::display::FrameTiming& t);
+  /// Barge-in: the sound fades out (within 20 ms) and synthesis of what was asked stops.
+  void stop();
+
+  /// For the run summary: "audio: ..." (device, frames, underruns, losses), or empty.
+  std::string summary() const;
+
+ private:
+  struct Made {  // the track of one utterance as the worker has made it
+    std::size_t id = 0;
+    core::Track track;
+    double made_s = 0;  // seconds of track made (its chunks' end)
+    bool complete = false;
+    bool fresh = false;  // not yet handed to the state
+  };
+  void work();
+  void say(std::size_t id, const std::string& text);
+  void publish(std::size_t id, core::Track track, double made_s, bool complete);
+
+  const SpeechPipeline& pipeline_;
+  std::unique_ptr<platform::audio::AlsaOutput> audio_;
+  VoiceOptions opt_;
+
+  mutable std::mutex m_;
+  std::condition_variable cv_;  // the worker waits for text; headless frames for chunks
+  std::deque<std::pair<std::size_t, std::string>> asked_;
+  std::size_t next_id_ = 0;       // frame loop only
+  std::size_t cancel_below_ = 0;  // utterances below this id are not made further
+  Made made_;
+  bool quit_ = false;
+  std::thread worker_;  // last: started once the rest is ready
+};
+
+/// `run`'s speech: k.state with the Speaker that k.voice (when open) or, without one, the
+/// pipeline at once (engine `none`: Klatt's timing, no sound) turns text into a track.
+void start_speech(Kiosk& k);
+/// Opens k.voice for a run when the speech engine speaks (nothing for `none`). Sound goes to
+/// k.config.audio_device on a real clock (KMS); on a simulated one (headless) only to
+/// `device_flag` (--audio-device), if given. A device that will not open is one warning on
+/// stderr; the voice goes on silent and the output keeps trying it.
+void open_voice(Kiosk& k, bool real_time, const std::string& device_flag);
+/// After a run: the `run: audio: ...` summary line (underruns, losses), and k.voice closed.
+void close_voice(Kiosk& k);
+
+}  // namespace talkface::app
