@@ -183,8 +183,8 @@ TEST(CoarticulationFaceTest, RoundingIsAnticipated) {
     const char* rounded;
     const char* spread;
   };
-  const Pair pairs[] = {{"stew", "stee"}, {"two", "tea"}, {"shoe", "she"},  {"who", "he"},
-                        {"do", "dee"},    {"zoo", "zee"}, {"soon", "seen"}, {"snoop", "sneep"}};
+  const Pair pairs[] = {{"stew", "steep"}, {"two", "tea"}, {"shoe", "she"},  {"who", "he"},
+                        {"do", "dee"},     {"zoo", "zee"}, {"soon", "seen"}, {"snoop", "sneak"}};
   const float need = (key_width(core::Viseme::IY) - key_width(core::Viseme::UW)) / 3;
   Frames frames;
   auto width_before = [&](const char* word, core::Viseme vowel, Coarticulation mode) {
@@ -233,6 +233,29 @@ TEST(CoarticulationFaceTest, LipsMoveMoreSmoothlyThanPairwise) {
     EXPECT_LT(on, off) << s;
     std::printf("jerk %.3f vs pairwise %.3f (%.2f)  %s\n", on, off, on / off, s);
   }
+}
+
+// How much of its key a vowel shows at its own target (the undershoot docs/timing.md quotes):
+// printed for the record; checked to stay the larger share of the picture on average.
+TEST(CoarticulationFaceTest, VowelsShowAtTheirTargets) {
+  double sum = 0, least = 1;
+  int n = 0;
+  for (const char* s : kSentences) {
+    const core::Track track = track_of(s);
+    for (const core::TrackCue& c : track.cues()) {
+      if (!c.phoneme || !core::is_vowel(*c.phoneme)) continue;
+      const double t = c.start + core::target_fraction(*c.phoneme) * (c.end - c.start);
+      const core::VisemeBlend b = track.sample(t, Coarticulation::On);
+      float w = 0;
+      for (int i = 0; i < b.count; ++i) w += b.keys[i].viseme == c.viseme ? b.keys[i].weight : 0.f;
+      sum += w;
+      least = std::min(least, double(w));
+      ++n;
+    }
+  }
+  std::printf("vowels at their targets: mean weight %.2f, least %.2f, %d vowels\n", sum / n, least,
+              n);
+  EXPECT_GE(sum / n, 0.5);
 }
 
 // The blends of up to 4 keys the model produces fold no triangle of the mesh, in any pass,
