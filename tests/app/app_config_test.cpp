@@ -35,6 +35,7 @@ wpm = 150.5
 max_chars = 500
 queue = 2
 coarticulation = off
+audio_device = plughw:CARD=Device
 [caption]
 font = /usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf
 size_px = 48
@@ -71,6 +72,7 @@ blink_max_s = 8
   EXPECT_EQ(c.max_chars, 500);
   EXPECT_EQ(c.queue, 2);
   EXPECT_EQ(c.coarticulation, core::Coarticulation::Off);
+  EXPECT_EQ(c.audio_device, "plughw:CARD=Device");
   EXPECT_EQ(c.font_px, 48);
   EXPECT_FALSE(c.blink);
   EXPECT_DOUBLE_EQ(c.blink_max_s, 8);
@@ -82,6 +84,7 @@ TEST(AppConfigTest, EmptyTextKeepsDefaults) {
   EXPECT_EQ(r.value().display, DisplayBackend::Kms);
   EXPECT_EQ(r.value().kms_api, KmsApi::Automatic);
   EXPECT_EQ(r.value().queue, 4);
+  EXPECT_EQ(r.value().audio_device, "default");
   EXPECT_EQ(r.value().coarticulation, core::Coarticulation::On);
   EXPECT_EQ(r.value().debounce_ms, 20);
   EXPECT_EQ(r.value().long_press_ms, 800);
@@ -99,6 +102,7 @@ const BadCase kBad[] = {
     {"[speech]\nwpm = fast\n", "[speech] wpm = 'fast': must be a number from 60 to 400"},
     {"[speech]\nwpm = 1000\n", "must be a number from 60 to 400"},
     {"[speech]\nqueue = -1\n", "[speech] queue = '-1': must be a whole number from 0 to 64"},
+    {"[speech]\naudio_device =\n", "[speech] audio_device = '': must name an ALSA PCM"},
     {"[speech]\nmax_chars = 12abc\n", "must be a whole number from 1 to 100000"},
     {"[speech]\ncoarticulation = yes\n", "[speech] coarticulation = 'yes': must be on or off"},
     {"[gpio]\nactive_low = maybe\n", "must be true or false"},
