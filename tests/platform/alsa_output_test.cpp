@@ -114,6 +114,37 @@ TEST(AlsaOutputTest, ADeviceThatCannotOpenIsSaidOnceAndSoundIsDropped) {
   EXPECT_TRUE(log.lines.empty()) << log.lines[0];  // the caller warned; retries are quiet
 }
 
+// A device name that appears later (as a USB speaker's would): alsa-lib reads its config files
+// again when they change, so a PCM defined in a file named by ALSA_CONFIG_PATH after the start
+// is one the output's retries find, and it plays there.
+TEST(AlsaOutputTest, ADeviceThatComesLaterIsTaken) {
+  FileDevice file;
+  const std::string late = file.path + ".conf";
+  std::ofstream(late) << "# nothing yet\n";
+  setenv("ALSA_CONFIG_PATH", ("/usr/share/alsa/alsa.conf:" + late).c_str(), 1);
+  Log log;
+  std::optional<core::Error> err;
+  auto out = AlsaOutput::start({"talkface_late", 16000, 0.060, log.fn()}, &err);
+  ASSERT_TRUE(err);
+  EXPECT_FALSE(out->has_device());
+  std::this_thread::sleep_for(1100ms);  // alsa-lib sees a change by the file's mtime, in seconds
+  std::ofstream(late) << "pcm.talkface_late { type file slave.pcm null file \"" << file.path
+                      << "\" format raw }\n";
+  ASSERT_TRUE(wait_for([&] { return out->has_device(); }));  // the back-off retries find it
+  const auto s = tone(3000, 7);
+  out->begin(1);
+  out->append(1, s, 16000);
+  out->end(1);
+  ASSERT_TRUE(wait_for([&] { return out->finished(1); }));
+  out.reset();
+  unsetenv("ALSA_CONFIG_PATH");
+  std::filesystem::remove(late);
+  EXPECT_EQ(file.samples(), s);
+  std::lock_guard lk(log.m);
+  ASSERT_EQ(log.lines.size(), 2u);  // the figures, then that it is back
+  EXPECT_NE(log.lines[1].find("talkface_late is back"), std::string::npos) << log.lines[1];
+}
+
 TEST(AlsaOutputTest, FadeRampsToSilenceAndDropsTheRest) {
   FileDevice file;
   {
