@@ -303,7 +303,7 @@ std::size_t TextScanner::scan_word(std::size_t i) {
     return abbreviation_period(j, a.can_end_sentence);
   }
   const bool in_capitals = upper + (possessive ? 1 : 0) == letters;  // "I", "VIII", "VIII's"
-  if (in_capitals && say_roman(text, possessive)) return j;
+  if (in_capitals && say_roman(text, possessive, j)) return j;
   const bool caps_then_s = !last_upper && upper >= 2 && upper + 1 == letters && text.back() == 's';
   if (caps_then_s && spell_acronym_with_s(text)) return j;
   emit_word(std::move(text), all_caps      ? WordCase::AllCaps

@@ -73,8 +73,9 @@ class TextScanner {
 
   // Roman numerals after a name (text_normalizer_scanner_roman.cpp): "Henry VIII" → henry the
   // eighth, "World War II" → world war two. Emits and returns true when `word` (lower case,
-  // written in capitals) reads as a numeral after the previous word.
-  bool say_roman(std::string_view word, bool possessive);
+  // written in capitals, ending at `end`) reads as a numeral after the previous word.
+  bool say_roman(std::string_view word, bool possessive, std::size_t end);
+  bool regnal_first(std::size_t end, bool possessive) const;
   /// An all-caps acronym with a plural or possessive s ("GPUs", "CEO's"), spelled: g p u's.
   /// Returns false, emitting nothing, when `word` is not one or reads as a word ("NASA's").
   bool spell_acronym_with_s(std::string_view word);

@@ -7,7 +7,8 @@
 //   cardinal, "chapter four"; one letter only if it is I, V or X ("Part I", not "Part D");
 // - after a regnal name in the table below ("Henry", "Louis", "Elizabeth", "Pius" ...): "the"
 //   and the ordinal, "henry the eighth", "elizabeth the first", but only for numerals of I, V
-//   and X (monarchs and popes stop below XL): "John CV" is a name and a CV;
+//   and X (monarchs and popes stop below XL): "John CV" is a name and a CV. "I" only with a
+//   title before the name or a clause end, 's or "of" after it (regnal_first);
 // - after any other capitalised name that does not begin a sentence: the ordinal, for numerals
 //   of two letters or more from I, V and X only ("Ramesses II" → ramesses the second); not a
 //   single letter ("Malcolm X", "Generation X", "Then I went") and not at a sentence start
@@ -33,6 +34,11 @@ constexpr std::array<std::string_view, 29> kCountedNouns{
     "episode", "figure",   "grade",   "level",  "lesson",  "mark",   "part",    "phase",
     "psalm",   "round",    "scene",   "season", "section", "series", "stage",   "step",
     "title",   "type",     "unit",    "volume", "war"};
+
+// Titles before a regnal name, which make "I" after it the numeral.
+constexpr std::array<std::string_view, 14> kTitles{
+    "king",    "queen",  "pope",   "emperor",  "empress", "tsar",    "czar",
+    "tsarina", "kaiser", "prince", "princess", "saint",   "pharaoh", "sultan"};
 
 // Names monarchs and popes take with a number: "Louis XIV" is louis the fourteenth.
 constexpr std::array<std::string_view, 52> kRegnalNames{
@@ -74,7 +80,22 @@ bool after_regnal_the(const std::vector<TextToken>& out) {
 
 }  // namespace
 
-bool TextScanner::say_roman(std::string_view word, bool possessive) {
+// "I" after a regnal name is still the pronoun ("Thanks John I owe you") unless a title comes
+// before the name ("King John I was") or the numeral ends a clause, takes 's or "of"
+// ("Elizabeth I.", "Henry I's", "Henry I of England").
+bool TextScanner::regnal_first(std::size_t end, bool possessive) const {
+  const std::size_t n = out_.size();
+  if (possessive || (n >= 2 && listed(kTitles, out_[n - 2].text))) return true;
+  std::size_t k = end;
+  while (at(k) == ' ') ++k;
+  const char32_t c = at(k);
+  if (at_end(k) || c == ',' || c == '.' || c == ';' || c == ':' || c == '!' || c == '?' ||
+      c == ')' || c == 0x2026 || c == 0x2013 || c == 0x2014)
+    return true;
+  return peek_word(k, nullptr) == "of";
+}
+
+bool TextScanner::say_roman(std::string_view word, bool possessive, std::size_t end) {
   if (out_.empty() || out_.back().kind != TextToken::Kind::Word) return false;
   const TextToken& name = out_.back();
   const bool the_said = after_regnal_the(out_);
@@ -86,6 +107,7 @@ bool TextScanner::say_roman(std::string_view word, bool possessive) {
       the_said ? roman_reading(out_[out_.size() - 2].text, false, false, numeral)
                : roman_reading(name.text, prev_sentence_initial_, name.all_caps, numeral);
   if (reading == RomanReading::Word) return false;
+  if (numeral == "i" && !the_said && !regnal_first(end, possessive)) return false;
   Words w;
   if (reading == RomanReading::Ordinal) {
     if (!the_said) w.emplace_back("the");
