@@ -24,6 +24,7 @@
 #include "frame_size.hpp"
 #include "io/output_check.hpp"
 #include "render/frame_source.hpp"
+#include "speech/wav_writer.hpp"
 #include "talkface/core/warp/fold_check.hpp"
 #include "talkface/core/warp/frame_sampler.hpp"
 #include "text_input.hpp"
@@ -55,10 +56,21 @@ int frame_count(double duration, int fps) {
   return std::max(1, static_cast<int>(n));
 }
 
-/// Checks --out, --contact-sheet and --png-dir (docs/cli.md: exit 5 for an output error).
-int check_outputs(const RenderArgs& a) {
+/// The voice's file beside a Y4M video: F.y4m → F.wav; none for another --out (/dev/null, a
+/// pipe) or without a voice (docs/speech.md).
+std::string wav_beside(const RenderArgs& a, const TextInput& in) {
+  const std::string ext = ".y4m";
+  if (in.speech.engine == SpeechEngine::None || a.out.size() <= ext.size() ||
+      a.out.compare(a.out.size() - ext.size(), ext.size(), ext) != 0)
+    return "";
+  return a.out.substr(0, a.out.size() - ext.size()) + ".wav";
+}
+
+/// Checks --out, the WAV beside it, --contact-sheet and --png-dir (docs/cli.md: exit 5 for an
+/// output error).
+int check_outputs(const RenderArgs& a, const std::string& wav) {
   const std::pair<const char*, const std::string*> files[] = {
-      {"--out", &a.out}, {"--contact-sheet", &a.contact_sheet}};
+      {"--out", &a.out}, {"the voice", &wav}, {"--contact-sheet", &a.contact_sheet}};
   for (const auto& [option, path] : files) {
     if (path->empty()) continue;
     if (auto st = platform::check_output_file(*path); !st) {
@@ -147,7 +159,8 @@ int cmd_render(int argc, char** argv) {
 
   // Every output can be made before the slow start (speech data, face, EGL), so that a typo in
   // a path costs nothing and leaves nothing behind.
-  if (const int c = check_outputs(a); c != kExitOk) return c;
+  const std::string wav = wav_beside(a, in);
+  if (const int c = check_outputs(a, wav); c != kExitOk) return c;
 
   int code = kExitOk;
   const auto spoken = in.speak("talkface render", code);
@@ -271,8 +284,15 @@ int cmd_render(int argc, char** argv) {
       return kExitOutput;
     }
   }
-  std::fprintf(stderr, "render: wrote %d frames to %s%s%s\n", frames, a.out.c_str(),
-               sheet ? ", contact sheet " : "", sheet ? a.contact_sheet.c_str() : "");
+  if (!wav.empty()) {
+    if (auto st = platform::speech::write_wav(wav, spoken->audio); !st) {
+      std::fprintf(stderr, "talkface render: %s\n", st.error().message.c_str());
+      return kExitOutput;
+    }
+  }
+  std::fprintf(stderr, "render: wrote %d frames to %s%s%s%s%s\n", frames, a.out.c_str(),
+               wav.empty() ? "" : ", the voice to ", wav.c_str(), sheet ? ", contact sheet " : "",
+               sheet ? a.contact_sheet.c_str() : "");
   return kExitOk;
 }
 
