@@ -4,10 +4,13 @@ find_package(nlohmann_json REQUIRED)
 
 add_executable(talkface
   cmd_check_face.cpp
+  cmd_control_client.cpp
   cmd_phonemes.cpp
   cmd_render.cpp
   cmd_run.cpp
   cmd_track.cpp
+  control_commands.cpp
+  control_kiosk.cpp
   data_paths.cpp
   frame_dump.cpp
   face_setup.cpp
@@ -44,7 +47,8 @@ add_dependencies(talkface talkface_default_face)
 # without the devices.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TALKFACE_INIH REQUIRED IMPORTED_TARGET inih)
-add_library(talkface_app_logic STATIC app_config.cpp frame_size.cpp kiosk_state.cpp)
+add_library(talkface_app_logic STATIC app_config.cpp frame_size.cpp kiosk_state.cpp
+            kiosk_state_utterances.cpp)
 add_library(talkface::app_logic ALIAS talkface_app_logic)
 target_include_directories(talkface_app_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(talkface_app_logic PUBLIC talkface::core PkgConfig::TALKFACE_INIH)
@@ -54,5 +58,7 @@ target_link_libraries(talkface PRIVATE talkface::app_logic)
 # talkface run: the kiosk (KMS display, input hub, captions).
 target_link_libraries(talkface PRIVATE talkface::platform_kms talkface::platform_input talkface::platform_caption
   talkface::platform_service)
+# The control socket for agents (control_kiosk, control_commands; docs/control.md).
+target_link_libraries(talkface PRIVATE talkface::platform_control)
 # The voice out: ALSA from its own thread, the synthesis worker (kiosk_voice).
 target_link_libraries(talkface PRIVATE talkface::platform_audio)

@@ -171,6 +171,22 @@ std::string apply(AppConfig& c, std::string_view section, std::string_view key,
       if (m) c.coarticulation = *m;
       return m ? "" : "must be on or off";
     }
+  } else if (section == "control") {
+    if (key == "control_socket") {
+      c.control_socket = v;
+      return "";
+    }
+    if (key == "on_enter") {
+      const auto e = parse_on_enter(v);
+      if (e) c.on_enter = *e;
+      return e ? "" : kOnEnterChoices;
+    }
+    if (key == "append_quiet_s")
+      return parse_double(v, 0.1, 60, c.append_quiet_s) ? "" : "must be a number from 0.1 to 60";
+    if (key == "answer_timeout_s")
+      return parse_double(v, 1, 600, c.answer_timeout_s) ? "" : "must be a number from 1 to 600";
+    if (key == "max_say_bytes")
+      return parse_int(v, 64, 1 << 20, c.max_say_bytes) ? "" : range(64, 1 << 20);
   } else if (section == "caption") {
     if (key == "font") {
       c.font = v;
@@ -198,6 +214,13 @@ int on_value(void* user, const char* section, const char* key, const char* value
 }
 
 }  // namespace
+
+std::optional<OnEnter> parse_on_enter(std::string_view v) {
+  if (v == "say") return OnEnter::Say;
+  if (v == "send") return OnEnter::Send;
+  if (v == "both") return OnEnter::Both;
+  return std::nullopt;
+}
 
 std::optional<KmsApi> parse_kms_api(std::string_view v) {
   if (v == "auto") return KmsApi::Automatic;

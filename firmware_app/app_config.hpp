@@ -20,6 +20,9 @@ namespace talkface::app {
 
 enum class DisplayBackend { Kms, Headless };
 enum class ButtonAction { SayOrRepeat, Say, Repeat, Clear, None };
+/// What Enter does with the visitor's text: say it, send it to the agent (a `typed` event on
+/// the control socket), or both.
+enum class OnEnter { Say, Send, Both };
 /// The renderer's FitMode, one type from the config file to the GL and CPU paths.
 using FitMode = platform::gl::FitMode;
 /// The display's modesetting API, set by [display] kms_api or --kms-api.
@@ -58,6 +61,12 @@ struct AppConfig {
   int max_chars = 1000;
   int queue = 4;  ///< utterances waiting while one is spoken
   core::Coarticulation coarticulation = core::Coarticulation::On;  ///< dominance model or pairwise
+  // [control] (docs/control.md)
+  std::string control_socket;  ///< empty: no control socket
+  OnEnter on_enter = OnEnter::Say;
+  double append_quiet_s = 1.5;    ///< streamed text with no sentence end is said after this quiet
+  double answer_timeout_s = 10;   ///< waiting for an agent's answer: "no answer" after this
+  int max_say_bytes = 16 * 1024;  ///< the longest say (or appended utterance)
   // [caption]
   std::string font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
   int font_px = 36;
@@ -79,6 +88,10 @@ core::Status parse_input_list(std::string_view list, AppConfig& config);
 std::optional<KmsApi> parse_kms_api(std::string_view v);
 /// The reason given for a kms_api value that is none of them.
 inline constexpr const char* kKmsApiChoices = "must be auto, atomic or legacy";
+
+/// Parses an on_enter value: "say", "send" or "both"; nullopt for anything else.
+std::optional<OnEnter> parse_on_enter(std::string_view v);
+inline constexpr const char* kOnEnterChoices = "must be say, send or both";
 
 /// The default config file's path.
 inline constexpr const char* kDefaultConfigPath = "/etc/talkface/talkface.conf";

@@ -17,6 +17,7 @@
 
 #include "app_config.hpp"
 #include "commands.hpp"
+#include "control_kiosk.hpp"
 #include "data_paths.hpp"
 #include "exit_codes.hpp"
 #include "io/file_io.hpp"
@@ -38,6 +39,7 @@ struct RunArgs {
   std::string speech, voice, pronunciations;  ///< empty: the config's
   std::string script;
   BackendArgs backend;
+  ControlArgs control;     // --control, --on-enter
   double stats_every = 0;  // seconds of the run between `stats:` lines (0: none)
 };
 
@@ -110,6 +112,7 @@ int run_loop(Kiosk& k, const RunArgs& a, DisplayBackend which) {
     // Sampled at the frame's clock (KMS: the predicted flip): what is drawn now is seen then,
     // so speech never drifts.
     const KioskFrame f = k.state->frame(ft.clock_s);
+    if (k.control) k.control->frame(ft, which == DisplayBackend::Headless);  // agents
     if (!sampler.describe(k.face.blend(f.sample, f.blink), desc)) {
       ++counts.refused;  // counted, not logged per frame; the face is drawn at rest instead
       (void)sampler.describe(core::FrameState{rest_key, rest_key, 0}, desc);
@@ -190,6 +193,7 @@ int cmd_run(int argc, char** argv) {
   app.add_option("--dump-every", a.backend.dump_every, "KMS: dump every Nth frame")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
+  a.control.add_to(app);
   app.add_option("--stats", a.stats_every,
                  "Print resident memory, GL errors and GL objects every SECONDS of frames")
       ->check(CLI::Range(0.0, 1e6));
@@ -215,6 +219,7 @@ int cmd_run(int argc, char** argv) {
                k.speech.lexicon().word_count());
 
   start_speech(k);  // the state machine, speaking through the voice once a run opens it
+  if (auto st = open_control(k, a.control); !st) return fail(kExitUsage, st.error());
   auto hub = platform::input::InputHub::create(input_config(k.config));
   if (!hub) return fail(kExitUsage, hub.error());
   k.hub.emplace(std::move(hub.value()));

@@ -13,5 +13,9 @@ int cmd_render(int argc, char** argv);
 int cmd_check_face(int argc, char** argv);
 /// run [--display kms|headless] [...] (cmd_run.cpp): the kiosk.
 int cmd_run(int argc, char** argv);
+/// say | stop | events [--control PATH] (cmd_control_client.cpp): the control socket's client.
+int cmd_say(int argc, char** argv);
+int cmd_stop(int argc, char** argv);
+int cmd_events(int argc, char** argv);
 
 }  // namespace talkface::app

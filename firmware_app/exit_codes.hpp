@@ -13,6 +13,7 @@ enum ExitCode : int {
   kExitDisplay = 4,  ///< no display / no EGL / GL failure
   kExitOutput = 5,   ///< an output file could not be written
   kExitBadFace = 6,  ///< check-face found errors in the face
+  kExitControl = 7,  ///< say/stop/events: the control socket cannot be reached (or closed)
 };
 
 }  // namespace talkface::app

@@ -20,13 +20,17 @@
 
 namespace talkface::app {
 
-class KioskVoice;  // kiosk_voice.hpp: the synthesis worker and the sound out
+class KioskVoice;    // kiosk_voice.hpp: the synthesis worker and the sound out
+class KioskControl;  // control_kiosk.hpp: the control socket
 
 struct Kiosk {
   AppConfig config;
   SpeechPipeline speech;
   PlayableFace face;
   std::unique_ptr<KioskState> state;
+  /// The control socket when --control or control_socket names one (open_control); destroyed
+  /// before the state it listens to.
+  std::unique_ptr<KioskControl> control;
   /// The voice while a run has one (kiosk_voice.hpp: open_voice); the state's Speaker uses it.
   std::unique_ptr<KioskVoice> voice;
   std::optional<platform::input::InputHub> hub;

@@ -20,7 +20,7 @@ bool blank(std::string_view s) {
 }  // namespace
 
 const char* mode_name(KioskMode mode) {
-  static constexpr const char* kNames[] = {"idle", "typing", "speaking"};
+  static constexpr const char* kNames[] = {"idle", "typing", "speaking", "waiting"};
   return kNames[int(mode)];
 }
 
@@ -29,7 +29,8 @@ KioskState::KioskState(KioskOptions options, Speaker speaker)
 
 KioskMode KioskState::mode() const {
   if (speaking_) return KioskMode::Speaking;
-  return typed_.empty() ? KioskMode::Idle : KioskMode::Typing;
+  if (!typed_.empty()) return KioskMode::Typing;
+  return waiting_.empty() ? KioskMode::Idle : KioskMode::Waiting;
 }
 
 void KioskState::sync_typed() {
@@ -42,9 +43,10 @@ void KioskState::set_notice(std::string text, double now) {
   notice_until_ = now + kNoticeSeconds;
 }
 
-void KioskState::start(std::string text, double now) {
-  track_ = speaker_(text);
-  speaking_text_ = std::move(text);
+void KioskState::start(Queued next, double now) {
+  track_ = speaker_(next.text);
+  speaking_text_ = std::move(next.text);
+  speaking_serial_ = next.serial;
   last_said_ = speaking_text_;
   speaking_ = true;
   speech_start_ = now;
@@ -52,21 +54,24 @@ void KioskState::start(std::string text, double now) {
   complete_ = !opt_.growing_speech;
   heard_.reset();
   ++spoken_count_;
+  note(speaking_serial_, true, UtteranceEnd::Done, speaking_text_, now);
 }
 
-void KioskState::submit(std::string text, double now) {
-  if (blank(text)) return;
+std::size_t KioskState::submit(std::string text, double now, std::size_t capacity) {
+  if (blank(text)) return 0;
+  const std::size_t serial = next_serial_++;
   if (!speaking_) {
-    start(std::move(text), now);
-    return;
+    start({serial, std::move(text)}, now);
+    return serial;
   }
-  if (queue_.size() >= opt_.queue_capacity) {
+  if (queue_.size() >= capacity) {
     ++dropped_;
-    set_notice("Busy: " + std::to_string(opt_.queue_capacity) + " waiting, that one was dropped",
-               now);
-    return;
+    set_notice("Busy: " + std::to_string(capacity) + " waiting, that one was dropped", now);
+    note(serial, false, UtteranceEnd::Dropped, text, now);
+    return serial;
   }
-  queue_.push_back(std::move(text));
+  queue_.push_back({serial, std::move(text)});
+  return serial;
 }
 
 void KioskState::handle(const platform::InputEvent& e, double now) {
@@ -88,7 +93,8 @@ void KioskState::handle(const platform::InputEvent& e, double now) {
           std::string text = typed_utf8_;
           typed_.clear();
           sync_typed();
-          submit(std::move(text), now);
+          if (blank(text) || !on_enter_ || !on_enter_(text, now))
+            submit(std::move(text), now, opt_.queue_capacity);
           break;
         }
         case platform::Key::Backspace:
@@ -112,10 +118,10 @@ void KioskState::handle(const platform::InputEvent& e, double now) {
         std::string text = typed_utf8_;
         typed_.clear();
         sync_typed();
-        submit(std::move(text), now);
+        if (!on_enter_ || !on_enter_(text, now)) submit(std::move(text), now, opt_.queue_capacity);
       } else if ((a == ButtonAction::Repeat || a == ButtonAction::SayOrRepeat) &&
                  !last_said_.empty()) {
-        submit(last_said_, now);
+        submit(last_said_, now, opt_.queue_capacity);
       }
       break;
     }
@@ -167,28 +173,34 @@ KioskFrame KioskState::frame(double now) {
   while (speaking_ && complete_ && now - speech_start_ >= track_.duration()) {
     const double ended = speech_start_ + track_.duration();
     speaking_ = false;
+    note(speaking_serial_, false, UtteranceEnd::Done, speaking_text_, ended);
     if (!queue_.empty()) {
-      std::string next = std::move(queue_.front());
+      Queued next = std::move(queue_.front());
       queue_.pop_front();
       start(std::move(next), ended);
     }
   }
   KioskFrame f;
   f.mode = mode();
-  f.typed = typed_utf8_;
+  f.typed = typed_.empty() && !waiting_.empty() ? std::string_view(waiting_caption_)
+                                                : std::string_view(typed_utf8_);
   f.queued = queue_.size();
   f.cursor_on = std::fmod(now - last_key_time_, 1.0) < 0.5;  // solid while typing, then blinks
+  if (typed_.empty()) f.cursor_on = false;                   // waiting: the sent text, no cursor
   if (speaking_) {
     f.sample = track_.sample(now - speech_start_, opt_.coarticulation);
+    last_sample_ = f.sample;
     f.spoken = speaking_text_;
     next_blink_ = -1;  // blink again some time after speech ends
   } else {
     f.sample = {};  // CM alone
     f.sample.count = 1;
     f.sample.keys[0] = {core::Viseme::CM, 1.0f};
+    ease_to_rest(f.sample, now);
     f.blink = blink_weight(now);
   }
   if (now < notice_until_) f.notice = notice_;
+  if (!captions_) f.spoken = f.typed = f.notice = {};
   return f;
 }
 

@@ -19,7 +19,8 @@
 
 namespace talkface::app {
 
-enum class KioskMode : std::uint8_t { Idle, Typing, Speaking };
+/// Waiting: the visitor's text went to the agent (on_enter = send), whose answer has not begun.
+enum class KioskMode : std::uint8_t { Idle, Typing, Speaking, Waiting };
 /// "idle", "typing", "speaking": for logs, labels and the service status.
 const char* mode_name(KioskMode mode);
 
@@ -56,6 +57,28 @@ struct KioskOptions {
   core::Coarticulation coarticulation = core::Coarticulation::On;  ///< how the track blends
 };
 
+/// How an utterance ended: said to its end, cut short (stop, or a say with interrupt), or
+/// dropped before it began (stop, or a full queue). Each utterance ends exactly once.
+enum class UtteranceEnd : std::uint8_t { Done, Interrupted, Dropped };
+/// "done", "interrupted", "dropped": as the control socket's utterance-end says it.
+const char* end_name(UtteranceEnd end);
+/// How long a cut utterance's mouth takes to ease to rest (the issue allows 100 ms).
+inline constexpr double kRestEaseSeconds = 0.08;
+
+/// An utterance begun (`started`) or ended (with `end`), for the control socket's events and
+/// for the voice, which fades its sound out on an Interrupted end (the hook for ≤ 20 ms).
+struct UtteranceNote {
+  std::size_t serial = 0;  ///< the number say() gave it (typed text is numbered too)
+  bool started = false;
+  UtteranceEnd end = UtteranceEnd::Done;
+  std::string_view text;  ///< valid during the call
+  double time = 0;        ///< the kiosk clock at the note
+};
+using UtteranceFn = std::function<void(const UtteranceNote&)>;
+/// The visitor pressed Enter on `text`: true when it was taken (sent to an agent) and is not
+/// to be said (on_enter = send); false to say it as without a handler.
+using EnterFn = std::function<bool(std::string_view text, double now)>;
+
 /// Turns text into a track (the speech pipeline, or a stand-in in tests).
 using Speaker = std::function<core::Track(std::string_view utf8)>;
 
@@ -79,6 +102,33 @@ class KioskState {
   /// Without a call (no sound card) the frame clock runs on from where the sound left it.
   void hear(std::size_t id, double seconds);
 
+  /// An agent's utterance (kiosk_state_utterances.cpp): queued behind what is being said, or
+  /// with `interrupt` said now, the current one ending as interrupted and the queue kept.
+  /// Returns its serial, which its notes carry.
+  std::size_t say(std::string text, bool interrupt, double now);
+  /// Barge-in: the current utterance ends (interrupted) and the mouth eases to rest within
+  /// kRestEaseSeconds; with `clear_queue` every queued one ends as dropped, else the next starts.
+  void stop(bool clear_queue, double now);
+  /// Waiting for an agent's answer: the caption keeps `text` with an ellipsis. Empty: no more.
+  void set_waiting(std::string text);
+  /// Ends a queued utterance as dropped (an agent's stream cut short); nothing if not queued.
+  void drop_queued(std::size_t serial, double now);
+  /// Captions off: frame() leaves spoken, typed and notice empty (set by the control socket).
+  void set_captions(bool on) { captions_ = on; }
+  bool captions() const { return captions_; }
+  /// A short message on screen for a few seconds (no agent connected, ...).
+  void show_notice(std::string text, double now) { set_notice(std::move(text), now); }
+  void set_listener(UtteranceFn fn) { listener_ = std::move(fn); }
+  void set_enter_handler(EnterFn fn) { on_enter_ = std::move(fn); }
+
+  /// The utterance being said: its serial (0 when none), its text, its track and the time into
+  /// it at `now` (kiosk clock), for the control socket's word and viseme events.
+  std::size_t speaking_serial() const { return speaking_ ? speaking_serial_ : 0; }
+  const std::string& speaking_text() const { return speaking_text_; }
+  const core::Track& track() const { return track_; }
+  double utterance_time(double now) const { return now - speech_start_; }
+  std::size_t queued() const { return queue_.size(); }
+
   KioskMode mode() const;
   const std::string& typed_utf8() const { return typed_utf8_; }
   std::size_t dropped() const { return dropped_; }
@@ -86,8 +136,15 @@ class KioskState {
   std::size_t spoken_count() const { return spoken_count_; }
 
  private:
-  void submit(std::string text, double now);  // say now, or queue
-  void start(std::string text, double now);
+  struct Queued {
+    std::size_t serial;
+    std::string text;
+  };
+  std::size_t submit(std::string text, double now, std::size_t capacity);  // say now, or queue
+  void start(Queued next, double now);
+  void end_current(UtteranceEnd how, double now);
+  void note(std::size_t serial, bool started, UtteranceEnd end, std::string_view text, double t);
+  void ease_to_rest(core::VisemeBlend& sample, double now) const;
   void set_notice(std::string text, double now);
   void sync_typed();
   float blink_weight(double now);
@@ -96,12 +153,12 @@ class KioskState {
   Speaker speaker_;
   std::u32string typed_;
   std::string typed_utf8_;
-  std::deque<std::string> queue_;
+  std::deque<Queued> queue_;
   std::string speaking_text_, last_said_;
   core::Track track_;
   bool speaking_ = false;
   double speech_start_ = 0;
-  bool complete_ = true;        // growing speech: the last chunk has come
+  bool complete_ = true;         // growing speech: the last chunk has come
   std::optional<double> heard_;  // hear() for the next frame
   std::string notice_;
   double notice_until_ = 0;
@@ -109,6 +166,14 @@ class KioskState {
   double next_blink_ = -1, blink_start_ = -1;
   std::uint32_t rng_;
   std::size_t dropped_ = 0, spoken_count_ = 0;
+  std::size_t next_serial_ = 1, speaking_serial_ = 0;
+  UtteranceFn listener_;
+  EnterFn on_enter_;
+  std::string waiting_;                            // the visitor's text sent to the agent
+  std::string waiting_caption_;                    // waiting_ and an ellipsis
+  core::VisemeBlend last_sample_{}, rest_from_{};  // where the mouth was when speech was cut
+  double rest_start_ = -1;
+  bool captions_ = true;
 };
 
 }  // namespace talkface::app

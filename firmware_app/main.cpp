@@ -25,6 +25,9 @@ const Command kCommands[] = {
     {"render", talkface::app::cmd_render, "render a face saying a text to a Y4M video (headless)"},
     {"run", talkface::app::cmd_run, "run the kiosk: full screen on KMS, or headless with a script"},
     {"check-face", talkface::app::cmd_check_face, "check a face folder and draw its contact sheet"},
+    {"say", talkface::app::cmd_say, "say a text through a running kiosk's control socket"},
+    {"stop", talkface::app::cmd_stop, "stop what a running kiosk is saying"},
+    {"events", talkface::app::cmd_events, "print a running kiosk's events as JSON lines"},
 };
 
 void usage(std::FILE* to) {
@@ -32,9 +35,10 @@ void usage(std::FILE* to) {
       to,
       "usage: talkface <command> [options]   (talkface <command> --help for more)\n\ncommands:\n");
   for (const auto& c : kCommands) std::fprintf(to, "  %-12s %s\n", c.name, c.summary);
-  std::fprintf(to,
-               "\nexit codes: 0 ok, 1 failure, 2 usage, 3 data missing or corrupt, 4 display,\n"
-               "            5 output not written, 6 face has errors\n");
+  std::fprintf(
+      to,
+      "\nexit codes: 0 ok, 1 failure, 2 usage, 3 data missing or corrupt, 4 display,\n"
+      "            5 output not written, 6 face has errors, 7 control socket unreachable\n");
 }
 
 }  // namespace

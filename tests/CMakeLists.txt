@@ -159,6 +159,7 @@ talkface_test(frame_size_test app/frame_size_test.cpp LIBS talkface::app_logic)
 # `talkface render` end to end: a sentence to Y4M, parsed back; determinism; exit codes.
 find_package(nlohmann_json 3 REQUIRED)
 talkface_test(render_cli_gl_test platform/render_cli_gl_test.cpp
+talkface_test(kiosk_state_utterances_test app/kiosk_state_utterances_test.cpp LIBS talkface::app_logic)
   LIBS talkface::platform_render talkface::platform_face talkface::platform_video nlohmann_json::nlohmann_json)
 target_compile_definitions(render_cli_gl_test PRIVATE TALKFACE_BIN="${TALKFACE_TEST_BIN}")
 add_dependencies(render_cli_gl_test talkface talkface_default_face)
@@ -203,6 +204,13 @@ find_program(TALKFACE_SYSTEMD_ANALYZE systemd-analyze DOC "systemd-analyze (Debi
 add_test(NAME packaging_unit_verify
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/packaging/verify_unit.sh ${PROJECT_SOURCE_DIR}/packaging/talkface.service
           $<TARGET_FILE:talkface>)
+# A headless kiosk driven by 8 clients sending 1,000 mixed requests through its control socket:
+# no crash, every utterance ends exactly once, no descriptor leaked (docs/control.md).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME control_load
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/control/control_load_test.py ${TALKFACE_TEST_BIN}
+          ${CMAKE_CURRENT_BINARY_DIR}/control_load)
+set_tests_properties(control_load PROPERTIES TIMEOUT 300)
 # The unit's hardening as `systemd-analyze security` rates it: at most 3.0 (issue 16).
 add_test(NAME packaging_unit_security
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/packaging/security_unit.sh ${PROJECT_SOURCE_DIR}/packaging/talkface.service
