@@ -34,12 +34,14 @@ core::Track KioskVoice::speak(std::string_view text) {
 }
 
 void KioskVoice::stop() {
+  std::size_t through = 0;
   {
     std::lock_guard lk(m_);
+    through = next_id_;
     cancel_below_ = next_id_ + 1;
     asked_.clear();
   }
-  if (audio_) audio_->fade_out();
+  if (audio_) audio_->fade_out(through);
 }
 
 void KioskVoice::work() {
@@ -104,13 +106,30 @@ void KioskVoice::say(std::size_t id, const std::string& text) {
 }
 
 void KioskVoice::frame(KioskState& state, const platform::display::FrameTiming& t) {
-  if (state.mode() != KioskMode::Speaking) return;
+  const bool speaking = state.mode() == KioskMode::Speaking;
   const std::size_t id = state.spoken_count();
+  if (said_ != 0 && (!speaking || id != said_)) {
+    // The state is done with it: if that was before its sound (a stop), the sound stops too.
+    // 50 ms: the sound's own end, which the lips may reach a frame before the last sample.
+    const auto heard =
+        audio_ && opt_.real_time ? audio_->heard(said_, t.predicted_flip_ns) : std::nullopt;
+    if (heard && *heard < said_s_ - 0.05 && !audio_->finished(said_)) {
+      {
+        std::lock_guard lk(m_);
+        cancel_below_ = std::max(cancel_below_, said_ + 1);
+      }
+      audio_->fade_out(said_);
+    }
+    said_ = 0;
+  }
+  if (!speaking) return;
+  said_ = id;
   std::unique_lock lk(m_);
   if (!opt_.real_time)  // a simulated clock waits for the utterance to be made
     cv_.wait(lk, [&] { return quit_ || (made_.id == id && (made_.complete || !made_.fresh)); });
   if (made_.id == id && made_.fresh) {
     made_.fresh = false;
+    said_s_ = made_.complete ? made_.track.duration() : 1e9;  // incomplete: more will come
     state.grow(id, std::move(made_.track), made_.complete);
   }
   lk.unlock();

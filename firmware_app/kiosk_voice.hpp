@@ -53,6 +53,8 @@ class KioskVoice {
   /// being said and, with a sound card playing it, the sound's time at the predicted flip.
   void frame(KioskState& state, const platform::display::FrameTiming& t);
   /// Barge-in: the sound fades out (within 20 ms) and synthesis of what was asked stops.
+  /// frame() calls it too when the state ends an utterance before its sound has played
+  /// (KioskState::stop from the control socket), so the voice stops with the lips.
   void stop();
 
   /// For the run summary: "audio: ..." (device, frames, underruns, losses), or empty.
@@ -79,6 +81,8 @@ class KioskVoice {
   std::deque<std::pair<std::size_t, std::string>> asked_;
   std::size_t next_id_ = 0;       // frame loop only
   std::size_t cancel_below_ = 0;  // utterances below this id are not made further
+  std::size_t said_ = 0;          // frame loop: the utterance the state was saying
+  double said_s_ = 0;             // frame loop: its track's length as last handed over
   Made made_;
   bool quit_ = false;
   std::thread worker_;  // last: started once the rest is ready

@@ -57,8 +57,9 @@ struct AlsaOutput::Impl {
   // Under m: what the callers hand in and what heard() reads.
   std::deque<Utterance> queue;  // front: playing, or next to play
   bool quit = false, fade = false;
-  bool open = false;          // a device is open (pcm is the thread's own)
-  std::uint64_t playing = 0;  // the id whose samples the device is playing, 0: none
+  std::uint64_t fade_through = 0;  // fade: the last id it drops
+  bool open = false;               // a device is open (pcm is the thread's own)
+  std::uint64_t playing = 0;       // the id whose samples the device is playing, 0: none
   int playing_rate = 0;
   DeviceReading reading;
   Done done;
@@ -261,13 +262,15 @@ void AlsaOutput::Impl::play_front(std::unique_lock<std::mutex>& lk) {
   reading = DeviceReading{0, 0, display::monotonic_ns(), false};
   std::int64_t written = 0;
   for (;;) {
-    Utterance& u = queue.front();  // deque references survive the callers' push_back
+    Utterance& u = queue.front();                 // deque references survive the callers' push_back
+    if (fade && id > fade_through) fade = false;  // a stop from before this utterance began
     if (fade) {
       fade = false;
       if (!fade_front(lk, written)) return;
       lk.lock();
       finish_front(written, true);
-      queue.clear();  // barge-in drops what waited too
+      // Barge-in drops what was begun with it too; what was begun after the stop plays.
+      while (!queue.empty() && queue.front().id <= fade_through) queue.pop_front();
       return;
     }
     if (quit) return;
@@ -342,6 +345,11 @@ void AlsaOutput::Impl::run() {
       cv.wait(lk, [&] { return quit || !queue.empty(); });
       continue;
     }
+    if (fade) {  // a stop between utterances: what it covers is dropped unplayed
+      while (!queue.empty() && queue.front().id <= fade_through) finish_front(0, false);
+      fade = false;
+      continue;
+    }
     play_front(lk);
     if (!lk.owns_lock()) lk.lock();
   }
@@ -407,10 +415,11 @@ void AlsaOutput::end(std::uint64_t id) {
   impl_->cv.notify_all();
 }
 
-void AlsaOutput::fade_out() {
+void AlsaOutput::fade_out(std::uint64_t through) {
   {
     std::lock_guard lk(impl_->m);
     impl_->fade = true;
+    impl_->fade_through = through;
   }
   impl_->cv.notify_all();
 }

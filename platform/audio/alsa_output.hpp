@@ -67,8 +67,9 @@ class AlsaOutput {
   /// No more samples for `id`: once they are heard the device stops.
   void end(std::uint64_t id);
   /// Barge-in: what is still to be heard fades to silence within kFadeSeconds (rewinding the
-  /// device's buffer where the plugin allows), and every utterance begun is dropped.
-  void fade_out();
+  /// device's buffer where the plugin allows), and the utterances begun up to id `through` are
+  /// dropped; later ones (begun after the stop) play.
+  void fade_out(std::uint64_t through = UINT64_MAX);
 
   /// Seconds of utterance `id` heard at `when_ns` (CLOCK_MONOTONIC; the predicted flip of the
   /// frame being made): 0 while it waits for its turn or its first samples. nullopt when its

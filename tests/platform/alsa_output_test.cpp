@@ -169,6 +169,25 @@ TEST(AlsaOutputTest, FadeRampsToSilenceAndDropsTheRest) {
   EXPECT_EQ(s.back(), 0);  // the ramp's end
 }
 
+TEST(AlsaOutputTest, WhatIsBegunAfterAStopPlays) {
+  FileDevice file;
+  const auto next = tone(2000, 3);
+  {
+    auto out = AlsaOutput::start({file.device(), 16000, 0.060, {}});
+    out->begin(1);
+    out->append(1, std::vector<std::int16_t>(2000, 10000), 16000);
+    ASSERT_TRUE(wait_for([&] { return out->counts().frames >= 2000; }));
+    out->fade_out(1);  // stops 1 (and what was begun with it), not what comes after
+    out->begin(2);
+    out->append(2, next, 16000);
+    out->end(2);
+    ASSERT_TRUE(wait_for([&] { return out->finished(2); }));
+  }
+  const auto s = file.samples();
+  ASSERT_GE(s.size(), next.size());
+  EXPECT_TRUE(std::equal(next.begin(), next.end(), s.end() - std::ptrdiff_t(next.size())));
+}
+
 TEST(FadeTest, LinearToSilence) {
   std::vector<std::int16_t> s(5, 1000);
   fade_to_silence(s);
