@@ -154,12 +154,12 @@ talkface_test(gl_vs_cpu_gl_test platform/gl_vs_cpu_gl_test.cpp LIBS talkface::pl
 add_dependencies(gl_vs_cpu_gl_test talkface_default_face)
 talkface_test(app_config_test app/app_config_test.cpp LIBS talkface::app_logic)
 talkface_test(kiosk_state_test app/kiosk_state_test.cpp LIBS talkface::app_logic)
+talkface_test(kiosk_state_utterances_test app/kiosk_state_utterances_test.cpp LIBS talkface::app_logic)
 talkface_test(kiosk_state_growing_test app/kiosk_state_growing_test.cpp LIBS talkface::app_logic)
 talkface_test(frame_size_test app/frame_size_test.cpp LIBS talkface::app_logic)
 # `talkface render` end to end: a sentence to Y4M, parsed back; determinism; exit codes.
 find_package(nlohmann_json 3 REQUIRED)
 talkface_test(render_cli_gl_test platform/render_cli_gl_test.cpp
-talkface_test(kiosk_state_utterances_test app/kiosk_state_utterances_test.cpp LIBS talkface::app_logic)
   LIBS talkface::platform_render talkface::platform_face talkface::platform_video nlohmann_json::nlohmann_json)
 target_compile_definitions(render_cli_gl_test PRIVATE TALKFACE_BIN="${TALKFACE_TEST_BIN}")
 add_dependencies(render_cli_gl_test talkface talkface_default_face)
@@ -211,6 +211,11 @@ add_test(NAME control_load
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/control/control_load_test.py ${TALKFACE_TEST_BIN}
           ${CMAKE_CURRENT_BINARY_DIR}/control_load)
 set_tests_properties(control_load PROPERTIES TIMEOUT 300)
+# examples/faq-agent against a headless kiosk with a scripted visitor (on_enter = send).
+add_test(NAME faq_agent_example
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/control/faq_agent_test.sh ${TALKFACE_TEST_BIN}
+          ${CMAKE_CURRENT_BINARY_DIR}/faq_agent)
+set_tests_properties(faq_agent_example PROPERTIES TIMEOUT 180)
 # The unit's hardening as `systemd-analyze security` rates it: at most 3.0 (issue 16).
 add_test(NAME packaging_unit_security
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/packaging/security_unit.sh ${PROJECT_SOURCE_DIR}/packaging/talkface.service
