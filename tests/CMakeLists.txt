@@ -35,6 +35,11 @@ talkface_test(speech_test speech/flite_phones_test.cpp speech/pronunciation_file
   speech/flite_voice_test.cpp speech/wav_writer_test.cpp LIBS talkface::platform_speech)
 talkface_test(speech_pipeline_test speech/speech_pipeline_test.cpp LIBS talkface::app_speech)
 add_dependencies(speech_pipeline_test talkface_lexicon talkface_lts_assets)
+# Offline sync: the default face's lips close within every p, b, m Flite says, in both modes.
+talkface_test(lip_sync_test speech/lip_sync_test.cpp LIBS talkface::app_speech talkface::platform_render
+  talkface::platform_face)
+target_include_directories(lip_sync_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/platform)
+add_dependencies(lip_sync_test talkface_lexicon talkface_lts_assets talkface_default_face)
 # The warp engine (rbf_warp, face_mesh, fold_check, displacement_bank, frame_sampler,
 # cpu_renderer) on the synthetic test face; one binary, since the face is drawn once per binary.
 # frame_sampler_test.cpp replaces the global operator new with a counting one for the binary.
