@@ -11,7 +11,7 @@ shift || true
 build=${TALKFACE_FUZZ_BUILD:-build/fuzz}
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(text_phonemize lexicon lts face_manifest labelme image_decode hid_report
-                                     config input_script control_line)
+                                     config input_script control_line flite_phones pronunciations)
 
 if [ ! -f "$build/build.ninja" ]; then
   CC=clang-14 CXX=clang++-14 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
