@@ -9,7 +9,8 @@ namespace talkface::app {
 
 int cmd_phonemes(int argc, char** argv) {
   CLI::App app{
-      "Print the phonemes of each word of TEXT: word, phonemes, source (dict, lts or spelled)",
+      "Print the phonemes of each word of TEXT: word, phonemes, source (flite-lexicon, dict, lts, "
+      "spelled or user)",
       "talkface phonemes"};
   TextInput in;
   in.add_to(app);
