@@ -161,5 +161,31 @@ TEST(AppConfigTest, LaterFilesOverrideEarlier) {
   EXPECT_EQ(over.value().queue, 2);
 }
 
+// [speech] speech, voice, volume, pronunciations (docs/speech.md): parsed, and bad values named.
+TEST(AppConfigTest, SpeechEngineVoiceVolumePronunciations) {
+  auto r = parse_config(
+      "[speech]\nspeech = none\nvoice = /usr/share/talkface/voices/x.flitevox\nvolume = 40\n"
+      "pronunciations = /etc/talkface/words.txt\n",
+      "s.conf");
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_EQ(r.value().speech.engine, SpeechEngine::None);
+  EXPECT_EQ(r.value().speech.voice, "/usr/share/talkface/voices/x.flitevox");
+  EXPECT_EQ(r.value().speech.volume, 40);
+  EXPECT_EQ(r.value().speech.pronunciations, "/etc/talkface/words.txt");
+  const AppConfig defaults;
+  EXPECT_EQ(defaults.speech.engine, SpeechEngine::Flite);
+  EXPECT_EQ(defaults.speech.voice, "slt");
+  EXPECT_EQ(defaults.speech.volume, 100);
+  const std::pair<const char*, const char*> bad_cases[] = {
+      {"[speech]\nspeech = espeak\n", "must be flite or none"},
+      {"[speech]\nvolume = 101\n", "volume"},
+      {"[speech]\nvoice =\n", "must name a voice"}};
+  for (const auto& [text, expect] : bad_cases) {
+    auto bad = parse_config(text, "bad.conf");
+    ASSERT_FALSE(bad) << text;
+    EXPECT_NE(bad.error().message.find(expect), std::string::npos) << bad.error().message;
+  }
+}
+
 }  // namespace
 }  // namespace talkface::app
