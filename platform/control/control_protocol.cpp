@@ -111,8 +111,10 @@ std::variant<Request, RequestError> parse_request(std::string_view line,
   Json obj;
   try {
     obj = Json::parse(line.begin(), line.end());
-  } catch (const Json::parse_error& e) {
-    // nlohmann's text is "[json.exception.parse_error.101] parse error at ...": keep the words.
+  } catch (const Json::exception& e) {
+    // parse_error, and out_of_range for a number too large for a double (a socket line must
+    // never end the kiosk: the fuzz target found it). nlohmann's text is
+    // "[json.exception.parse_error.101] parse error at ...": keep the words.
     std::string what = e.what();
     if (const auto p = what.find("] "); p != std::string::npos) what.erase(0, p + 2);
     return RequestError{nullptr, "malformed JSON: " + what};

@@ -68,6 +68,8 @@ std::vector<ErrorCase> error_cases() {
        "malformed JSON: parse error at line 1, column 22: syntax error while parsing value - "
        "invalid string: ill-formed UTF-8 byte; last read: '\"\xff'",
        false},
+      {"a number too large", R"({"cmd":"set","wpm":1e400})",
+       "malformed JSON: number overflow parsing '1e400'", false},
       {"not an object", R"(["say"])", "a request must be a JSON object, not array", false},
       {"id of the wrong type", R"({"cmd":"say","id":[1]})",
        "\"id\" must be a string or an integer, not array", false},
