@@ -103,8 +103,8 @@ class SpeechPipeline {
   std::unique_ptr<core::Lexicon> lexicon_;
   std::unique_ptr<core::LetterToSound> lts_;
   SpeechOptions options_;
-  platform::speech::PronunciationTable user_;  // with the phones Flite is given
-  core::UserPronunciations user_phonemes_;     // the same, as core::phonemize takes them
+  platform::speech::PronunciationTable user_;            // with the phones Flite is given
+  core::UserPronunciations user_phonemes_;               // the same, as core::phonemize takes them
   std::unique_ptr<platform::speech::FliteVoice> voice_;  // SpeechEngine::Flite only
 
   SpokenText speak_flite(SpokenText s, const core::TimingOptions& timing,
