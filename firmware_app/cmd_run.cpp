@@ -35,7 +35,7 @@ struct RunArgs {
   std::string config;
   std::string display, kms_api, input, layout, gpio_chip, gpio_line, face, data_dir, audio_device;
   double wpm = 0;
-  std::string coarticulation;  ///< empty: the config's
+  std::string coarticulation;                 ///< empty: the config's
   std::string speech, voice, pronunciations;  ///< empty: the config's
   std::string script;
   BackendArgs backend;
