@@ -66,6 +66,23 @@ TEST(SpeechPipeline, EachWordSaysWhereItsPronunciationCameFrom) {
   EXPECT_EQ(said, s.utterance.words[2].phonemes);
 }
 
+// A dictionary word Flite's lexicon lacks goes to Flite's rules only where they agree with the
+// dictionary: "don't" and the spelled "u's" of "GPUs" are the dictionary's, and the voice says
+// them so.
+TEST(SpeechPipeline, DictionaryWordsFlitesRulesGetWrongKeepTheDictionarys) {
+  const auto p = load();
+  const auto s = say(p, "Don't buy GPUs");
+  ASSERT_EQ(s.utterance.words.size(), 5u);  // don't buy g p u's
+  using P = core::Phoneme;
+  EXPECT_EQ(s.utterance.words[0].phonemes, (std::vector<P>{P::D, P::OW, P::N, P::T}));
+  EXPECT_EQ(s.utterance.words[0].source, core::PronunciationSource::Dictionary);
+  EXPECT_EQ(s.utterance.words[4].phonemes, (std::vector<P>{P::Y, P::UW, P::Z}));
+  std::vector<P> said;
+  for (const auto& c : s.track.cues())
+    if (c.word == 0 && c.phoneme) said.push_back(*c.phoneme);
+  EXPECT_EQ(said, s.utterance.words[0].phonemes);
+}
+
 TEST(SpeechPipeline, UserPronunciationsOverrideBothEngines) {
   const std::string path = testing::TempDir() + "/pron.txt";
   std::ofstream(path) << "hello M AA1 P\n";
