@@ -108,11 +108,11 @@ int run_loop(Kiosk& k, const RunArgs& a, DisplayBackend which) {
   auto outcome = backend->run([&](const platform::display::FrameTiming& ft) {
     if (k.script_over(ft.clock_s)) return false;
     k.pump(ft.input_s);
+    // Agents first: a stop or say changes the utterances the frame's caption views point into.
+    if (k.control) k.control->frame(ft, which == DisplayBackend::Headless);
     if (k.voice) k.voice->frame(*k.state, ft);  // the track so far; the sound's clock
-    // Sampled at the frame's clock (KMS: the predicted flip): what is drawn now is seen then,
-    // so speech never drifts.
+    // Sampled at the frame's clock (KMS: the predicted flip), so speech never drifts.
     const KioskFrame f = k.state->frame(ft.clock_s);
-    if (k.control) k.control->frame(ft, which == DisplayBackend::Headless);  // agents
     if (!sampler.describe(k.face.blend(f.sample, f.blink), desc)) {
       ++counts.refused;  // counted, not logged per frame; the face is drawn at rest instead
       (void)sampler.describe(core::FrameState{rest_key, rest_key, 0}, desc);

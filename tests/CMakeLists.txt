@@ -220,7 +220,7 @@ set_tests_properties(control_load PROPERTIES TIMEOUT 300)
 add_test(NAME faq_agent_example
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/control/faq_agent_test.sh ${TALKFACE_TEST_BIN}
           ${CMAKE_CURRENT_BINARY_DIR}/faq_agent)
-set_tests_properties(faq_agent_example PROPERTIES TIMEOUT 180)
+set_tests_properties(faq_agent_example PROPERTIES TIMEOUT 300)
 # The unit's hardening as `systemd-analyze security` rates it: at most 3.0 (issue 16).
 add_test(NAME packaging_unit_security
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/packaging/security_unit.sh ${PROJECT_SOURCE_DIR}/packaging/talkface.service

@@ -2,14 +2,15 @@
 # faq_agent_test.sh TALKFACE_BIN WORK_DIR: examples/faq-agent against a headless kiosk whose
 # scripted visitor types "where is the exit" and presses Enter (on_enter = send). The agent must
 # get the typed event and answer from the FAQ, the answer must be said to its end, and the
-# kiosk must finish the script and exit 0 with one utterance said.
+# kiosk must finish the script and exit 0 with one utterance said. 10 fps: under the sanitizers
+# the CPU renderer draws about 3 frames a second, and the test needs some 10 s of the kiosk's clock.
 set -eu
 bin=$1 work=$2
 here=$(cd "$(dirname "$0")/../.." && pwd)
 mkdir -p "$work"
 sock=$work/control.sock
 rm -f "$sock"
-"$bin" run --display headless --renderer cpu --size 160x90 --fps 25 --out "$work/faq.y4m" \
+"$bin" run --display headless --renderer cpu --size 160x90 --fps 10 --out "$work/faq.y4m" \
   --script "$here/examples/faq-agent/visitor.script" --max-seconds 60 \
   --control "$sock" --on-enter send 2>"$work/kiosk.log" &
 kiosk=$!
@@ -19,7 +20,7 @@ while [ ! -S "$sock" ]; do
   if [ $i -gt 300 ]; then echo "no socket at $sock"; kill $kiosk; exit 1; fi
   sleep 0.1
 done
-if ! timeout 60 python3 "$here/examples/faq-agent/faq_agent.py" --control "$sock" --once >"$work/agent.log" 2>&1; then
+if ! timeout 150 python3 "$here/examples/faq-agent/faq_agent.py" --control "$sock" --once >"$work/agent.log" 2>&1; then
   echo "faq_agent failed:"; cat "$work/agent.log"; kill $kiosk 2>/dev/null; exit 1
 fi
 cat "$work/agent.log"
