@@ -212,8 +212,10 @@ add_test(NAME packaging_unit_verify
 # A headless kiosk driven by 8 clients sending 1,000 mixed requests through its control socket:
 # no crash, every utterance ends exactly once, no descriptor leaked (docs/control.md).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
+# The interpreter by its path, not the imported target: a cross build's emulator is put in front of
+# a target (qemu-aarch64 running the host's python), never in front of a path.
 add_test(NAME control_load
-  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/control/control_load_test.py ${TALKFACE_TEST_BIN}
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/control/control_load_test.py ${TALKFACE_TEST_BIN}
           ${CMAKE_CURRENT_BINARY_DIR}/control_load)
 set_tests_properties(control_load PROPERTIES TIMEOUT 300)
 # examples/faq-agent against a headless kiosk with a scripted visitor (on_enter = send).
