@@ -1,6 +1,8 @@
 #pragma once
 // A stand-in track for the kiosk's state tests: `d` seconds whose middle shows AA, at rest (CM)
 // at its ends, so a test knows when an utterance ends without the speech pipeline.
+#include <string_view>
+
 #include "talkface/core/text/track.hpp"
 
 namespace talkface::app::testing {
@@ -16,6 +18,11 @@ inline core::Track fake_track_of(double d) {
   t.segments.push_back(s);
   t.duration = d;
   return core::Track(t);
+}
+
+/// A stand-in speaker: every utterance lasts 0.1 s per character, so tests know when it ends.
+inline core::Track fake_track(std::string_view text) {
+  return fake_track_of(0.1 * double(text.size()));
 }
 
 }  // namespace talkface::app::testing

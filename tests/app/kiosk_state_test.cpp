@@ -1,5 +1,7 @@
 #include "kiosk_state.hpp"
 
+#include "app/fake_track.hpp"
+
 #include <gtest/gtest.h>
 
 #include <string>
@@ -12,21 +14,7 @@ using platform::InputEvent;
 using platform::Key;
 using platform::Press;
 
-// A stand-in speaker: every utterance lasts 0.1 s per character, so tests know when it ends,
-// and its middle shows AA.
-core::Track fake_track(std::string_view text) {
-  core::TimedUtterance t;
-  const double d = 0.1 * double(text.size());
-  core::TimedSegment s;
-  s.kind = core::TimedSegment::Kind::Phoneme;
-  s.phoneme = core::Phoneme::AA;
-  s.word = 0;
-  s.start = 0.05;
-  s.end = d - 0.05;
-  t.segments.push_back(s);
-  t.duration = d;
-  return core::Track(t);
-}
+using testing::fake_track;
 
 // One scripted step: an event at a time, then what the state must be.
 struct Step {

@@ -14,10 +14,7 @@
 namespace talkface::app {
 namespace {
 
-// 0.1 s per character, AA in the middle (as kiosk_state_test's stand-in).
-core::Track fake_track(std::string_view text) {
-  return testing::fake_track_of(0.1 * double(text.size()));
-}
+using testing::fake_track;  // 0.1 s per character, AA in the middle
 
 struct Recorder {
   std::vector<std::string> log;     // "start 1", "end 1 done", ...
