@@ -92,14 +92,15 @@ SpokenText SpeechPipeline::speak_flite(SpokenText s, const core::TimingOptions& 
     const core::UtteranceWord& w = s.utterance.words[i];
     if (w.source == core::PronunciationSource::User) {
       flite_phones[i] = user_.at(w.text).flite_phones;
-    } else if (w.source == core::PronunciationSource::Dictionary || voice_->in_lexicon(w.text)) {
+    } else if (const bool in_flite = voice_->in_lexicon(w.text);
+               in_flite || w.source == core::PronunciationSource::Dictionary) {
       std::string phones = voice_->lexicon_phones(w.text);
       auto ph = phonemes_of(phones);
       // A dictionary word missing from Flite's lexicon is said by Flite's rules, which are
       // right for the words the lexicon left out for them but not for others (with apostrophes
       // most of all: "don't" as D AA N T, "u's" as AH Z): Flite's answer is kept only where it is
       // the dictionary's, else the dictionary's phonemes go to Flite with talkface's stress.
-      const bool agrees = ph == w.phonemes || voice_->in_lexicon(w.text);
+      const bool agrees = in_flite || ph == w.phonemes;
       if (!ph.empty() && agrees) {
         flite_phones[i] = std::move(phones);
         chosen[w.text] = std::move(ph);
