@@ -44,3 +44,9 @@ add_executable(warp_kernel_table warp_kernel_table.cpp ${PROJECT_SOURCE_DIR}/tes
 target_include_directories(warp_kernel_table PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
 target_link_libraries(warp_kernel_table PRIVATE talkface::core)
 talkface_warnings(warp_kernel_table)
+
+# motion_bench: track sample + frame description + head pose per frame (docs/motion.md).
+add_executable(motion_bench motion_bench.cpp ${PROJECT_SOURCE_DIR}/tests/core/test_face.cpp)
+target_include_directories(motion_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
+target_link_libraries(motion_bench PRIVATE talkface::core benchmark::benchmark)
+talkface_warnings(motion_bench)

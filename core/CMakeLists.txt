@@ -9,6 +9,7 @@ add_library(talkface_core STATIC
   src/utf8.cpp
   src/viseme.cpp
   text/src/coarticulation.cpp
+  text/src/head_motion.cpp
   text/src/cmudict_reader.cpp
   text/src/letter_to_sound.cpp
   text/src/lexicon.cpp
@@ -29,6 +30,8 @@ add_library(talkface_core STATIC
   warp/src/face_point_nodes.cpp
   warp/src/fold_check.cpp
   warp/src/frame_sampler.cpp
+  warp/src/head_rig.cpp
+  warp/src/head_ring_nodes.cpp
   warp/src/mouth_layout.cpp
   warp/src/rbf_warp.cpp
   warp/src/warp_metrics.cpp

@@ -97,7 +97,7 @@ TEST(FaceMeshTest, FeaturePointsAreNodesOfEveryKeysMesh) {
     }
   }
   // The inserted nodes come after the two grids' nodes, one per point outside the mouth grid.
-  EXPECT_EQ(m.node_count() - m.mouth_node_end, 6);
+  EXPECT_EQ(m.head_node_begin - m.mouth_node_end, 6);
   // A grid too small for the anchors stays regular: one layout for every key.
   GridSettings small = face.grid;
   small.mouth_cols = 7;
@@ -113,7 +113,7 @@ TEST(FaceMeshTest, FeaturePointsAreNodesOfEveryKeysMesh) {
   int carried = 0;
   for (const int n : coarse.value().feature_nodes) carried += n >= 0;
   EXPECT_EQ(carried, 11);
-  EXPECT_EQ(coarse.value().node_count(), coarse.value().mouth_node_end);
+  EXPECT_EQ(coarse.value().head_node_begin, coarse.value().mouth_node_end);
 }
 
 TEST(FaceMeshTest, RefusesBadGrids) {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "talkface/core/warp/head_rig.hpp"
+
 namespace talkface::core {
 namespace {
 
@@ -83,7 +85,12 @@ bool CpuRenderer::render(const FaceModel& face, const FaceMesh& mesh,
     const PassDescription& pass = d.passes[p];
     const ImageRgba8& tex = face.keys[pass.key].image;
     const std::uint32_t bw = pass.blend_q15;
-    const std::span<const std::int16_t> pos = g.positions[std::size_t(p)];
+    std::span<const std::int16_t> pos = g.positions[std::size_t(p)];
+    if (!d.head.identity() && mesh.has_head_rig()) {
+      moved_.resize(pos.size());
+      apply_head(d.head, mesh.head_weights, pos, moved_);
+      pos = moved_;
+    }
     const std::span<const std::int16_t> rest_k =
         rest.subspan(std::size_t(pass.key) * std::size_t(2 * mesh.node_count()),
                      std::size_t(2 * mesh.node_count()));

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "face_point_nodes.hpp"
+#include "head_ring_nodes.hpp"
 #include "mouth_layout.hpp"
 
 namespace talkface::core {
@@ -362,6 +363,11 @@ Result<FaceMesh> build_face_mesh(const FaceModel& face, const GridSettings& g) {
   add_mouth_cells(b, m, keys);
   zip_frame(b, frame, m);
   if (valid_at_rest(mesh, keys)) adopt_key_layouts(face, g, m, *plan, std::move(keys), mesh);
+  mesh.head_node_begin = mesh.node_count();
+  if (const auto head = head_region(face)) {
+    if (g.head_ring_nodes) detail::insert_head_ring_nodes(*head, g, mesh);
+    set_head_weights(*head, mesh);
+  }
   build_adjacency(mesh);
   return mesh;
 }

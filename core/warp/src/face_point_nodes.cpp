@@ -130,11 +130,10 @@ bool split(FaceMesh& m, int t, int n, int split) {
 }
 
 // Inserts feature point f as a node (see the header); false (mesh untouched) when it cannot.
-// Tries the three-way split of the triangle holding the mean point and the split of each of
-// its edges, flips each, and keeps the valid one whose worst triangle around the node is best.
 bool insert_one(const FaceModel& face, FaceMesh& m, int f) {
   const float w = static_cast<float>(m.width), h = static_cast<float>(m.height);
   Vec2 mean;
+  std::vector<Vec2> per_key;
   for (const FaceKey& k : face.keys) {
     const Vec2 p = k.points[std::size_t(f)];
     if (p.x < kBorderClearance || p.y < kBorderClearance || p.x > w - kBorderClearance ||
@@ -142,17 +141,30 @@ bool insert_one(const FaceModel& face, FaceMesh& m, int f) {
       return false;
     mean.x += p.x;
     mean.y += p.y;
+    per_key.push_back(snap(p));
   }
   mean = snap({mean.x / static_cast<float>(face.keys.size()),
                mean.y / static_cast<float>(face.keys.size())});
-  const MeshLocation at = locate(m, m.nodes, mean);
-  if (at.triangle < 0 || m.node_count() >= 65535) return false;
+  const int n = insert_node(m, mean, per_key);
+  if (n < 0) return false;
+  m.feature_nodes[std::size_t(f)] = n;
+  return true;
+}
+
+}  // namespace
+
+// Tries the three-way split of the triangle holding `ref` and the split of each of its edges
+// the point is near, flips each, and keeps the valid one whose worst triangle around the node
+// is best.
+int insert_node(FaceMesh& m, Vec2 ref, std::span<const Vec2> per_key) {
+  if (per_key.size() != m.key_nodes.size()) return -1;
+  const MeshLocation at = locate(m, m.nodes, ref);
+  if (at.triangle < 0 || m.node_count() >= 65535) return -1;
   FaceMesh base = m;  // small: a few hundred nodes per layout
   const int n = base.node_count();
-  base.nodes.push_back(mean);
+  base.nodes.push_back(ref);
   base.locks.push_back(kLockNone);
-  for (std::size_t k = 0; k < base.key_nodes.size(); ++k)
-    base.key_nodes[k].push_back(snap(face.keys[k].points[std::size_t(f)]));
+  for (std::size_t k = 0; k < base.key_nodes.size(); ++k) base.key_nodes[k].push_back(per_key[k]);
   float best = 0;  // a candidate must be valid: quality > 0 everywhere
   for (int mode = -1; mode < 3; ++mode) {
     // An edge split only for an edge the point is near (relative to the triangle's height).
@@ -167,12 +179,8 @@ bool insert_one(const FaceModel& face, FaceMesh& m, int f) {
       m = std::move(c);
     }
   }
-  if (!(best > 0)) return false;
-  m.feature_nodes[std::size_t(f)] = n;
-  return true;
+  return best > 0 ? n : -1;
 }
-
-}  // namespace
 
 int insert_feature_point_nodes(const FaceModel& face, FaceMesh& mesh) {
   if (!mesh.feature_aware() || mesh.key_nodes.size() != face.keys.size()) return 0;

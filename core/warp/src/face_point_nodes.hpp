@@ -19,6 +19,8 @@
 ///    feature_nodes entry stays -1) and the mesh is as before for it.
 /// The topology stays one index buffer for every key; only the rest positions differ per key.
 
+#include <span>
+
 #include "talkface/core/warp/face_mesh.hpp"
 #include "talkface/core/warp/face_model.hpp"
 
@@ -30,5 +32,10 @@ namespace talkface::core::detail {
 /// for every key of `face`); does nothing otherwise. Adjacency is left to the caller.
 /// Returns the number of points inserted.
 int insert_feature_point_nodes(const FaceModel& face, FaceMesh& mesh);
+
+/// Inserts one node at reference position `ref` with rest position per_key[k] in key k's
+/// layout (snapped by the caller), as above: split, flips, kept only if no layout inverts.
+/// Returns the new node's index, or -1 (mesh untouched). Adjacency is left to the caller.
+int insert_node(FaceMesh& mesh, Vec2 ref, std::span<const Vec2> per_key);
 
 }  // namespace talkface::core::detail

@@ -57,6 +57,7 @@ bool FrameSampler::describe(const BlendState& s, FrameDescription& out) const {
   }
   w[heaviest] += kQ15One - total;
   out.pass_count = 0;
+  out.head = {};
   for (int i = 0; i < n; ++i) {
     if (w[i] <= 0) continue;
     PassDescription& p = out.passes[out.pass_count++];

@@ -9,8 +9,12 @@
 /// centres with a top-left fill rule, so neighbouring triangles cover every pixel exactly once
 /// (no cracks, no double blending). Texture coordinates are the nodes' rest positions; a pass
 /// at rest therefore copies its key image exactly (c = 0 gives key A bit for bit).
-/// Inverted triangles (fold-overs) are skipped. Owns its accumulation buffer (allocated at
-/// construction); render() allocates nothing. One renderer per thread.
+/// Inverted triangles (fold-overs) are skipped. A frame whose head transform is not the
+/// identity has its pass positions moved by the mesh's head weights first (apply_head,
+/// head_rig.hpp: rounded to 1/16 px), into a buffer of the renderer's; an identity leaves them
+/// untouched, so such frames are exactly those drawn without the head. Owns its accumulation
+/// buffer (allocated at construction) and the moved positions (allocated by the first moved
+/// frame); render() allocates nothing after that. One renderer per thread.
 
 #include <cstdint>
 #include <span>
@@ -39,7 +43,8 @@ class CpuRenderer {
  private:
   int width_;
   int height_;
-  std::vector<std::uint32_t> acc_;  ///< per pixel and channel: sum of weight_q15 * value
+  std::vector<std::uint32_t> acc_;   ///< per pixel and channel: sum of weight_q15 * value
+  std::vector<std::int16_t> moved_;  ///< a pass's positions with the head transform applied
 };
 
 /// Adds 1 to counts[y * width + x] for every pixel centre covered by each (non-inverted)

@@ -82,10 +82,19 @@ struct FaceMesh {
   /// neighbour_begin[n + 1]]), for smoothing passes such as fold repair.
   std::vector<int> neighbour_begin;
   std::vector<int> neighbours;
+  /// The head rig (head_rig.hpp), when the face has one: each node's head weight (1 moves
+  /// with the head, 0 stays; 0 on the image border), the neck pivot and the face height
+  /// (forehead to chin, pixels). Nodes [head_node_begin, node_count()) are the ring around the
+  /// head outline (GridSettings::head_ring_nodes) that carries the weight's fall.
+  std::vector<float> head_weights;
+  Vec2 head_pivot;
+  float head_height = 0;
+  int head_node_begin = 0;
 
   int node_count() const { return static_cast<int>(nodes.size()); }
   int triangle_count() const { return static_cast<int>(triangles.size()); }
   bool feature_aware() const { return !key_nodes.empty(); }
+  bool has_head_rig() const { return head_weights.size() == nodes.size() && !nodes.empty(); }
   /// Rest positions of key `key`'s mesh (texture coordinates in its image).
   std::span<const Vec2> rest(int key) const {
     return key_nodes.empty() ? std::span<const Vec2>(nodes)

@@ -82,6 +82,10 @@ struct GridSettings {
   /// nodes of the face grid, placed at each key's point (face_mesh.hpp); false keeps the
   /// plain face grid (for comparisons: those points then misalign by several pixels).
   bool face_point_nodes = true;
+  /// Rings of nodes around the head outline (head_rig.hpp), so that the head weight falls
+  /// from 1 to 0 smoothly in the coarse face grid; false leaves the grid as it is (the
+  /// weights are then carried by whatever nodes there are, and the head is not rigid).
+  bool head_ring_nodes = true;
 };
 
 /// A face: K key images of one size with their feature points.

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "talkface/core/warp/displacement_bank.hpp"
+#include "talkface/core/warp/head_transform.hpp"
 
 namespace talkface::core {
 
@@ -62,10 +63,13 @@ struct PassDescription {
 };
 
 /// Everything a renderer needs for one frame; blend weights sum to exactly 32768.
-/// Passes with weight 0 are left out (so c = 0 is key A alone, exactly).
+/// Passes with weight 0 are left out (so c = 0 is key A alone, exactly). `head` moves every
+/// pass's nodes by their head weights after the displacements (head_rig.hpp); describe() sets
+/// it to the identity, the caller to the frame's head pose.
 struct FrameDescription {
   std::uint8_t pass_count = 0;
   std::array<PassDescription, kMaxBlendKeys> passes{};
+  HeadTransform head;
 };
 
 /// Node positions (Q12.4, x at [2n], y at [2n + 1]) of every pass of a frame. Sized once for a
