@@ -15,6 +15,11 @@ option(TALKFACE_INSTALL_CORE "Install talkface::core: headers, library, CMake pa
        ${TALKFACE_TOP_LEVEL})
 option(TALKFACE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TALKFACE_FUZZ "Build the libFuzzer targets in fuzz/ (clang; instruments the whole build)" OFF)
+# The MP4/MKV encoder of `render --out F.mp4` (platform/encode, FFmpeg with libx264: GPL).
+# auto: built when pkg-config finds FFmpeg's libraries; on: the configure fails without them;
+# off: not built (the package presets: the kiosk package needs no FFmpeg). docs/packaging.md.
+set(TALKFACE_ENCODER auto CACHE STRING "MP4/MKV encoder through FFmpeg: auto, on or off")
+set_property(CACHE TALKFACE_ENCODER PROPERTY STRINGS auto on off)
 set(TALKFACE_CMUDICT "/usr/share/pocketsphinx/model/en-us/cmudict-en-us.dict"
     CACHE FILEPATH "CMUdict source file (Debian package pocketsphinx-en-us)")
 

@@ -20,6 +20,7 @@ add_executable(talkface
   kiosk_voice.cpp
   main.cpp
   text_input.cpp
+  video_output.cpp
 )
 target_link_libraries(talkface PRIVATE talkface::core talkface::platform_io CLI11::CLI11 nlohmann_json::nlohmann_json)
 
@@ -42,6 +43,12 @@ add_dependencies(talkface talkface_lexicon talkface_lts_assets)
 # talkface render: headless GLES2 (or CPU) frames of a face to Y4M/PNG.
 target_link_libraries(talkface PRIVATE talkface::platform_render talkface::platform_video talkface::platform_face)
 add_dependencies(talkface talkface_default_face)
+# render --out F.mp4|F.mkv: the encoder, where the build has it (TALKFACE_ENCODER; without it
+# render says so and suggests .y4m).
+if(TARGET talkface::platform_encode)
+  target_link_libraries(talkface PRIVATE talkface::platform_encode)
+  target_compile_definitions(talkface PRIVATE TALKFACE_HAS_ENCODER=1)
+endif()
 
 # The kiosk's pure logic (config, state machine) as a library of its own, so that tests link it
 # without the devices.

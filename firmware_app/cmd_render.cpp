@@ -1,10 +1,12 @@
-// talkface render --text TEXT --out FILE.y4m [--size WxH] [--fps N] [--face DIR]
+// talkface render --text TEXT --out FILE.y4m|FILE.mp4|FILE.mkv [--size WxH] [--fps N] [--face DIR]
 //                 [--contact-sheet FILE.png] [--png-dir DIR] [--renderer gles2|cpu] [--fit
 //                 fit|fill]
 //
 // Renders an utterance headless at a fixed frame rate. Frame i shows time i / fps (never a
 // clock), the frame count is ceil(duration * fps), and both renderers are integer- or
 // GL-deterministic, so the same text, face, size and fps give byte-identical files.
+// An .mp4 or .mkv --out is encoded with the voice inside (video_output.hpp), where the build has
+// the encoder.
 #include <unistd.h>
 
 #include <algorithm>
@@ -23,6 +25,7 @@
 #include "face_setup.hpp"
 #include "frame_size.hpp"
 #include "io/output_check.hpp"
+#include "io/stop_signal_guard.hpp"
 #include "render/frame_source.hpp"
 #include "speech/wav_writer.hpp"
 #include "talkface/core/warp/fold_check.hpp"
@@ -31,7 +34,8 @@
 #include "video/contact_sheet.hpp"
 #include "video/png_writer.hpp"
 #include "video/text_painter.hpp"
-#include "video/y4m_writer.hpp"
+#include "video/video_container.hpp"
+#include "video_output.hpp"
 
 namespace talkface::app {
 namespace {
@@ -115,11 +119,15 @@ std::string tile_label(double t, const core::VisemeBlend& blend, core::Coarticul
 }  // namespace
 
 int cmd_render(int argc, char** argv) {
-  CLI::App app{"Render TEXT spoken by a face to a Y4M video, headless", "talkface render"};
+  CLI::App app{"Render TEXT spoken by a face to a video (Y4M, or MP4/MKV with the voice), headless",
+               "talkface render"};
   TextInput in;
   in.add_to(app, /*positional=*/false);
   RenderArgs a;
-  app.add_option("--out", a.out, "Output video (YUV4MPEG2, plays in mpv and ffplay)")->required();
+  app.add_option("--out", a.out,
+                 "Output video: F.y4m (YUV4MPEG2, the voice beside it as F.wav), or F.mp4 / F.mkv "
+                 "(H.264 + AAC, the voice inside; builds with the encoder)")
+      ->required();
   app.add_option("--size", a.size, "Output size WxH")->capture_default_str();
   app.add_option("--fps", a.fps, "Frames per second")
       ->check(CLI::Range(1, 240))
@@ -150,6 +158,19 @@ int cmd_render(int argc, char** argv) {
   const auto size = parse_size(a.size);
   if (!size) {
     std::fprintf(stderr, "talkface render: %s\n", size.error().message.c_str());
+    return kExitUsage;
+  }
+  // The container by --out's extension: an encoded one needs the encoder in this build and an
+  // even size (docs/cli.md).
+  const auto container = platform::video::choose_container(a.out, encoder_built());
+  if (!container) {
+    std::fprintf(stderr, "talkface render: --out %s\n", container.error().message.c_str());
+    return kExitOutput;
+  }
+  if (auto st = platform::video::check_container_size(container.value(), size.value().width,
+                                                      size.value().height);
+      !st) {
+    std::fprintf(stderr, "talkface render: %s\n", st.error().message.c_str());
     return kExitUsage;
   }
   platform::render::SourceOptions so;
@@ -191,7 +212,8 @@ int cmd_render(int argc, char** argv) {
                core::fold_over_count(rf.bank.folds()).c_str(), src.description().c_str(), so.width,
                so.height, a.fps, track.duration(), frames, a.out.c_str());
 
-  auto video = platform::video::Y4mWriter::open(a.out, so.width, so.height, a.fps);
+  auto video =
+      open_video_output(container.value(), a.out, so.width, so.height, a.fps, spoken->audio);
   if (!video) {
     std::fprintf(stderr, "talkface render: %s\n", video.error().message.c_str());
     return kExitOutput;
@@ -224,6 +246,9 @@ int cmd_render(int argc, char** argv) {
           tiles == 1 ? 0 : int((std::int64_t(i) * (frames - 1) + (tiles - 1) / 2) / (tiles - 1)));
   }
 
+  // Ctrl+C or SIGTERM ends the loop between frames, so that an encoded output's temporary file
+  // is removed rather than left beside it.
+  platform::StopSignalGuard stop_guard;
   const bool progress = isatty(STDERR_FILENO) != 0;
   core::ImageRgba8 frame;
   core::FrameSampler sampler(rf.bank);
@@ -231,6 +256,11 @@ int cmd_render(int argc, char** argv) {
   const core::Coarticulation coarticulation = *core::parse_coarticulation(a.coarticulation);
   std::size_t next_tile = 0;
   for (int i = 0; i < frames; ++i) {
+    if (platform::StopSignalGuard::stop_requested()) {
+      std::fprintf(stderr, "%stalkface render: interrupted at frame %d of %d\n",
+                   progress ? "\n" : "", i, frames);
+      return kExitFailure;
+    }
     const double t = double(i) / double(a.fps);
     const core::VisemeBlend s = track.sample(t, coarticulation);
     const core::BlendState bs = face.blend(s, /*blink=*/0.0f);  // render has no blinks
@@ -244,7 +274,7 @@ int cmd_render(int argc, char** argv) {
                    st.error().message.c_str());
       return a.renderer == "cpu" ? kExitFailure : kExitDisplay;
     }
-    if (auto st = video.value().write_frame(frame); !st) {
+    if (auto st = video.value()->write_frame(frame); !st) {
       std::fprintf(stderr, "%stalkface render: %s\n", progress ? "\n" : "",
                    st.error().message.c_str());
       return kExitOutput;
@@ -269,7 +299,7 @@ int cmd_render(int argc, char** argv) {
       std::fprintf(stderr, "\rrender: frame %d/%d (%d%%)", i + 1, frames, (i + 1) * 100 / frames);
   }
   if (progress) std::fputc('\n', stderr);
-  if (auto st = video.value().close(); !st) {
+  if (auto st = video.value()->finish(); !st) {
     std::fprintf(stderr, "talkface render: %s\n", st.error().message.c_str());
     return kExitOutput;
   }
@@ -290,9 +320,11 @@ int cmd_render(int argc, char** argv) {
       return kExitOutput;
     }
   }
-  std::fprintf(stderr, "render: wrote %d frames to %s%s%s%s%s\n", frames, a.out.c_str(),
-               wav.empty() ? "" : ", the voice to ", wav.c_str(), sheet ? ", contact sheet " : "",
-               sheet ? a.contact_sheet.c_str() : "");
+  const bool voice_inside =
+      platform::video::needs_encoder(container.value()) && !spoken->audio.samples.empty();
+  std::fprintf(stderr, "render: wrote %d frames to %s%s%s%s%s%s\n", frames, a.out.c_str(),
+               voice_inside ? " with the voice" : "", wav.empty() ? "" : ", the voice to ",
+               wav.c_str(), sheet ? ", contact sheet " : "", sheet ? a.contact_sheet.c_str() : "");
   return kExitOk;
 }
 

@@ -37,6 +37,7 @@ add_library(talkface_platform_video STATIC
   video/contact_sheet.cpp
   video/png_writer.cpp
   video/text_painter.cpp
+  video/video_container.cpp
   video/y4m_writer.cpp
 )
 add_library(talkface::platform_video ALIAS talkface_platform_video)
@@ -44,6 +45,34 @@ target_include_directories(talkface_platform_video PUBLIC ${CMAKE_CURRENT_SOURCE
 target_link_libraries(talkface_platform_video PUBLIC talkface::core PRIVATE PNG::PNG Freetype::Freetype)
 target_compile_definitions(talkface_platform_video PRIVATE TALKFACE_DEFAULT_FONT="${TALKFACE_DEFAULT_FONT}")
 talkface_warnings(talkface_platform_video)
+
+# The MP4/MKV encoder (TALKFACE_ENCODER, top-level CMakeLists.txt): H.264 through libx264 and AAC
+# in libavcodec, muxed by libavformat, the voice resampled by libswresample. A part of its own,
+# so that a build without it (the kiosk package) links no FFmpeg and no GPL code. GLOBAL: the
+# tests decode its files with the same libraries.
+string(TOLOWER "${TALKFACE_ENCODER}" _encoder)
+if(NOT _encoder MATCHES "^(auto|on|off)$")
+  message(FATAL_ERROR "TALKFACE_ENCODER is '${TALKFACE_ENCODER}': expected auto, on or off")
+endif()
+if(NOT _encoder STREQUAL "off")
+  set(_ffmpeg_modules libavformat libavcodec libswresample libavutil)
+  if(_encoder STREQUAL "on")
+    pkg_check_modules(TALKFACE_FFMPEG REQUIRED IMPORTED_TARGET GLOBAL ${_ffmpeg_modules})
+  else()
+    pkg_check_modules(TALKFACE_FFMPEG IMPORTED_TARGET GLOBAL ${_ffmpeg_modules})
+  endif()
+endif()
+if(TALKFACE_FFMPEG_FOUND AND NOT _encoder STREQUAL "off")
+  add_library(talkface_platform_encode STATIC encode/media_encoder.cpp)
+  add_library(talkface::platform_encode ALIAS talkface_platform_encode)
+  target_include_directories(talkface_platform_encode PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(talkface_platform_encode PUBLIC talkface::core talkface::platform_video
+    PRIVATE PkgConfig::TALKFACE_FFMPEG)
+  talkface_warnings(talkface_platform_encode)
+  message(STATUS "talkface: the MP4/MKV encoder is built (libavcodec ${TALKFACE_FFMPEG_libavcodec_VERSION}; GPL through libx264)")
+else()
+  message(STATUS "talkface: no MP4/MKV encoder (TALKFACE_ENCODER=${TALKFACE_ENCODER}): render writes Y4M")
+endif()
 
 # Faces: face.json, key images (PNG via libpng, JPEG via libjpeg-turbo), LabelMe point files,
 # validation that lists every problem (docs/face-format.md).

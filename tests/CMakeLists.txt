@@ -173,6 +173,23 @@ talkface_test(render_cli_gl_test platform/render_cli_gl_test.cpp
   LIBS talkface::platform_render talkface::platform_face talkface::platform_video nlohmann_json::nlohmann_json)
 target_compile_definitions(render_cli_gl_test PRIVATE TALKFACE_BIN="${TALKFACE_TEST_BIN}")
 add_dependencies(render_cli_gl_test talkface talkface_default_face)
+# The output container of `render --out` (pure, every configuration); with the encoder built,
+# `render --out F.mp4|F.mkv` decoded back with FFmpeg against the Y4M of the same render, and
+# failed encodes leaving nothing; without it, the binary's refusal of an .mp4 (exit 5).
+talkface_test(video_container_test platform/video_container_test.cpp LIBS talkface::platform_video)
+if(TARGET talkface::platform_encode)
+  talkface_test(encode_test platform/encode_test.cpp
+    LIBS talkface::platform_encode talkface::platform_video PkgConfig::TALKFACE_FFMPEG)
+  target_compile_definitions(encode_test PRIVATE TALKFACE_BIN="${TALKFACE_TEST_BIN}")
+  add_dependencies(encode_test talkface talkface_default_face)
+else()
+  add_test(NAME render_without_encoder_refuses_mp4
+    COMMAND sh -c "\"$0\" render --text hi --out \"$1\" 2>&1; echo \"exit $?\"; if test -e \"$1\"; then echo left a file; fi"
+            ${TALKFACE_TEST_BIN} ${CMAKE_CURRENT_BINARY_DIR}/no-encoder.mp4)
+  set_tests_properties(render_without_encoder_refuses_mp4 PROPERTIES
+    PASS_REGULAR_EXPRESSION "built without the video encoder.*--out [^ ]*/no-encoder[.]y4m.*exit 5"
+    FAIL_REGULAR_EXPRESSION "left a file")
+endif()
 talkface_test(caption_test platform/caption_test.cpp LIBS talkface::platform_caption)
 # KMS display: mode requests and choice, the flip clock (pure); open's errors with no display.
 talkface_test(kms_mode_test platform/kms_mode_test.cpp platform/flip_clock_test.cpp LIBS talkface::platform_kms)
