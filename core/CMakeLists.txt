@@ -33,6 +33,7 @@ add_library(talkface_core STATIC
   warp/src/head_rig.cpp
   warp/src/head_ring_nodes.cpp
   warp/src/mouth_layout.cpp
+  warp/src/pass_spread.cpp
   warp/src/rbf_warp.cpp
   warp/src/warp_metrics.cpp
 )

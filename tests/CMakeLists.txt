@@ -45,7 +45,7 @@ add_dependencies(lip_sync_test talkface_lexicon talkface_lts_assets talkface_def
 # frame_sampler_test.cpp replaces the global operator new with a counting one for the binary.
 talkface_test(warp_test core/rbf_warp_test.cpp core/face_mesh_test.cpp core/fold_check_test.cpp
   core/displacement_bank_test.cpp core/frame_sampler_test.cpp core/cpu_renderer_test.cpp
-  core/test_face.cpp LIBS talkface::core)
+  core/pass_spread_test.cpp core/test_face.cpp LIBS talkface::core)
 # Faces: the loader's table of malformed faces and the generated default face, measured on pixels.
 talkface_test(face_loader_test platform/face_loader_test.cpp LIBS talkface::platform_face talkface::platform_io)
 talkface_test(default_face_test platform/default_face_test.cpp LIBS talkface::platform_face)

@@ -1,0 +1,75 @@
+#include "talkface/core/warp/pass_spread.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace talkface::core {
+
+PassSpread PassSpread::measure(const DisplacementBank& bank) {
+  PassSpread s;
+  s.keys_ = bank.key_count();
+  s.spread_q4_.assign(std::size_t(s.keys_) * std::size_t(s.keys_), 0.0f);
+  const int nodes = bank.node_count();
+  for (int a = 0; a < s.keys_; ++a)
+    for (int b = a + 1; b < s.keys_; ++b) {
+      const std::span<const std::int16_t> ra = bank.rest(a), rb = bank.rest(b);
+      const std::span<const std::int16_t> ab = bank.pair(a, b), ba = bank.pair(b, a);
+      // Squared lengths in exact integers (Q12.4 differences stay below 2^17 per axis).
+      std::int64_t worst = 0;
+      for (std::size_t i = 0; i < std::size_t(2 * nodes); i += 2) {
+        const std::int64_t gx = std::int64_t(ra[i]) - rb[i],
+                           gy = std::int64_t(ra[i + 1]) - rb[i + 1];
+        const std::int64_t x0 = gx - ba[i], y0 = gy - ba[i + 1];  // c = 0: A at rest, B moved back
+        const std::int64_t x1 = gx + ab[i], y1 = gy + ab[i + 1];  // c = 1: A moved, B at rest
+        worst = std::max({worst, x0 * x0 + y0 * y0, x1 * x1 + y1 * y1});
+      }
+      const float q4 = std::sqrt(float(worst));
+      s.spread_q4_[std::size_t(a) * std::size_t(s.keys_) + std::size_t(b)] = q4;
+      s.spread_q4_[std::size_t(b) * std::size_t(s.keys_) + std::size_t(a)] = q4;
+    }
+  return s;
+}
+
+bool PassSpread::within(const FrameDescription& d, float bound_px) const {
+  for (int i = 0; i < d.pass_count; ++i) {
+    if (d.passes[std::size_t(i)].key >= keys_) return false;
+    for (int j = i + 1; j < d.pass_count; ++j)
+      if (px(d.passes[std::size_t(i)].key, d.passes[std::size_t(j)].key) > bound_px) return false;
+  }
+  return true;
+}
+
+int PassSpread::pairs_within(float bound_px) const {
+  int n = 0;
+  for (int a = 0; a < keys_; ++a)
+    for (int b = 0; b < keys_; ++b) n += a != b && px(a, b) <= bound_px;
+  return n;
+}
+
+float PassSpread::max_px() const {
+  const auto it = std::max_element(spread_q4_.begin(), spread_q4_.end());
+  return it == spread_q4_.end() ? 0.0f : *it / 16.0f;
+}
+
+void mean_positions(const DisplacementBank& bank, const FrameDescription& d,
+                    std::span<std::int16_t> out) {
+  const std::size_t block = std::size_t(2 * bank.node_count());
+  const std::int16_t* all = bank.all().data();
+  // Pass k puts a coordinate at rest_k + sum_t w_t D_t / 2^15; the mean weighs that by the
+  // pass's blend w_k / 2^15: sum_k w_k (2^15 rest_k + sum_t w_t D_t) / 2^30, in int64.
+  for (std::size_t i = 0; i < block; ++i) {
+    std::int64_t acc = 0;
+    for (int p = 0; p < d.pass_count; ++p) {
+      const PassDescription& pass = d.passes[std::size_t(p)];
+      std::int64_t v = std::int64_t(bank.rest(pass.key)[i]) * kQ15One;
+      for (int t = 0; t < pass.term_count; ++t)
+        v += std::int64_t(pass.terms[std::size_t(t)].weight_q15) *
+             all[std::size_t(pass.terms[std::size_t(t)].pair) * block + i];
+      acc += std::int64_t(pass.blend_q15) * v;
+    }
+    const std::int64_t r = (acc + (std::int64_t(1) << 29)) >> 30;
+    out[i] = static_cast<std::int16_t>(std::clamp<std::int64_t>(r, -32768, 32767));
+  }
+}
+
+}  // namespace talkface::core

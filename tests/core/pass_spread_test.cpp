@@ -1,0 +1,144 @@
+// PassSpread and mean_positions on the synthetic test face: the spread is the largest distance
+// between the two passes of a pair over every node and every c, the one-pass choice follows it,
+// and the mean geometry is the weighted mean of the sampler's pass positions.
+#include "talkface/core/warp/pass_spread.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "warp_fixture.hpp"
+
+namespace talkface::core {
+namespace {
+
+// The distance of the passes of (a, b) at node n and blend c, from the bank's values in float.
+float pass_distance(const DisplacementBank& bank, int a, int b, int n, float c) {
+  const auto ra = bank.rest(a), rb = bank.rest(b), ab = bank.pair(a, b), ba = bank.pair(b, a);
+  const std::size_t i = std::size_t(2 * n);
+  const float x = (ra[i] + c * ab[i]) - (rb[i] + (1 - c) * ba[i]);
+  const float y = (ra[i + 1] + c * ab[i + 1]) - (rb[i + 1] + (1 - c) * ba[i + 1]);
+  return std::hypot(x, y) / 16.0f;
+}
+
+TEST(PassSpreadTest, IsTheLargestPassDistanceOverNodesAndBlendPositions) {
+  const DisplacementBank& bank = test::basic_bank();
+  const PassSpread s = PassSpread::measure(bank);
+  ASSERT_EQ(s.key_count(), bank.key_count());
+  for (const auto& [a, b] : test::ordered_pairs()) {
+    float worst = 0;
+    for (int step = 0; step <= 64; ++step)
+      for (int n = 0; n < bank.node_count(); ++n)
+        worst = std::max(worst, pass_distance(bank, a, b, n, float(step) / 64.0f));
+    // The grid includes both ends, where the largest distance is: equal up to float rounding.
+    EXPECT_NEAR(s.px(a, b), worst, 1e-3f) << a << "->" << b;
+    EXPECT_EQ(s.px(a, b), s.px(b, a));
+    EXPECT_GT(s.px(a, b), 0.0f) << "distinct layouts never coincide exactly";
+  }
+  EXPECT_EQ(s.px(2, 2), 0.0f);
+}
+
+TEST(PassSpreadTest, BoundsTheSamplersPassPositions) {
+  const DisplacementBank& bank = test::basic_bank();
+  const PassSpread s = PassSpread::measure(bank);
+  const FrameSampler sampler(bank);
+  FrameDescription d;
+  FrameGeometry g(bank.node_count());
+  for (const auto& [a, b] : test::ordered_pairs())
+    for (const std::uint16_t c :
+         {std::uint16_t(1), std::uint16_t(8192), std::uint16_t(16384), std::uint16_t(32767)}) {
+      ASSERT_TRUE(sampler.sample({std::uint16_t(a), std::uint16_t(b), c}, d, g));
+      ASSERT_EQ(d.pass_count, 2);
+      float worst = 0;
+      for (std::size_t i = 0; i < g.positions[0].size(); i += 2)
+        worst = std::max(worst, std::hypot(float(g.positions[0][i] - g.positions[1][i]),
+                                           float(g.positions[0][i + 1] - g.positions[1][i + 1])) /
+                                    16.0f);
+      // Each pass rounds to 1/16 px: the difference may exceed the spread by sqrt(2)/16.
+      EXPECT_LE(worst, s.px(a, b) + 0.09f) << a << "->" << b << " c=" << c;
+    }
+}
+
+TEST(PassSpreadTest, ChoosesOnePassOnlyWhenEveryPairOfTheFrameIsWithinTheBound) {
+  const DisplacementBank& bank = test::basic_bank();
+  const PassSpread s = PassSpread::measure(bank);
+  const FrameSampler sampler(bank);
+  FrameDescription d;
+  BlendState b;
+  b.count = 3;
+  b.keys = {KeyWeight{0, 10000}, KeyWeight{1, 10000}, KeyWeight{3, 12768}, KeyWeight{}};
+  ASSERT_TRUE(sampler.describe(b, d));
+  ASSERT_EQ(d.pass_count, 3);
+  const float worst = std::max({s.px(0, 1), s.px(0, 3), s.px(1, 3)});
+  EXPECT_TRUE(s.within(d, worst));  // the bound is inclusive
+  EXPECT_FALSE(s.within(d, worst - 0.01f));
+  // A pair within the bound does not make the frame qualify when another pair is not.
+  const float least = std::min({s.px(0, 1), s.px(0, 3), s.px(1, 3)});
+  if (least < worst) {
+    EXPECT_FALSE(s.within(d, least));
+  }
+  // One pass (c = 0) needs no choice: it is within any bound.
+  ASSERT_TRUE(sampler.describe(FrameState{1, 2, 0}, d));
+  ASSERT_EQ(d.pass_count, 1);
+  EXPECT_TRUE(s.within(d, 0.0f));
+  // A key the spread does not know is never drawn in one pass.
+  ASSERT_TRUE(sampler.describe(FrameState{1, 2, 16384}, d));
+  d.passes[1].key = std::uint16_t(bank.key_count());
+  EXPECT_FALSE(s.within(d, 1e9f));
+}
+
+TEST(PassSpreadTest, CountsThePairsWithinABound) {
+  const PassSpread s = PassSpread::measure(test::basic_bank());
+  const int k = s.key_count();
+  EXPECT_EQ(s.pairs_within(s.max_px()), k * (k - 1));
+  EXPECT_EQ(s.pairs_within(-1.0f), 0);
+  int n = 0;
+  for (const auto& [a, b] : test::ordered_pairs()) n += s.px(a, b) <= 2.0f;
+  EXPECT_EQ(s.pairs_within(2.0f), n);
+  EXPECT_EQ(PassSpread{}.max_px(), 0.0f);
+}
+
+TEST(MeanPositionsTest, AreTheWeightedMeanOfTheSamplersPasses) {
+  const DisplacementBank& bank = test::basic_bank();
+  const FrameSampler sampler(bank);
+  FrameDescription d;
+  FrameGeometry g(bank.node_count());
+  std::vector<std::int16_t> mean(std::size_t(2 * bank.node_count()));
+  std::vector<BlendState> blends;
+  for (const auto& [a, b] : test::ordered_pairs()) {
+    BlendState two;
+    two.count = 2;
+    two.keys[0] = {std::uint16_t(a), 20000};
+    two.keys[1] = {std::uint16_t(b), 12768};
+    blends.push_back(two);
+  }
+  BlendState four;
+  four.count = 4;
+  four.keys = {KeyWeight{0, 9000}, KeyWeight{1, 4000}, KeyWeight{2, 12000}, KeyWeight{3, 7768}};
+  blends.push_back(four);
+  BlendState three = four;
+  three.count = 3;
+  blends.push_back(three);
+  for (const BlendState& bs : blends) {
+    ASSERT_TRUE(sampler.describe(bs, d));
+    sampler.positions(d, g);
+    mean_positions(bank, d, mean);
+    for (std::size_t i = 0; i < mean.size(); ++i) {
+      double m = 0;
+      for (int p = 0; p < d.pass_count; ++p)
+        m += d.passes[std::size_t(p)].blend_q15 / 32768.0 * g.positions[std::size_t(p)][i];
+      // The passes are each rounded to 1/16 px, the mean once: at most half a unit apart each.
+      ASSERT_LE(std::abs(mean[i] - m), 1.0)
+          << "value " << i << ", " << int(d.pass_count) << " passes";
+    }
+  }
+  // One pass: the mean is that key's rest layout exactly.
+  ASSERT_TRUE(sampler.describe(FrameState{2, 0, 0}, d));
+  mean_positions(bank, d, mean);
+  const auto rest = bank.rest(2);
+  EXPECT_TRUE(std::equal(mean.begin(), mean.end(), rest.begin()));
+}
+
+}  // namespace
+}  // namespace talkface::core
