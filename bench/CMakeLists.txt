@@ -9,6 +9,14 @@ target_link_libraries(render_bench PRIVATE talkface::platform_render talkface::p
 target_compile_definitions(render_bench PRIVATE TALKFACE_BUILD_ASSETS_DIR="${PROJECT_BINARY_DIR}/assets")
 add_dependencies(render_bench talkface_lexicon talkface_lts_assets talkface_default_face)
 talkface_warnings(render_bench)
+# one_pass_table: one pass vs per-key passes vs the CPU reference, grouped by the pairs' spread:
+# the table that chooses the one-pass bound (docs/rendering.md).
+add_executable(one_pass_table one_pass_table.cpp)
+target_link_libraries(one_pass_table PRIVATE talkface::platform_render talkface::platform_face
+  talkface::app_speech)
+target_compile_definitions(one_pass_table PRIVATE TALKFACE_BUILD_ASSETS_DIR="${PROJECT_BINARY_DIR}/assets")
+add_dependencies(one_pass_table talkface_lexicon talkface_lts_assets talkface_default_face)
+talkface_warnings(one_pass_table)
 
 # text_bench: lexicon load, both data files mapped (platform_io) against read, normalisation,
 # text -> track for a 200-character sentence.
@@ -44,6 +52,15 @@ add_executable(warp_kernel_table warp_kernel_table.cpp ${PROJECT_SOURCE_DIR}/tes
 target_include_directories(warp_kernel_table PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
 target_link_libraries(warp_kernel_table PRIVATE talkface::core)
 talkface_warnings(warp_kernel_table)
+
+# control_frames_bench: a headless kiosk's frame intervals idle and with 8 clients flooding its
+# control socket (docs/control.md); runs the talkface binary.
+add_executable(control_frames_bench control_frames_bench.cpp)
+target_compile_definitions(control_frames_bench PRIVATE TALKFACE_BIN="$<TARGET_FILE:talkface>"
+  TALKFACE_BUILD_ASSETS_DIR="${PROJECT_BINARY_DIR}/assets")
+target_include_directories(control_frames_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/app)
+add_dependencies(control_frames_bench talkface)
+talkface_warnings(control_frames_bench)
 
 # motion_bench: track sample + frame description + head pose per frame (docs/motion.md).
 add_executable(motion_bench motion_bench.cpp ${PROJECT_SOURCE_DIR}/tests/core/test_face.cpp)

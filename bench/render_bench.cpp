@@ -4,9 +4,12 @@
 //
 //   render_bench [--seconds S] [--text TEXT]
 //
-// (a) bare blend: one full-screen quad, two textures, mix() - the fill-rate ceiling.
-// (b) talkface:   the frames of a sentence (track sampled at 30 fps, cycled), both passes of
-//                 the paper's equation, static GL_SHORT maps (the default) and streamed.
+// (a) bare blend: one full-screen quad, two textures, mix() - the fill-rate ceiling; (a4) the
+//                 same with four textures, the ceiling of a 4-key frame.
+// (b) talkface:   the frames of a sentence (track sampled at 30 fps, cycled), pairwise: the
+//                 passes of the paper's equation (--passes exact), static GL_SHORT maps and
+//                 streamed, and --passes auto (one pass where the keys are within the bound).
+// (b4)            the sentence's co-articulated frames of 4 keys, exact and auto.
 // CPU time outside GL: track.sample + FrameSampler::describe (+ positions when streamed),
 // per frame, measured on the thread's CPU clock around exactly that code.
 #include <time.h>
@@ -25,6 +28,7 @@
 #include "gl/offscreen_target.hpp"
 #include "render/frame_source.hpp"
 #include "speech_pipeline.hpp"
+#include "talkface/core/text/track.hpp"
 #include "talkface/core/warp/cpu_renderer.hpp"
 
 namespace {
@@ -100,28 +104,62 @@ int main(int argc, char** argv) {
     states.push_back({std::uint16_t(render::key_of(rf.face, s.a)), std::uint16_t(render::key_of(rf.face, s.b)),
                       std::uint16_t(std::lround(s.c * 32768.0f))});
   }
-  std::printf("sentence: \"%s\" (%.2f s, %d frames at 30 fps); face %dx%d, %zu keys, mesh %d nodes / %d triangles, "
-              "bank %.2f MB\n",
-              text.c_str(), track.duration(), n_states, rf.face.width(), rf.face.height(), rf.face.keys.size(),
-              rf.mesh.node_count(), rf.mesh.triangle_count(), double(rf.bank.bytes()) / 1e6);
+  // Its co-articulated frames of 4 keys (the dominance model, docs/timing.md).
+  std::vector<core::BlendState> blends4;
+  for (int i = 0; i < n_states; ++i) {
+    const core::VisemeBlend vb = track.sample(double(i) / 30.0, core::Coarticulation::On);
+    if (vb.count != 4) continue;
+    core::BlendState bs;
+    bs.count = 4;
+    for (std::size_t j = 0; j < 4; ++j)
+      bs.keys[j] = {std::uint16_t(render::key_of(rf.face, vb.keys[j].viseme)),
+                    std::uint16_t(std::lround(vb.keys[j].weight * 32768.0f))};
+    blends4.push_back(bs);
+  }
+  if (blends4.empty()) return fail("the sentence has no frame of 4 keys");
+  std::printf("sentence: \"%s\" (%.2f s, %d frames at 30 fps, %zu of them of 4 keys co-articulated); face %dx%d, "
+              "%zu keys, mesh %d nodes / %d triangles, bank %.2f MB\n",
+              text.c_str(), track.duration(), n_states, blends4.size(), rf.face.width(), rf.face.height(),
+              rf.face.keys.size(), rf.mesh.node_count(), rf.mesh.triangle_count(), double(rf.bank.bytes()) / 1e6);
 
   auto ctx = gl::HeadlessContext::create();
   if (!ctx) return fail(ctx.error().message);
   std::printf("%s\n\n", ctx.value().description().c_str());
   auto blend = talkface::bench::BareBlend::create(512);
   if (!blend) return fail(blend.error().message);
+  auto blend4 = talkface::bench::BareBlend::create(512, 4);
+  if (!blend4) return fail(blend4.error().message);
   // Fill covers the whole target as the bare blend does (the like-for-like ratio); fit draws
   // the face into a centred square and clears the bars, which costs less.
-  gl::RendererOptions static_opts, streamed_opts, fit_opts;
+  gl::RendererOptions static_opts, streamed_opts, fit_opts, auto_opts;
   static_opts.fit = gl::FitMode::Fill;
+  static_opts.passes = gl::PassMode::Exact;
   streamed_opts.fit = gl::FitMode::Fill;
   streamed_opts.path = gl::VertexPath::Streamed;
+  streamed_opts.passes = gl::PassMode::Exact;
+  fit_opts.passes = gl::PassMode::Exact;
+  auto_opts.fit = gl::FitMode::Fill;
   auto r_static = gl::Gles2Renderer::create(rf.face, rf.mesh, rf.bank, static_opts);
   if (!r_static) return fail(r_static.error().message);
   auto r_streamed = gl::Gles2Renderer::create(rf.face, rf.mesh, rf.bank, streamed_opts);
   if (!r_streamed) return fail(r_streamed.error().message);
   auto r_fit = gl::Gles2Renderer::create(rf.face, rf.mesh, rf.bank, fit_opts);
   if (!r_fit) return fail(r_fit.error().message);
+  auto r_auto = gl::Gles2Renderer::create(rf.face, rf.mesh, rf.bank, auto_opts);
+  if (!r_auto) return fail(r_auto.error().message);
+  const core::PassSpread& spread = r_auto.value().pass_spread();
+  std::printf("one pass within %.2f px: %d of %d ordered pairs of the face; ", auto_opts.one_pass_bound_px,
+              spread.pairs_within(auto_opts.one_pass_bound_px), spread.key_count() * (spread.key_count() - 1));
+  {
+    core::FrameSampler s(rf.bank);
+    core::FrameDescription d;
+    int two_keys = 0, two_one = 0, four_one = 0;
+    for (const core::FrameState& st : states)
+      if (s.describe(st, d) && d.pass_count == 2) ++two_keys, two_one += r_auto.value().draws_in_one_pass(d);
+    for (const core::BlendState& b : blends4) four_one += s.describe(b, d) && r_auto.value().draws_in_one_pass(d);
+    std::printf("of the sentence's frames, %d of %d of 2 keys and %d of %zu of 4 keys\n", two_one, two_keys,
+                four_one, blends4.size());
+  }
   std::printf("static vertex data uploaded: %.2f MB (static path), %.3f MB (streamed path)\n\n",
               double(r_static.value().vertex_bytes()) / 1e6, double(r_streamed.value().vertex_bytes()) / 1e6);
 
@@ -139,19 +177,46 @@ int main(int argc, char** argv) {
     struct Item {
       const char* name;
       gl::Gles2Renderer* r;
+      int keys = 2;  ///< the bare blend's textures, or the frames': the sentence's pairs or 4 keys
       double time = 0, cpu = 0;
       int frames = 0;
     };
     std::vector<Item> items = {{"(a) bare blend of two 512x512 textures", nullptr},
                                {"(b) talkface frames, static, fill", &r_static.value()},
                                {"(b) talkface frames, streamed, fill", &r_streamed.value()},
-                               {"(b) talkface frames, static, fit", &r_fit.value()}};
+                               {"(b) talkface frames, static, fit", &r_fit.value()},
+                               {"(b) talkface frames, auto, fill", &r_auto.value()},
+                               {"(a4) bare blend of four 512x512 textures", nullptr, 4},
+                               {"(b4) 4-key frames, static, fill", &r_static.value(), 4},
+                               {"(b4) 4-key frames, auto, fill", &r_auto.value(), 4}};
+    // One frame of an item: the bare blend, or a frame of the sentence described as the app
+    // does it per frame (track sample + describe), with that CPU time added to `cpu`.
+    const auto draw_item = [&](Item& it, int i) {
+      if (it.r == nullptr) {
+        (it.keys == 4 ? blend4 : blend).value().draw(w, h, float(i % 30) / 30.0f);
+        return;
+      }
+      const double t0 = thread_cpu_seconds();
+      if (it.keys == 4) {
+        const std::size_t k = std::size_t(i) % blends4.size();
+        const core::VisemeBlend vb = track.sample(double(k) / 30.0, core::Coarticulation::On);
+        (void)vb;
+        sampler.describe(blends4[k], desc);
+      } else {
+        const std::size_t k = std::size_t(i) % states.size();
+        const core::TrackSample ts = track.sample(double(k) / 30.0);
+        (void)ts;
+        sampler.describe(states[k], desc);
+      }
+      it.cpu += thread_cpu_seconds() - t0;
+      it.r->draw(desc, w, h);
+    };
     for (Item& it : items) {  // warm-up: shader compilation and first texture use
       for (int i = 0; i < 3; ++i) {
-        if (it.r == nullptr) blend.value().draw(w, h, 0.5f);
-        else if (sampler.describe(states[std::size_t(i)], desc)) it.r->draw(desc, w, h);
+        draw_item(it, i);
         glFinish();
       }
+      it.cpu = 0;
     }
     const int rounds = 8;
     for (int round = 0; round < rounds; ++round)
@@ -159,33 +224,22 @@ int main(int argc, char** argv) {
         const auto start = Clock::now();
         double elapsed = 0;
         while (elapsed < seconds / rounds) {
-          const int i = it.frames;
-          if (it.r == nullptr) {
-            blend.value().draw(w, h, float(i % 30) / 30.0f);
-          } else {
-            // What the app does per frame outside GL: sample the track, describe the frame.
-            const double t0 = thread_cpu_seconds();
-            const std::size_t k = std::size_t(i) % states.size();
-            const core::TrackSample ts = track.sample(double(k) / 30.0);
-            (void)ts;
-            sampler.describe(states[k], desc);
-            it.cpu += thread_cpu_seconds() - t0;
-            it.r->draw(desc, w, h);
-          }
+          draw_item(it, it.frames);
           glFinish();
           ++it.frames;
           elapsed = std::chrono::duration<double>(Clock::now() - start).count();
         }
         it.time += elapsed;
       }
-    const double fps_a = items[0].frames / items[0].time;
+    const double fps_a = items[0].frames / items[0].time, fps_a4 = items[5].frames / items[5].time;
     for (const Item& it : items) {
       const double fps = it.frames / it.time;
       if (it.r == nullptr) {
         std::printf("%dx%d  %-40s %7.1f fps  (%d frames)\n", w, h, it.name, fps, it.frames);
       } else {
-        std::printf("%dx%d  %-40s %7.1f fps  (%d frames)  b/a = %.2f  CPU outside GL %.2f us/frame\n", w, h,
-                    it.name, fps, it.frames, fps / fps_a, 1e6 * it.cpu / it.frames);
+        std::printf("%dx%d  %-40s %7.1f fps  (%d frames)  %s = %.2f  CPU outside GL %.2f us/frame\n", w, h,
+                    it.name, fps, it.frames, it.keys == 4 ? "b4/a4" : "b/a", fps / (it.keys == 4 ? fps_a4 : fps_a),
+                    1e6 * it.cpu / it.frames);
       }
     }
     // The offline path: draw, read back, as `talkface render` does before the Y4M conversion.

@@ -20,6 +20,7 @@ add_library(talkface_platform_gl STATIC
   gl/gl_handles.cpp
   gl/gles2_renderer.cpp
   gl/headless_context.cpp
+  gl/one_pass_painter.cpp
   gl/overlay_renderer.cpp
   gl/offscreen_target.cpp
 )

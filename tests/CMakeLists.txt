@@ -162,6 +162,8 @@ talkface_cli_golden(phonemes_truncated ARGS phonemes --speech none --max-chars 2
 talkface_test(gles2_renderer_gl_test platform/gles2_renderer_gl_test.cpp LIBS talkface::platform_render)
 talkface_test(gl_vs_cpu_gl_test platform/gl_vs_cpu_gl_test.cpp LIBS talkface::platform_render talkface::platform_face)
 add_dependencies(gl_vs_cpu_gl_test talkface_default_face)
+talkface_test(one_pass_gl_test platform/one_pass_gl_test.cpp LIBS talkface::platform_render talkface::platform_face)
+add_dependencies(one_pass_gl_test talkface_default_face)
 talkface_test(app_config_test app/app_config_test.cpp LIBS talkface::app_logic)
 talkface_test(kiosk_state_test app/kiosk_state_test.cpp LIBS talkface::app_logic)
 talkface_test(kiosk_state_utterances_test app/kiosk_state_utterances_test.cpp LIBS talkface::app_logic)

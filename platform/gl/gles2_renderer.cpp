@@ -80,6 +80,8 @@ core::Result<Gles2Renderer> Gles2Renderer::create(const core::FaceModel& face,
                                   std::to_string(mesh.height) + ", face is " +
                                   std::to_string(face.width()) + "x" +
                                   std::to_string(face.height()));
+  if (!(options.one_pass_bound_px >= 0.0f && std::isfinite(options.one_pass_bound_px)))
+    return gl_failure("options", "the one-pass bound must be a finite number of pixels >= 0");
   take_gl_errors();  // errors of earlier callers are not ours
   Gles2Renderer r;
   r.options_ = options;
@@ -152,7 +154,38 @@ core::Result<Gles2Renderer> Gles2Renderer::create(const core::FaceModel& face,
   r.u_weight_ = glGetUniformLocation(r.program_.get(), "u_weight");
   r.u_texture_ = glGetUniformLocation(r.program_.get(), "u_texture");
   if (auto e = take_gl_errors(); !e.empty()) return gl_failure("program", e);
+
+  // One pass per frame: measured per pair now, chosen per frame in draw().
+  r.spread_ = core::PassSpread::measure(bank);
+  if (options.passes == PassMode::Auto) {
+    OnePassPainter::Borrowed names;
+    for (const Texture& t : r.textures_) names.textures.push_back(t.get());
+    names.rest = r.rest_.get();
+    names.maps = r.maps_.get();
+    names.indices = r.indices_.get();
+    names.index_count = r.index_count_;
+    names.image_width = r.image_width_;
+    names.image_height = r.image_height_;
+    auto painter = OnePassPainter::create(bank, options.path, std::move(names));
+    if (!painter)
+      return core::Error{"talkface::platform::gl::Gles2Renderer::create: " +
+                         painter.error().message};
+    r.one_pass_.emplace(std::move(painter.value()));
+    if (auto e = take_gl_errors(); !e.empty()) return gl_failure("one-pass programs", e);
+  }
   return r;
+}
+
+bool Gles2Renderer::draws_in_one_pass(const core::FrameDescription& d) const {
+  if (!one_pass_ || d.pass_count < 2 || d.pass_count > core::kMaxBlendKeys) return false;
+  for (int k = 0; k < d.pass_count; ++k) {
+    const core::PassDescription& pass = d.passes[std::size_t(k)];
+    // Every pass moves towards every other key of the frame, as FrameSampler::describe gives.
+    if (pass.key >= key_count_ || pass.term_count != d.pass_count - 1) return false;
+    for (int t = 0; t < pass.term_count; ++t)
+      if (pass.terms[std::size_t(t)].pair >= pair_count_) return false;
+  }
+  return spread_.within(d, options_.one_pass_bound_px);
 }
 
 void Gles2Renderer::set_transform(int width, int height) {
@@ -173,6 +206,14 @@ void Gles2Renderer::draw(const core::FrameDescription& d, int x, int y, int widt
   glClear(GL_COLOR_BUFFER_BIT);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
+  if (draws_in_one_pass(d)) {
+    one_pass_->draw(d, place(options_.fit, image_width_, image_height_, width, height), width,
+                    height);
+    ++one_pass_frames_;
+    glDisable(GL_SCISSOR_TEST);
+    return;
+  }
+  ++per_key_frames_;
 
   glUseProgram(program_.get());
   set_transform(width, height);

@@ -23,11 +23,14 @@
 
 #include "gl/fit_mode.hpp"
 #include "gl/gl_handles.hpp"
+#include "gl/one_pass_painter.hpp"
+#include "gl/pass_mode.hpp"
 #include "talkface/core/result.hpp"
 #include "talkface/core/warp/displacement_bank.hpp"
 #include "talkface/core/warp/face_mesh.hpp"
 #include "talkface/core/warp/face_model.hpp"
 #include "talkface/core/warp/frame_sampler.hpp"
+#include "talkface/core/warp/pass_spread.hpp"
 
 namespace talkface::platform::gl {
 
@@ -40,6 +43,8 @@ enum class VertexPath : std::uint8_t {
 struct RendererOptions {
   FitMode fit = FitMode::Fit;
   VertexPath path = VertexPath::Static;
+  PassMode passes = PassMode::Auto;
+  float one_pass_bound_px = kOnePassBoundPx;
   std::array<float, 3> background{0.0f, 0.0f, 0.0f};  ///< RGB in [0, 1], for Fit's bars
 };
 
@@ -53,9 +58,10 @@ Placement place(FitMode fit, int iw, int ih, int tw, int th);
 class Gles2Renderer {
  public:
   /// Uploads the keys of `face` (all of one size), `mesh` and `bank` (rest positions and every
-  /// pairwise map). On the streamed path the renderer keeps a pointer to `bank`, which must
-  /// then outlive it. The error names the step (texture upload, shader compile, ...) and the
-  /// GL error.
+  /// pairwise map). Unless options.passes is Exact on the static path, the renderer keeps a
+  /// pointer to `bank` (streamed positions, one-pass frames of 3-4 keys), which must then
+  /// outlive it. Measures the bank's core::PassSpread. The error names the step (texture upload,
+  /// shader compile, ...) and the GL error.
   static core::Result<Gles2Renderer> create(const core::FaceModel& face, const core::FaceMesh& mesh,
                                             const core::DisplacementBank& bank,
                                             const RendererOptions& options = {});
@@ -75,6 +81,15 @@ class Gles2Renderer {
   std::size_t vertex_bytes() const { return vertex_bytes_; }
   /// Passes refused so far (bad key or pair index).
   std::uint32_t skipped_passes() const { return skipped_; }
+  /// Whether draw() would draw `d` in one pass: passes Auto, 2-4 passes, keys and pairs in
+  /// range, and every pair of its keys within the bound.
+  bool draws_in_one_pass(const core::FrameDescription& d) const;
+  /// Frames drawn in one pass so far, and frames drawn with one pass per key.
+  std::uint32_t one_pass_frames() const { return one_pass_frames_; }
+  std::uint32_t per_key_frames() const { return per_key_frames_; }
+  /// How far apart the per-key passes put the nodes, per ordered pair of keys (measured at
+  /// creation).
+  const core::PassSpread& pass_spread() const { return spread_; }
 
  private:
   Gles2Renderer() = default;
@@ -89,6 +104,8 @@ class Gles2Renderer {
   int image_height_ = 0;
   std::size_t vertex_bytes_ = 0;
   std::uint32_t skipped_ = 0;
+  std::uint32_t one_pass_frames_ = 0;
+  std::uint32_t per_key_frames_ = 0;
 
   std::vector<Texture> textures_;
   Buffer rest_;     ///< node rest positions, GL_SHORT Q12.4
@@ -108,6 +125,10 @@ class Gles2Renderer {
   // Streamed path: positions computed by the core's sampler into a geometry sized once.
   std::optional<core::FrameSampler> sampler_;
   core::FrameGeometry geometry_;
+
+  // One pass per frame (PassMode::Auto): the frames within the bound.
+  core::PassSpread spread_;
+  std::optional<OnePassPainter> one_pass_;
 };
 
 }  // namespace talkface::platform::gl

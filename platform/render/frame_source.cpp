@@ -151,6 +151,7 @@ core::Result<std::unique_ptr<FrameSource>> make_gl_source(const RenderFace& face
   gl::RendererOptions ro;
   ro.fit = options.fit;
   ro.path = options.path;
+  ro.passes = options.passes;
   for (int i = 0; i < 3; ++i)
     ro.background[std::size_t(i)] = float(options.background[std::size_t(i)]) / 255.0f;
   auto renderer = gl::Gles2Renderer::create(face.face, face.mesh, face.bank, ro);

@@ -61,6 +61,7 @@ struct SourceOptions {
   int height = 0;
   FitMode fit = FitMode::Fit;
   gl::VertexPath path = gl::VertexPath::Static;  ///< GL only
+  gl::PassMode passes = gl::PassMode::Auto;      ///< GL only: one pass where within the bound
   std::array<std::uint8_t, 3> background{0, 0, 0};
 };
 

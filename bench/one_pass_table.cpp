@@ -1,0 +1,188 @@
+// one_pass_table: the measured table that chooses the one-pass bound (docs/rendering.md, "One
+// pass per frame"). For the default face, every unordered pair of keys at c = 0.25, 0.5, 0.75
+// and the 3- and 4-key frames of co-articulated sentences are drawn three ways: in one pass (the
+// mean geometry, bound lifted so that every frame takes it), with one pass per key (exact), and
+// by the CPU reference. The frames are grouped by their spread (core::PassSpread, the largest
+// over the frame's pairs) and the worst PSNR of each group printed, with the count of ordered
+// pairs within each bound.
+//
+//   one_pass_table [--step N]   (every N-th pair only, for a quick look)
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "face/face_loader.hpp"
+#include "gl/headless_context.hpp"
+#include "gl/offscreen_target.hpp"
+#include "render/frame_source.hpp"
+#include "speech_pipeline.hpp"
+#include "talkface/core/warp/pass_spread.hpp"
+
+namespace {
+
+namespace core = talkface::core;
+namespace gl = talkface::platform::gl;
+namespace render = talkface::platform::render;
+
+double psnr(const core::ImageRgba8& a, const core::ImageRgba8& b) {
+  double se = 0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+    if (i % 4 == 3) continue;  // RGB, as the tests measure
+    const double d = double(a.pixels[i]) - double(b.pixels[i]);
+    se += d * d;
+  }
+  if (se == 0) return std::numeric_limits<double>::infinity();
+  return 10.0 * std::log10(255.0 * 255.0 / (se / (double(a.pixels.size()) * 0.75)));
+}
+
+// Spread groups: [edge[i], edge[i + 1]) px.
+constexpr double kEdges[] = {0.0, 0.5, 1.0, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 6.0, 8.0, 12.0, 1e9};
+constexpr int kGroups = int(std::size(kEdges)) - 1;
+
+struct Group {
+  int frames = 0;
+  double one_vs_exact = std::numeric_limits<double>::infinity();
+  double one_vs_cpu = std::numeric_limits<double>::infinity();
+  double exact_vs_cpu = std::numeric_limits<double>::infinity();
+};
+
+int fail(const std::string& what) {
+  std::fprintf(stderr, "one_pass_table: %s\n", what.c_str());
+  return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int step = 1;
+  for (int i = 1; i + 1 < argc; ++i)
+    if (std::strcmp(argv[i], "--step") == 0) step = std::max(1, std::atoi(argv[++i]));
+
+  talkface::platform::face::FaceLoadOptions lo;
+  lo.check_fold_overs = false;
+  auto face = talkface::platform::face::load_face(std::string(TALKFACE_BUILD_ASSETS_DIR) + "/faces/default", lo);
+  if (!face) return fail(face.error().message);
+  auto prepared = render::prepare_face(std::move(face.value()));
+  if (!prepared) return fail(prepared.error().message);
+  const render::RenderFace& rf = prepared.value();
+  const int w = rf.face.width(), h = rf.face.height(), k = int(rf.face.keys.size());
+  const core::PassSpread spread = core::PassSpread::measure(rf.bank);
+
+  std::printf("default face %dx%d, %d keys, %d ordered pairs; spread largest %.2f px\n", w, h, k,
+              k * (k - 1), spread.max_px());
+  std::printf("ordered pairs within:");
+  for (const double b : {0.5, 1.0, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 6.0, 8.0, 12.0})
+    std::printf("  %.2f px: %d", b, spread.pairs_within(float(b)));
+  std::printf("\n");
+  // Where the spread lies: at the 17 feature nodes (which every key's layout puts on its own
+  // points) against the rest of the mesh (grid nodes that lie at the same place in every key's
+  // layout while the warp moves them with the head).
+  double feature_worst = 0, all_worst = 0;
+  int worst_node = -1;
+  for (int a = 0; a < k; ++a)
+    for (int b = a + 1; b < k; ++b) {
+      const auto ra = rf.bank.rest(a), rb = rf.bank.rest(b), ab = rf.bank.pair(a, b), ba = rf.bank.pair(b, a);
+      for (int n = 0; n < rf.bank.node_count(); ++n) {
+        const std::size_t i = std::size_t(2 * n);
+        const double gx = ra[i] - rb[i], gy = ra[i + 1] - rb[i + 1];
+        const double d = std::max(std::hypot(gx - ba[i], gy - ba[i + 1]), std::hypot(gx + ab[i], gy + ab[i + 1])) / 16.0;
+        const bool feature = std::find(rf.mesh.feature_nodes.begin(), rf.mesh.feature_nodes.end(), n) != rf.mesh.feature_nodes.end();
+        if (feature) feature_worst = std::max(feature_worst, d);
+        if (d > all_worst) all_worst = d, worst_node = n;
+      }
+    }
+  std::printf("largest spread at the feature nodes %.2f px; over all nodes %.2f px (node %d, %s)\n\n",
+              feature_worst, all_worst, worst_node,
+              worst_node >= rf.mesh.mouth_node_begin && worst_node < rf.mesh.mouth_node_end ? "mouth grid" : "face grid or frame");
+
+  auto ctx = gl::HeadlessContext::create();
+  if (!ctx) return fail(ctx.error().message);
+  auto target = gl::OffscreenTarget::create(w, h);
+  if (!target) return fail(target.error().message);
+  target.value().bind();
+  gl::RendererOptions one_opts, exact_opts;
+  one_opts.one_pass_bound_px = 1e9f;  // every frame of 2-4 keys in one pass
+  exact_opts.passes = gl::PassMode::Exact;
+  auto one = gl::Gles2Renderer::create(rf.face, rf.mesh, rf.bank, one_opts);
+  if (!one) return fail(one.error().message);
+  auto exact = gl::Gles2Renderer::create(rf.face, rf.mesh, rf.bank, exact_opts);
+  if (!exact) return fail(exact.error().message);
+  auto cpu = render::make_cpu_source(rf, render::SourceOptions{});
+  if (!cpu) return fail(cpu.error().message);
+
+  // The frames: pairs, then the 3- and 4-key frames of co-articulated sentences at 30 fps.
+  core::FrameSampler sampler(rf.bank);
+  std::vector<core::FrameDescription> frames;
+  int pair_index = 0;
+  for (int a = 0; a < k; ++a)
+    for (int b = a + 1; b < k; ++b, ++pair_index) {
+      if (pair_index % step != 0) continue;
+      for (const float c : {0.25f, 0.5f, 0.75f}) {
+        core::FrameDescription d;
+        if (sampler.describe(core::FrameState{std::uint16_t(a), std::uint16_t(b), std::uint16_t(std::lround(c * 32768.0f))}, d))
+          frames.push_back(d);
+      }
+    }
+  const std::size_t pair_frames = frames.size();
+  auto pipeline = talkface::app::SpeechPipeline::load(TALKFACE_BUILD_ASSETS_DIR);
+  if (!pipeline) return fail(pipeline.error().message);
+  for (const char* text : {"The quick brown fox jumps over the lazy dog, and then it rests.",
+                           "Please stay a moment: the stew is ready, the room is warm.",
+                           "Welcome! Your appointment is at twelve past three on Thursday."}) {
+    const core::Track track =
+        pipeline.value().speak(text, core::NormalizeOptions{}, core::TimingOptions{}).track;
+    const int n = std::max(1, int(std::ceil(track.duration() * 30.0)));
+    for (int i = 0; i < n; i += step) {
+      const core::VisemeBlend vb = track.sample(double(i) / 30.0, core::Coarticulation::On);
+      core::BlendState bs;
+      bs.count = vb.count;
+      for (int j = 0; j < vb.count; ++j)
+        bs.keys[std::size_t(j)] = {std::uint16_t(render::key_of(rf.face, vb.keys[std::size_t(j)].viseme)),
+                                   std::uint16_t(std::lround(vb.keys[std::size_t(j)].weight * 32768.0f))};
+      core::FrameDescription d;
+      if (sampler.describe(bs, d) && d.pass_count >= 3) frames.push_back(d);
+    }
+  }
+
+  Group groups[2][kGroups];  // [0] pairs, [1] 3-4 keys
+  core::ImageRgba8 g1, g2, c;
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    const core::FrameDescription& d = frames[f];
+    float worst = 0;
+    for (int i = 0; i < d.pass_count; ++i)
+      for (int j = i + 1; j < d.pass_count; ++j)
+        worst = std::max(worst, spread.px(d.passes[std::size_t(i)].key, d.passes[std::size_t(j)].key));
+    one.value().draw(d, w, h);
+    target.value().read_rgba(g1);
+    exact.value().draw(d, w, h);
+    target.value().read_rgba(g2);
+    if (!cpu.value()->render(d, c).ok()) return fail("CPU frame");
+    int gi = 0;
+    while (gi + 1 < kGroups && worst >= kEdges[gi + 1]) ++gi;
+    Group& gr = groups[f < pair_frames ? 0 : 1][gi];
+    ++gr.frames;
+    gr.one_vs_exact = std::min(gr.one_vs_exact, psnr(g1, g2));
+    gr.one_vs_cpu = std::min(gr.one_vs_cpu, psnr(g1, c));
+    gr.exact_vs_cpu = std::min(gr.exact_vs_cpu, psnr(g2, c));
+  }
+  if (one.value().one_pass_frames() != frames.size()) return fail("a frame was not drawn in one pass");
+
+  std::printf("| frames | spread (px) | frames drawn | worst PSNR one pass vs per-key passes | worst one pass vs CPU reference | worst per-key passes vs CPU reference |\n");
+  std::printf("|---|---|---:|---:|---:|---:|\n");
+  for (int kind = 0; kind < 2; ++kind)
+    for (int gi = 0; gi < kGroups; ++gi) {
+      const Group& gr = groups[kind][gi];
+      if (gr.frames == 0) continue;
+      const std::string range = gi + 1 == kGroups ? ">= " + std::to_string(kEdges[gi]).substr(0, 4)
+                                                  : std::to_string(kEdges[gi]).substr(0, 4) + " - " +
+                                                        std::to_string(kEdges[gi + 1]).substr(0, 4);
+      std::printf("| %s | %s | %d | %.1f dB | %.1f dB | %.1f dB |\n", kind == 0 ? "2 keys" : "3-4 keys",
+                  range.c_str(), gr.frames, gr.one_vs_exact, gr.one_vs_cpu, gr.exact_vs_cpu);
+    }
+  return 0;
+}
