@@ -4,13 +4,17 @@
 /// state gives (control_kiosk.cpp).
 
 #include <algorithm>
+#include <cmath>
 
 #include "control_kiosk.hpp"
 #include "kiosk.hpp"
+#include "kiosk_voice.hpp"
+#include "speech/flite_voice.hpp"
 
 namespace talkface::app {
 
 namespace ctl = platform::control;
+namespace sp = platform::speech;
 
 namespace {
 
@@ -26,6 +30,13 @@ std::size_t sentence_end(std::string_view text) {
     if (j > 0 && (text[j - 1] == '.' || text[j - 1] == '!' || text[j - 1] == '?')) return i;
   }
   return 0;
+}
+
+// The voices a set may name: the built-in ones, and the voice file in use if there is one.
+ctl::Json voice_list(const std::string& current) {
+  ctl::Json list = sp::FliteVoice::builtin_names();
+  if (sp::FliteVoice::is_voice_file(current)) list.push_back(current);
+  return list;
 }
 
 }  // namespace
@@ -117,6 +128,7 @@ std::string KioskControl::status(const ctl::Request& r, double now) {
                               {"queue", st.queued()},
                               {"voice", k_.config.speech.voice},
                               {"wpm", k_.config.wpm},
+                              {"volume", k_.config.speech.volume},
                               {"captions", st.captions()},
                               {"counters",
                                {{"said", st.spoken_count()},
@@ -129,23 +141,39 @@ std::string KioskControl::status(const ctl::Request& r, double now) {
 }
 
 std::string KioskControl::set(const ctl::Request& r) {
-  // Only what can change without reloading the voice; the rest is refused by name.
-  if (r.voice && *r.voice != k_.config.speech.voice)
-    return ctl::reply_error(r.id, "set: \"voice\" cannot change while the kiosk runs (it is " +
-                                      k_.config.speech.voice + "; restart with --voice)");
-  if (r.volume)
-    return ctl::reply_error(r.id,
-                            "set: \"volume\" cannot change while the kiosk runs (config "
-                            "[speech] volume)");
-  // The speaker takes its rate when the run starts (kiosk_voice: start_speech).
-  if (r.wpm && *r.wpm != k_.config.wpm)
-    return ctl::reply_error(r.id,
-                            "set: \"wpm\" cannot change while the kiosk runs (config "
-                            "[speech] wpm, --wpm)");
+  // Everything is checked before anything changes: a set is taken whole or refused whole.
+  AppConfig& c = k_.config;
+  std::shared_ptr<const sp::FliteVoice> voice;
+  const bool new_voice = r.voice && *r.voice != c.speech.voice;
+  if (new_voice) {
+    if (k_.speech.options().engine == SpeechEngine::None)
+      return ctl::reply_error(r.id,
+                              "set: \"voice\": the speech engine is none (silent), there is "
+                              "no voice to change");
+    // A built-in voice is opened (its library mapped) or a .flitevox read here, in the frame:
+    // once per voice, as Flite keeps every voice it opened (docs/control.md has the cost).
+    auto loaded = sp::FliteVoice::load(*r.voice);
+    if (!loaded) return ctl::reply_error(r.id, "set: " + loaded.error().message);
+    if (*r.voice != k_.speech.options().voice)  // back to the pipeline's own: none needed
+      voice = std::make_shared<const sp::FliteVoice>(std::move(loaded).value());
+  }
   ctl::Json changed = ctl::Json::object();
+  if (new_voice) c.speech.voice = *r.voice;
+  if (r.voice) changed["voice"] = c.speech.voice;
+  if (r.wpm) changed["wpm"] = c.wpm = *r.wpm;
+  if (r.volume) changed["volume"] = c.speech.volume = int(std::lround(*r.volume));
   if (r.captions) {
     k_.state->set_captions(*r.captions);
     changed["captions"] = *r.captions;
+  }
+  // Utterances started from now on are made so; without a voice (engine none) the Speaker
+  // reads the config's wpm as each starts.
+  if (k_.voice) {
+    LiveSpeech live = k_.voice->live();
+    if (new_voice) live.voice = std::move(voice);
+    live.wpm = c.wpm;
+    live.volume = c.speech.volume;
+    k_.voice->set_live(std::move(live));
   }
   return ctl::reply_ok(r.id, changed);
 }
@@ -156,7 +184,7 @@ std::string KioskControl::handle(ctl::ClientId client, const ctl::Request& r, do
     case Command::Hello:
       return ctl::reply_ok(r.id, {{"protocol", ctl::kProtocolVersion},
                                   {"talkface", TALKFACE_VERSION},
-                                  {"voices", {k_.config.speech.voice}},
+                                  {"voices", voice_list(k_.config.speech.voice)},
                                   {"limits",
                                    {{"max_say_bytes", limits_.max_say_bytes},
                                     {"max_line_bytes", limits_.max_line_bytes},

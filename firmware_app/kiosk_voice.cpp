@@ -11,6 +11,8 @@ namespace talkface::app {
 KioskVoice::KioskVoice(const SpeechPipeline& pipeline,
                        std::unique_ptr<platform::audio::AlsaOutput> audio, VoiceOptions options)
     : pipeline_(pipeline), audio_(std::move(audio)), opt_(std::move(options)) {
+  live_.wpm = opt_.timing.words_per_minute;
+  live_.volume = pipeline_.options().volume;
   worker_ = std::thread([this] { work(); });
 }
 
@@ -27,7 +29,7 @@ KioskVoice::~KioskVoice() {
 core::Track KioskVoice::speak(std::string_view text) {
   {
     std::lock_guard lk(m_);
-    asked_.emplace_back(++next_id_, std::string(text));
+    asked_.push_back(Asked{++next_id_, std::string(text), live_});
   }
   cv_.notify_all();
   return {};  // the worker's chunks come through frame()
@@ -49,10 +51,10 @@ void KioskVoice::work() {
   for (;;) {
     cv_.wait(lk, [&] { return quit_ || !asked_.empty(); });
     if (quit_) return;
-    auto [id, text] = std::move(asked_.front());
+    const Asked a = std::move(asked_.front());
     asked_.pop_front();
     lk.unlock();
-    say(id, text);
+    say(a);
     lk.lock();
   }
 }
@@ -69,9 +71,13 @@ void KioskVoice::publish(std::size_t id, core::Track track, double made_s, bool 
 // piece of sound (Flite fixes the phone times before it makes a sample), so lips and voice
 // start together; each later chunk's joins the track when the chunk is made, while the chunks
 // before it still play.
-void KioskVoice::say(std::size_t id, const std::string& text) {
+void KioskVoice::say(const Asked& a) {
+  const std::size_t id = a.id;
   if (audio_) audio_->begin(id);
-  const std::vector<std::string> chunks = SpeechPipeline::chunks(text, opt_.norm);
+  const std::vector<std::string> chunks = SpeechPipeline::chunks(a.text, opt_.norm);
+  core::TimingOptions timing = opt_.timing;
+  timing.words_per_minute = a.live.wpm;
+  const Voicing voicing{a.live.voice.get(), a.live.volume};
   core::TimedUtterance joined;
   double offset = 0;  // seconds: where the chunk being made starts in the utterance
   int words = 0;      // words of the chunks before it
@@ -86,7 +92,7 @@ void KioskVoice::say(std::size_t id, const std::string& text) {
       if (audio_) audio_->append(id, p.samples, p.sample_rate);
       if (i == 0 && p.first_sample == 0 && !p.last) publish(id, p.track, p.track.duration(), false);
     };
-    const SpokenText s = pipeline_.speak(chunks[i], opt_.norm, opt_.timing, on_piece);
+    const SpokenText s = pipeline_.speak(chunks[i], opt_.norm, timing, on_piece, voicing);
     // The sound's length is the chunk's: the next chunk's sample 0 follows its last sample.
     const double length = s.audio.sample_rate > 0 ? s.audio.duration() : s.timed.duration;
     for (core::TimedSegment seg : s.timed.segments) {
@@ -165,9 +171,10 @@ VoiceOptions voice_options(const AppConfig& c) {
 void start_speech(Kiosk& k) {
   KioskOptions o = kiosk_options(k.config, k.face.blink_key >= 0);
   o.growing_speech = k.speech.options().engine != SpeechEngine::None;
-  const VoiceOptions v = voice_options(k.config);
-  k.state = std::make_unique<KioskState>(o, [&k, v](std::string_view text) {
-    return k.voice ? k.voice->speak(text) : k.speech.speak(text, v.norm, v.timing).track;
+  k.state = std::make_unique<KioskState>(o, [&k](std::string_view text) {
+    if (k.voice) return k.voice->speak(text);
+    const VoiceOptions v = voice_options(k.config);  // read now: a set's wpm counts from here
+    return k.speech.speak(text, v.norm, v.timing).track;
   });
 }
 

@@ -10,6 +10,11 @@
 /// loop's thread and never wait for synthesis or the device, except frame() on a simulated
 /// clock (headless), which waits for the chunk that the frame's time needs, so that the same
 /// script gives the same video however fast the voice is.
+///
+/// The control socket's `set` changes the voice, the rate and the volume while the kiosk runs
+/// (set_live, on the frame loop's thread): each utterance is made with the settings in force
+/// when the state starts it, handed to the worker with its text, so the worker never reads a
+/// setting the frame loop writes.
 
 #include <condition_variable>
 #include <cstdint>
@@ -36,6 +41,15 @@ struct VoiceOptions {
   bool real_time = true;
 };
 
+/// What `set` changes live (docs/control.md).
+struct LiveSpeech {
+  /// Null: the pipeline's own voice. Shared, so that the worker keeps the voice of the utterance
+  /// it is making while a later set replaces it.
+  std::shared_ptr<const platform::speech::FliteVoice> voice;
+  double wpm = 165;
+  int volume = 100;  ///< 0-100
+};
+
 class KioskVoice {
  public:
   /// Starts the worker. `pipeline` must outlive the voice; `audio` may be null (no sound out:
@@ -49,6 +63,10 @@ class KioskVoice {
   /// The Speaker of a KioskState with growing_speech: queues `text` for the worker as the next
   /// utterance and returns its track so far (empty).
   core::Track speak(std::string_view text);
+  /// The settings for the utterances the state starts from now on; the one being made and the
+  /// ones already started keep theirs.
+  void set_live(LiveSpeech live) { live_ = std::move(live); }
+  const LiveSpeech& live() const { return live_; }
   /// Before the frame `t` is sampled: hands `state` the track made so far of the utterance
   /// being said and, with a sound card playing it, the sound's time at the predicted flip.
   void frame(KioskState& state, const platform::display::FrameTiming& t);
@@ -68,8 +86,13 @@ class KioskVoice {
     bool complete = false;
     bool fresh = false;  // not yet handed to the state
   };
+  struct Asked {  // an utterance for the worker, with the settings it is to be made with
+    std::size_t id = 0;
+    std::string text;
+    LiveSpeech live;
+  };
   void work();
-  void say(std::size_t id, const std::string& text);
+  void say(const Asked& a);
   void publish(std::size_t id, core::Track track, double made_s, bool complete);
 
   const SpeechPipeline& pipeline_;
@@ -78,7 +101,8 @@ class KioskVoice {
 
   mutable std::mutex m_;
   std::condition_variable cv_;  // the worker waits for text; headless frames for chunks
-  std::deque<std::pair<std::size_t, std::string>> asked_;
+  std::deque<Asked> asked_;
+  LiveSpeech live_;               // frame loop only; copied into each Asked
   std::size_t next_id_ = 0;       // frame loop only
   std::size_t cancel_below_ = 0;  // utterances below this id are not made further
   std::size_t said_ = 0;          // frame loop: the utterance the state was saying

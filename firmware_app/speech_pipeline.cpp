@@ -150,13 +150,13 @@ core::Status SpeechPipeline::verify_data() const {
 }
 
 SpokenText SpeechPipeline::speak(std::string_view text, const core::NormalizeOptions& norm,
-                                 const core::TimingOptions& timing,
-                                 const AudioPieceFn& on_piece) const {
+                                 const core::TimingOptions& timing, const AudioPieceFn& on_piece,
+                                 const Voicing& voicing) const {
   SpokenText s;
   s.normalized = core::normalize_text(text, norm);
   s.utterance = core::phonemize(s.normalized, *lexicon_, lts_.get(),
                                 user_phonemes_.empty() ? nullptr : &user_phonemes_);
-  if (voice_) return speak_flite(std::move(s), timing, on_piece);
+  if (voice_) return speak_flite(std::move(s), timing, on_piece, voicing);
   // SpeechEngine::None: Klatt's timing, and no audio, so no piece to hand out.
   s.timed = core::time_utterance(s.utterance, timing);
   s.track = core::Track(s.timed);

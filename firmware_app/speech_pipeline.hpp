@@ -65,6 +65,14 @@ struct AudioPiece {
 };
 using AudioPieceFn = std::function<void(const AudioPiece&)>;
 
+/// What one speak() says differently from the pipeline's own options: the kiosk's live `set`
+/// of voice and volume (docs/control.md). The voice, like the pipeline's own, is used by one
+/// thread at a time; the caller keeps it alive for the call.
+struct Voicing {
+  const platform::speech::FliteVoice* voice = nullptr;  ///< null: the voice load() opened
+  std::optional<int> volume;                            ///< 0-100; unset: options().volume
+};
+
 /// Chunks of at most about this many words: sentences, long ones split at clause marks.
 inline constexpr std::size_t kChunkWords = 12;
 
@@ -85,8 +93,10 @@ class SpeechPipeline {
                                          std::size_t max_words = kChunkWords);
 
   /// Text to track and voice. Never fails: odd text gives a track of rest (and silence).
+  /// `voicing` (Flite only) overrides the voice and the volume for this call.
   SpokenText speak(std::string_view text, const core::NormalizeOptions& norm,
-                   const core::TimingOptions& timing, const AudioPieceFn& on_piece = {}) const;
+                   const core::TimingOptions& timing, const AudioPieceFn& on_piece = {},
+                   const Voicing& voicing = {}) const;
 
   /// Reads both data files whole and checks everything load does not (Lexicon::verify,
   /// LetterToSound::verify), then gives their pages back: a kiosk that runs for months from an
@@ -108,7 +118,7 @@ class SpeechPipeline {
   std::unique_ptr<platform::speech::FliteVoice> voice_;  // SpeechEngine::Flite only
 
   SpokenText speak_flite(SpokenText s, const core::TimingOptions& timing,
-                         const AudioPieceFn& on_piece) const;
+                         const AudioPieceFn& on_piece, const Voicing& voicing) const;
 };
 
 }  // namespace talkface::app

@@ -81,7 +81,8 @@ void scale(std::span<const std::int16_t> in, int volume, std::vector<std::int16_
 }  // namespace
 
 SpokenText SpeechPipeline::speak_flite(SpokenText s, const core::TimingOptions& timing,
-                                       const AudioPieceFn& on_piece) const {
+                                       const AudioPieceFn& on_piece, const Voicing& voicing) const {
+  const sp::FliteVoice& voice = voicing.voice ? *voicing.voice : *voice_;
   // One pronunciation per word: the user's, else Flite's lexicon for the words it or
   // talkface's dictionary knows (Flite's lexicon omits the CMU words its rules get right, and
   // has their stress), else talkface's letter-to-sound or spelling as phonemize chose.
@@ -92,9 +93,9 @@ SpokenText SpeechPipeline::speak_flite(SpokenText s, const core::TimingOptions& 
     const core::UtteranceWord& w = s.utterance.words[i];
     if (w.source == core::PronunciationSource::User) {
       flite_phones[i] = user_.at(w.text).flite_phones;
-    } else if (const bool in_flite = voice_->in_lexicon(w.text);
+    } else if (const bool in_flite = voice.in_lexicon(w.text);
                in_flite || w.source == core::PronunciationSource::Dictionary) {
-      std::string phones = voice_->lexicon_phones(w.text);
+      std::string phones = voice.lexicon_phones(w.text);
       auto ph = phonemes_of(phones);
       // A dictionary word missing from Flite's lexicon is said by Flite's rules, which are
       // right for the words the lexicon left out for them but not for others (with apostrophes
@@ -143,7 +144,7 @@ SpokenText SpeechPipeline::speak_flite(SpokenText s, const core::TimingOptions& 
   }
 
   const double wpm = std::clamp(timing.words_per_minute, 60.0, 400.0);
-  const int volume = std::clamp(options_.volume, 0, 100);
+  const int volume = std::clamp(voicing.volume.value_or(options_.volume), 0, 100);
   core::Track streamed_track;
   std::vector<std::int16_t> piece;
   std::size_t first_sample = 0;
@@ -158,7 +159,7 @@ SpokenText SpeechPipeline::speak_flite(SpokenText s, const core::TimingOptions& 
       first_sample += samples.size();
     };
   }
-  sp::FliteSpeech f = voice_->synthesize(words, natural_wpm(voice_->name()) / wpm, listener);
+  sp::FliteSpeech f = voice.synthesize(words, natural_wpm(voice.name()) / wpm, listener);
   s.timed = timed_of(f);
   s.track = core::Track(s.timed);
   s.voice_segments = std::move(f.segments);

@@ -220,6 +220,11 @@ talkface_test(run_audio_cli_test app/run_audio_cli_test.cpp
   LIBS talkface::platform_video talkface::app_speech)
 target_compile_definitions(run_audio_cli_test PRIVATE TALKFACE_BIN="${TALKFACE_TEST_BIN}")
 add_dependencies(run_audio_cli_test talkface talkface_default_face talkface_lts_assets)
+# The control socket's live set of voice, wpm and volume: recorded samples per utterance.
+talkface_test(run_set_cli_test app/run_set_cli_test.cpp
+  LIBS talkface::app_speech nlohmann_json::nlohmann_json)
+target_compile_definitions(run_set_cli_test PRIVATE TALKFACE_BIN="${TALKFACE_TEST_BIN}")
+add_dependencies(run_set_cli_test talkface talkface_default_face talkface_lts_assets)
 # Faults through the binary (docs/reliability.md): bad data exits 3, missing devices run on,
 # unplug keeps the text, SIGTERM exits 0 with the video closed, a key flood neither crashes nor stalls.
 talkface_test(faults_test app/faults_test.cpp LIBS talkface::platform_video)

@@ -173,7 +173,7 @@ std::variant<Request, RequestError> parse_request(std::string_view line,
       f.get("volume", r.volume);
       f.get("captions", r.captions);
       f.range("wpm", r.wpm, 60, 400);
-      f.range("volume", r.volume, 0, 1);
+      f.range("volume", r.volume, 0, 100);
       if (!r.voice && !r.wpm && !r.volume && !r.captions && f.error().empty())
         f.fail("nothing to set (settings: voice, wpm, volume, captions)");
       break;

@@ -45,7 +45,7 @@ struct Request {
   // set
   std::optional<std::string> voice;
   std::optional<double> wpm;
-  std::optional<double> volume;  ///< 0..1
+  std::optional<double> volume;  ///< 0..100, as [speech] volume
   std::optional<bool> captions;
   // subscribe
   std::optional<bool> viseme;

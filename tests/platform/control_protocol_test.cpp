@@ -39,10 +39,10 @@ TEST(ControlProtocol, RequestsParseWithTheirFields) {
   EXPECT_TRUE(parsed(R"({"cmd":"stop"})").clear_queue);
   EXPECT_FALSE(parsed(R"({"cmd":"stop","clear_queue":false})").clear_queue);
 
-  Request set = parsed(R"({"cmd":"set","wpm":200,"captions":false,"volume":0.5,"voice":"kal"})");
+  Request set = parsed(R"({"cmd":"set","wpm":200,"captions":false,"volume":50,"voice":"kal"})");
   EXPECT_EQ(set.wpm, 200.0);
   EXPECT_EQ(set.captions, false);
-  EXPECT_EQ(set.volume, 0.5);
+  EXPECT_EQ(set.volume, 50.0);
   EXPECT_EQ(set.voice, "kal");
 
   EXPECT_EQ(parsed(R"({"cmd":"subscribe","viseme":true})").viseme, true);
@@ -106,8 +106,14 @@ std::vector<ErrorCase> error_cases() {
        "set: \"wpm\" must be a number, not string", true},
       {"set wpm out of range", R"({"id":1,"cmd":"set","wpm":1000})",
        "set: \"wpm\" must be between 60.0 and 400.0, not 1000.0", true},
-      {"set volume out of range", R"({"id":1,"cmd":"set","volume":-0.5})",
-       "set: \"volume\" must be between 0.0 and 1.0, not -0.5", true},
+      {"set volume below range", R"({"id":1,"cmd":"set","volume":-0.5})",
+       "set: \"volume\" must be between 0.0 and 100.0, not -0.5", true},
+      {"set volume above range", R"({"id":1,"cmd":"set","volume":101})",
+       "set: \"volume\" must be between 0.0 and 100.0, not 101.0", true},
+      {"set volume of the wrong type", R"({"id":1,"cmd":"set","volume":"loud"})",
+       "set: \"volume\" must be a number, not string", true},
+      {"set voice of the wrong type", R"({"id":1,"cmd":"set","voice":16})",
+       "set: \"voice\" must be a string, not number", true},
       {"set captions of the wrong type", R"({"id":1,"cmd":"set","captions":"off"})",
        "set: \"captions\" must be a boolean, not string", true},
       {"subscribe without viseme", R"({"id":1,"cmd":"subscribe"})", "subscribe: missing \"viseme\"",

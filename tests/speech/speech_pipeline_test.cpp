@@ -140,6 +140,27 @@ TEST(SpeechPipeline, VolumeScalesTheSamples) {
   EXPECT_FALSE(mute.audio.samples.empty());
 }
 
+// A live set (the control socket's): one call in another voice and volume, as a pipeline
+// loaded with them would say it, and the next call in the pipeline's own again.
+TEST(SpeechPipeline, VoicingOverridesVoiceAndVolumeForOneCall) {
+  const auto p = load();
+  app::SpeechOptions o;
+  o.voice = "awb";
+  o.volume = 50;
+  const auto awb_half = say(load(o), "hello there, how are you");
+  auto awb = platform::speech::FliteVoice::load("awb");
+  ASSERT_TRUE(awb.ok()) << awb.error().message;
+  core::TimingOptions t;
+  const auto live = p.speak("hello there, how are you", {}, t, {}, {&awb.value(), 50});
+  // The voice's own timing is deterministic (its noise is not: see above).
+  ASSERT_EQ(live.audio.samples.size(), awb_half.audio.samples.size());
+  EXPECT_EQ(live.voice_segments.size(), awb_half.voice_segments.size());
+  EXPECT_DOUBLE_EQ(live.track.duration(), awb_half.track.duration());
+  const auto own = say(p, "hello there, how are you");
+  EXPECT_NE(own.audio.samples.size(), live.audio.samples.size());
+  EXPECT_DOUBLE_EQ(own.track.duration(), say(load(), "hello there, how are you").track.duration());
+}
+
 TEST(SpeechPipeline, PiecesComeWithTheTrackAndMakeTheAudio) {
   const auto p = load();
   std::vector<std::int16_t> got;
