@@ -17,6 +17,7 @@ add_executable(talkface
   kiosk.cpp
   kiosk_backend_headless.cpp
   kiosk_backend_kms.cpp
+  kiosk_motion.cpp
   kiosk_voice.cpp
   main.cpp
   text_input.cpp

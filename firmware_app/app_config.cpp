@@ -199,6 +199,8 @@ std::string apply(AppConfig& c, std::string_view section, std::string_view key,
       return parse_double(v, 0.5, 60, c.blink_min_s) ? "" : "must be a number from 0.5 to 60";
     if (key == "blink_max_s")
       return parse_double(v, 0.5, 60, c.blink_max_s) ? "" : "must be a number from 0.5 to 60";
+    if (key == "motion")
+      return parse_double(v, 0, 1, c.motion) ? "" : "must be a number from 0 to 1";
   } else {
     return "unknown section [" + std::string(section) + "]";
   }

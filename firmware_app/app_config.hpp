@@ -74,6 +74,7 @@ struct AppConfig {
   bool blink = true;
   double blink_min_s = 2.0;
   double blink_max_s = 6.0;
+  double motion = 0.3;  ///< head motion and breathing, 0..1 (docs/motion.md)
 };
 
 /// Parses config text over `base` (defaults, or an earlier file). `name` labels errors.

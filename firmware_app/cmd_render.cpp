@@ -28,6 +28,7 @@
 #include "io/stop_signal_guard.hpp"
 #include "render/frame_source.hpp"
 #include "speech/wav_writer.hpp"
+#include "talkface/core/text/head_motion.hpp"
 #include "talkface/core/warp/fold_check.hpp"
 #include "talkface/core/warp/frame_sampler.hpp"
 #include "text_input.hpp"
@@ -51,6 +52,8 @@ struct RenderArgs {
   std::string fit = "fit";
   int sheet_tiles = 24;
   std::string coarticulation = "on";
+  float motion = 0.3f;     // head motion and breathing, 0..1 (docs/motion.md)
+  std::uint32_t seed = 1;  // of the head motion: fixed, so a render is reproducible
 };
 
 /// Frames of a track of `duration` seconds at `fps`: ceil(duration * fps), at least 1. The
@@ -149,6 +152,12 @@ int cmd_render(int argc, char** argv) {
   app.add_option("--coarticulation", a.coarticulation,
                  "on: dominance functions over up to 4 keys; off: the paper's pairwise blend")
       ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
+  app.add_option("--motion", a.motion,
+                 "Head motion and breathing, 0 (only lips and blinks) to 1 (lively)")
+      ->check(CLI::Range(0.0f, 1.0f))
+      ->capture_default_str();
+  app.add_option("--seed", a.seed, "Seed of the head motion (the same seed, the same motion)")
       ->capture_default_str();
   try {
     app.parse(argc, argv);
@@ -254,6 +263,8 @@ int cmd_render(int argc, char** argv) {
   core::FrameSampler sampler(rf.bank);
   core::FrameDescription desc;
   const core::Coarticulation coarticulation = *core::parse_coarticulation(a.coarticulation);
+  core::HeadMotion motion({a.motion, a.seed, rf.mesh.head_height});
+  motion.speak(track, 0.0);
   std::size_t next_tile = 0;
   for (int i = 0; i < frames; ++i) {
     if (platform::StopSignalGuard::stop_requested()) {
@@ -269,6 +280,7 @@ int cmd_render(int argc, char** argv) {
                    progress ? "\n" : "", i, tile_label(t, s, core::Coarticulation::On).c_str());
       return kExitFailure;
     }
+    desc.head = core::head_transform(motion.pose(t), rf.mesh.head_pivot);
     if (auto st = src.render(desc, frame); !st) {
       std::fprintf(stderr, "%stalkface render: frame %d: %s\n", progress ? "\n" : "", i,
                    st.error().message.c_str());

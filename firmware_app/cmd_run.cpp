@@ -24,6 +24,7 @@
 #include "io/stop_signal_guard.hpp"
 #include "kiosk.hpp"
 #include "kiosk_backend.hpp"
+#include "kiosk_motion.hpp"
 #include "kiosk_voice.hpp"
 
 #include <CLI/CLI.hpp>
@@ -36,6 +37,8 @@ struct RunArgs {
   std::string display, kms_api, input, layout, gpio_chip, gpio_line, face, data_dir, audio_device;
   double wpm = 0;
   std::string coarticulation;                 ///< empty: the config's
+  double motion = -1;                         ///< < 0: the config's
+  std::int64_t seed = -1;                     ///< < 0: 1 headless, new at each start on KMS
   std::string speech, voice, pronunciations;  ///< empty: the config's
   std::string script;
   BackendArgs backend;
@@ -82,6 +85,7 @@ core::Result<AppConfig> load_config(const RunArgs& a) {
   if (!a.audio_device.empty()) c.audio_device = a.audio_device;
   if (a.wpm > 0) c.wpm = a.wpm;
   if (!a.coarticulation.empty()) c.coarticulation = *core::parse_coarticulation(a.coarticulation);
+  if (a.motion >= 0) c.motion = a.motion;
   if (!a.speech.empty()) c.speech.engine = *parse_speech_engine(a.speech);
   if (!a.voice.empty()) c.speech.voice = a.voice;
   if (!a.pronunciations.empty()) c.speech.pronunciations = a.pronunciations;
@@ -102,6 +106,8 @@ int run_loop(Kiosk& k, const RunArgs& a, DisplayBackend which) {
       a.stats_every > 0 ? std::max(1L, std::lround(a.stats_every * backend->fps())) : 0;
   core::FrameSampler sampler(k.face.face.bank);
   core::FrameDescription desc;
+  KioskMotion motion(k.config.motion, motion_seed(a.seed, which == DisplayBackend::Kms),
+                     k.face.face.mesh);
   const auto rest_key = std::uint16_t(k.face.key_of_viseme[std::size_t(core::Viseme::CM)]);
   RunCounts counts;
   RunOutcome drawn;
@@ -117,6 +123,7 @@ int run_loop(Kiosk& k, const RunArgs& a, DisplayBackend which) {
       ++counts.refused;  // counted, not logged per frame; the face is drawn at rest instead
       (void)sampler.describe(core::FrameState{rest_key, rest_key, 0}, desc);
     }
+    desc.head = motion.frame(*k.state, ft.clock_s);
     const bool caption_changed = backend->caption().paint(caption_of(f));
     if ((drawn = backend->draw(desc, caption_changed, f, ft))) return false;
     ++counts.frames;
@@ -164,6 +171,12 @@ int cmd_run(int argc, char** argv) {
   app.add_option("--coarticulation", a.coarticulation,
                  "on: dominance functions over up to 4 keys; off: the paper's pairwise blend")
       ->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--motion", a.motion,
+                 "Head motion and breathing, 0 (only lips and blinks) to 1 (lively); default 0.3")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--seed", a.seed,
+                 "Seed of the head motion (default: 1 headless, new at each start on KMS)")
+      ->check(CLI::Range(std::int64_t(0), std::int64_t(0xffffffff)));
   app.add_option("--speech", a.speech, "Speech engine: flite (the voice) or none (silent)")
       ->check(CLI::IsMember({"flite", "none"}));
   app.add_option("--voice", a.voice, "Flite voice: slt, awb, rms, kal16 or a .flitevox file");

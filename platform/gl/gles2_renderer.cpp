@@ -21,7 +21,10 @@ attribute vec2 a_rest;
 attribute vec2 a_d0;
 attribute vec2 a_d1;
 attribute vec2 a_d2;
+attribute float a_head;
 uniform vec4 u_xform;
+uniform vec4 u_head_m;
+uniform vec2 u_head_b;
 uniform vec2 u_uv_scale;
 uniform vec3 u_move;
 varying vec2 v_uv;
@@ -31,6 +34,9 @@ void main() {
 #else
   vec2 p = a_rest + u_move.x * a_d0 + u_move.y * a_d1 + u_move.z * a_d2;
 #endif
+  // The head transform T(p) = M p + b (b in Q12.4), by the node's head weight (head_rig.hpp);
+  // the identity leaves p exactly as it is.
+  p += a_head * (vec2(dot(u_head_m.xy, p), dot(u_head_m.zw, p)) + u_head_b - p);
   v_uv = a_rest * u_uv_scale;
   gl_Position = vec4(p * u_xform.xy + u_xform.zw, 0.0, 1.0);
 }
@@ -47,7 +53,7 @@ void main() {
 }
 )";
 
-enum Attribute : GLuint { kRest = 0, kD0 = 1, kD1 = 2, kD2 = 3 };
+enum Attribute : GLuint { kRest = 0, kD0 = 1, kD1 = 2, kD2 = 3, kHead = 4 };
 
 core::Error gl_failure(const std::string& step, const std::string& errors) {
   return core::Error{"talkface::platform::gl::Gles2Renderer::create: " + step + ": " + errors};
@@ -126,6 +132,10 @@ core::Result<Gles2Renderer> Gles2Renderer::create(const core::FaceModel& face,
     return b;
   };
   r.rest_ = upload(GL_ARRAY_BUFFER, bank.rest().data(), bank.rest().size_bytes(), GL_STATIC_DRAW);
+  // Each node's head weight (0 for every node when the mesh has no head rig).
+  std::vector<float> head(std::size_t(r.node_count_), 0.0f);
+  if (mesh.has_head_rig()) head = mesh.head_weights;
+  r.head_ = upload(GL_ARRAY_BUFFER, head.data(), head.size() * sizeof(float), GL_STATIC_DRAW);
   r.indices_ = upload(GL_ELEMENT_ARRAY_BUFFER, mesh.triangles.data(), mesh.triangles.size() * 6,
                       GL_STATIC_DRAW);
   if (options.path == VertexPath::Static) {
@@ -143,8 +153,8 @@ core::Result<Gles2Renderer> Gles2Renderer::create(const core::FaceModel& face,
 
   const std::string vs =
       std::string(options.path == VertexPath::Streamed ? "#define STREAMED\n" : "") + kVertexShader;
-  auto program =
-      link_program("Gles2Renderer", vs, kFragmentShader, {"a_rest", "a_d0", "a_d1", "a_d2"});
+  auto program = link_program("Gles2Renderer", vs, kFragmentShader,
+                              {"a_rest", "a_d0", "a_d1", "a_d2", "a_head"});
   if (!program)
     return core::Error{"talkface::platform::gl::Gles2Renderer::create: " + program.error().message};
   r.program_ = std::move(program.value());
@@ -153,6 +163,8 @@ core::Result<Gles2Renderer> Gles2Renderer::create(const core::FaceModel& face,
   r.u_move_ = glGetUniformLocation(r.program_.get(), "u_move");
   r.u_weight_ = glGetUniformLocation(r.program_.get(), "u_weight");
   r.u_texture_ = glGetUniformLocation(r.program_.get(), "u_texture");
+  r.u_head_m_ = glGetUniformLocation(r.program_.get(), "u_head_m");
+  r.u_head_b_ = glGetUniformLocation(r.program_.get(), "u_head_b");
   if (auto e = take_gl_errors(); !e.empty()) return gl_failure("program", e);
 
   // One pass per frame: measured per pair now, chosen per frame in draw().
@@ -178,6 +190,7 @@ core::Result<Gles2Renderer> Gles2Renderer::create(const core::FaceModel& face,
 
 bool Gles2Renderer::draws_in_one_pass(const core::FrameDescription& d) const {
   if (!one_pass_ || d.pass_count < 2 || d.pass_count > core::kMaxBlendKeys) return false;
+  if (!d.head.identity()) return false;  // the one-pass shaders have no head term yet
   for (int k = 0; k < d.pass_count; ++k) {
     const core::PassDescription& pass = d.passes[std::size_t(k)];
     // Every pass moves towards every other key of the frame, as FrameSampler::describe gives.
@@ -218,6 +231,11 @@ void Gles2Renderer::draw(const core::FrameDescription& d, int x, int y, int widt
   glUseProgram(program_.get());
   set_transform(width, height);
   glUniform1i(u_texture_, 0);
+  glUniform4f(u_head_m_, d.head.m00, d.head.m01, d.head.m10, d.head.m11);
+  glUniform2f(u_head_b_, d.head.bx * float(core::kQ4One), d.head.by * float(core::kQ4One));
+  glBindBuffer(GL_ARRAY_BUFFER, head_.get());
+  glVertexAttribPointer(kHead, 1, GL_FLOAT, GL_FALSE, 0, nullptr);
+  glEnableVertexAttribArray(kHead);
   glActiveTexture(GL_TEXTURE0);
   glBindBuffer(GL_ARRAY_BUFFER, rest_.get());
   glVertexAttribPointer(kRest, 2, GL_SHORT, GL_FALSE, 0, nullptr);
@@ -282,7 +300,7 @@ void Gles2Renderer::draw(const core::FrameDescription& d, int x, int y, int widt
   }
   glDisable(GL_BLEND);
   glDisable(GL_SCISSOR_TEST);
-  for (GLuint a = kRest; a <= kD2; ++a) glDisableVertexAttribArray(a);
+  for (GLuint a = kRest; a <= kHead; ++a) glDisableVertexAttribArray(a);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
   glBindTexture(GL_TEXTURE_2D, 0);

@@ -111,6 +111,7 @@ class Gles2Renderer {
   Buffer rest_;     ///< node rest positions, GL_SHORT Q12.4
   Buffer indices_;  ///< triangles, GL_UNSIGNED_SHORT
   Buffer maps_;     ///< static path: the bank's blocks, in pair_index order
+  Buffer head_;     ///< each node's head weight, GL_FLOAT (core::FaceMesh::head_weights)
   /// Streamed path: positions of pass k in buffer k, so that writing pass 2 never waits for
   /// the GPU to finish reading pass 1's buffer.
   std::array<Buffer, core::kMaxBlendKeys> streamed_;
@@ -121,6 +122,8 @@ class Gles2Renderer {
   GLint u_move_ = -1;
   GLint u_weight_ = -1;
   GLint u_texture_ = -1;
+  GLint u_head_m_ = -1;  ///< the head transform's M (row-major)
+  GLint u_head_b_ = -1;  ///< ... and b, Q12.4
 
   // Streamed path: positions computed by the core's sampler into a geometry sized once.
   std::optional<core::FrameSampler> sampler_;

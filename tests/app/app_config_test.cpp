@@ -43,6 +43,7 @@ size_px = 48
 blink = off
 blink_min_s = 3
 blink_max_s = 8
+motion = 0.7
 )";
   auto r = parse_config(text, "kiosk.conf");
   ASSERT_TRUE(r) << r.error().message;
@@ -76,6 +77,7 @@ blink_max_s = 8
   EXPECT_EQ(c.font_px, 48);
   EXPECT_FALSE(c.blink);
   EXPECT_DOUBLE_EQ(c.blink_max_s, 8);
+  EXPECT_DOUBLE_EQ(c.motion, 0.7);
 }
 
 TEST(AppConfigTest, EmptyTextKeepsDefaults) {
@@ -88,6 +90,7 @@ TEST(AppConfigTest, EmptyTextKeepsDefaults) {
   EXPECT_EQ(r.value().coarticulation, core::Coarticulation::On);
   EXPECT_EQ(r.value().debounce_ms, 20);
   EXPECT_EQ(r.value().long_press_ms, 800);
+  EXPECT_DOUBLE_EQ(r.value().motion, 0.3);
 }
 
 struct BadCase {
@@ -109,6 +112,7 @@ const BadCase kBad[] = {
     {"[gpio]\nshort_press = dance\n", "must be say-or-repeat, say, repeat, clear or none"},
     {"[input]\nsources = hid,mouse\n", "unknown input 'mouse'"},
     {"[idle]\nblink_min_s = 9\nblink_max_s = 3\n", "blink_min_s is above blink_max_s"},
+    {"[idle]\nmotion = 2\n", "[idle] motion = '2': must be a number from 0 to 1"},
     {"[display]\nkms_api = atomc\n", "bad.conf: [display] kms_api = 'atomc': must be auto, atomic or legacy"},
     {"[display]\nkms_api = Atomic\n", "kms_api = 'Atomic': must be auto, atomic or legacy"},
     {"[display\nbackend = kms\n", "bad.conf:1: not a section"},

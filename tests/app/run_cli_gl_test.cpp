@@ -60,7 +60,7 @@ TEST(RunCliGlTest, ScriptedKioskShowsCaptionMouthAndEndsAtRest) {
   const fs::path out = dir / "run.y4m", err = dir / "run.err";
   const std::string args = "run --display headless --config '" + (dir / "kiosk.conf").string() + "' --data-dir '" +
                            TALKFACE_BUILD_ASSETS_DIR + "' --script '" + (dir / "hello.script").string() + "' --out '" +
-                           out.string() + "' --size 320x240 --fps 15";
+                           out.string() + "' --size 320x240 --fps 15 --motion 0";  // rest frames compared: a still head
   ASSERT_EQ(run(args, err), 0) << slurp(err);
   const std::string log = slurp(err);
   EXPECT_NE(log.find("3 utterances said, 0 dropped"), std::string::npos) << log;

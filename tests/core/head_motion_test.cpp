@@ -109,8 +109,12 @@ TEST(HeadMotion, ItSettlesAfterTheUtterance) {
     EXPECT_EQ(speaking.pose(t).dy, idle.pose(t).dy);
     EXPECT_EQ(speaking.pose(t).roll, idle.pose(t).roll);
   }
-  speaking.quiet();
-  EXPECT_TRUE(speaking.gestures().empty());
+  // Cut short at 0.5 s: no gesture after it, and the settling starts there.
+  HeadMotion cut({1.0f, 3, 300});
+  cut.speak(hand_track(), 0.0);
+  cut.quiet(0.5);
+  for (const HeadGesture& g : cut.gestures()) EXPECT_LE(g.time, 0.5);
+  EXPECT_EQ(cut.pose(2.0).dy, idle.pose(2.0).dy);
 }
 
 }  // namespace

@@ -93,6 +93,23 @@ TEST_P(GlVsCpu, FramesAgreeWithTheReference) {
     ASSERT_TRUE(gpu.value()->render(d, g).ok());
     ASSERT_TRUE(cpu.value()->render(d, c).ok());
     EXPECT_GE(talkface::test::psnr(g, c), 40.0) << "three keys";
+    // The head transform at its extremes (head_rig.hpp): the vertex shader's head term and the
+    // CPU reference's apply_head agree as the plain frames do.
+    if (rf.mesh.has_head_rig()) {
+      const float shift = 0.015f * rf.mesh.head_height;
+      for (const core::HeadPose pose : {core::HeadPose{0.0349f, shift, 0, 0.01f}, core::HeadPose{-0.0349f, 0, -shift, -0.01f}}) {
+        ASSERT_TRUE(sampler.describe(core::FrameState{std::uint16_t(rf.face.find_key(fc.transitions[0].a)),
+                                                      std::uint16_t(rf.face.find_key(fc.transitions[0].b)), 16384},
+                                     d));
+        d.head = core::head_transform(pose, rf.mesh.head_pivot);
+        ASSERT_TRUE(gpu.value()->render(d, g).ok());
+        ASSERT_TRUE(cpu.value()->render(d, c).ok());
+        const double p = talkface::test::psnr(g, c);
+        EXPECT_GE(p, 40.0) << "head roll " << pose.roll;
+        std::printf("[ figures  ] %s: head at an extreme (roll %+.1f deg), GPU/CPU PSNR %.2f dB\n", fc.name,
+                    double(pose.roll) * 180.0 / M_PI, p);
+      }
+    }
     std::printf("[ figures  ] %s %s: worst GPU/CPU PSNR %.2f dB at %s\n", fc.name,
                 path == talkface::platform::gl::VertexPath::Static ? "static" : "streamed", worst, worst_at.c_str());
   }

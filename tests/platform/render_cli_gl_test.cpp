@@ -93,7 +93,7 @@ TEST_P(RenderSentence, FramesParseMouthMovesThenRests) {
   const fs::path out = scratch() / ("s_" + std::to_string(c.w) + ".y4m");
   const fs::path sheet = scratch() / ("s_" + std::to_string(c.w) + ".png");
   ASSERT_EQ(run("render " + common("--out '" + out.string() + "' --size " + std::to_string(c.w) + "x" +
-                                   std::to_string(c.h) + " --fps " + std::to_string(c.fps) + " --contact-sheet '" +
+                                   std::to_string(c.h) + " --fps " + std::to_string(c.fps) + " --motion 0 --contact-sheet '" +
                                    sheet.string() + "'")),
             0);
   auto v = video::read_y4m(out.string());
@@ -128,7 +128,8 @@ TEST_P(RenderSentence, FramesParseMouthMovesThenRests) {
   for (int i = frames / 5; i < frames * 4 / 5; ++i, ++total)
     moving += luma_diff(v.value().frames[std::size_t(i)], v.value().frames[std::size_t(i + 1)], c.w, rx0, ry0, rx1, ry1) > 0.5 ? 1 : 0;
   EXPECT_GT(moving, total * 2 / 3) << moving << " of " << total << " frame pairs moved";
-  // At the end the face is at rest: the last two frames are equal in the mouth region.
+  // At the end the face is at rest: the last two frames are equal in the mouth region (the head
+  // still too: --motion 0).
   EXPECT_EQ(luma_diff(v.value().frames[std::size_t(frames - 2)], v.value().frames[std::size_t(frames - 1)], c.w, rx0,
                       ry0, rx1, ry1),
             0.0);

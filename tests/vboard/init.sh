@@ -117,6 +117,7 @@ chip = vboard-gpio
 line = button
 [idle]
 blink = false
+motion = 0
 EOF
 export TALKFACE_DATA_DIR=/talkface/data TALKFACE_FACE_DIR=/talkface/face
 export XKB_CONFIG_ROOT=/usr/share/X11/xkb

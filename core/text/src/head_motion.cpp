@@ -74,9 +74,9 @@ float HeadMotion::envelope(double t) const {
   return float(smootherstep(std::min(up, down)));
 }
 
-void HeadMotion::quiet() {
-  gestures_.clear();
-  speech_start_ = 1e300;
+void HeadMotion::quiet(double now) {
+  std::erase_if(gestures_, [now](const HeadGesture& g) { return g.time > now; });
+  speech_end_ = std::min(speech_end_, now);
 }
 
 void HeadMotion::speak(const Track& track, double start) {

@@ -47,8 +47,9 @@ class HeadMotion {
   /// The utterance now said: `track`, begun at `start` on the caller's clock. Replaces the
   /// gestures of the one before (whose settling then ends where this begins).
   void speak(const Track& track, double start);
-  /// No utterance: the head settles from the last one's end and idles.
-  void quiet();
+  /// No utterance from `now` on (it ended, or was cut short): the gestures after now are
+  /// dropped and the head settles from now (or from the utterance's end, if earlier).
+  void quiet(double now);
 
   /// The pose at time t (seconds on the caller's clock).
   HeadPose pose(double t) const;
