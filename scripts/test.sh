@@ -11,7 +11,8 @@
 #     sanitize   the debug-asan preset (ASan + UBSan, LeakSanitizer on), the same CTest cases
 #     fuzz       each libFuzzer target for TALKFACE_FUZZ_SECONDS (default 20) on its seeds
 #     arm64      cross build, every test under qemu-aarch64, the .deb and lintian
-#     vboard     the virtual boards: x86-64 (native build) and aarch64 (arm64 build) in qemu
+#     vboard     the virtual boards: x86-64 (native build), aarch64 (arm64 build), and the .deb
+#                on a systemd Debian 12 root (x86-64), in qemu
 #   bash scripts/test.sh native soak   # just these stages (quick local runs)
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -74,6 +75,8 @@ arm64() {
 vboard() {
   bash tests/vboard/install.sh aarch64
   release
+  # vboard_systemd_x86_64 installs the package as shipped: the pkg preset's .deb in build/pkg.
+  cmake --preset pkg >/dev/null && cmake --build --preset pkg && cpack --preset pkg
   TALKFACE_HOST_TOOLS_DIR=build/release/tools bash scripts/cross-build.sh arm64
   ctest --test-dir build/release -L vboard --output-on-failure
   ctest --test-dir build/arm64 -L vboard --output-on-failure

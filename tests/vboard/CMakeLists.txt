@@ -17,3 +17,5 @@ if(CMAKE_CROSSCOMPILING AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM6
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run.sh aarch64 ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/aarch64)
   set_tests_properties(vboard_aarch64 PROPERTIES LABELS vboard TIMEOUT 2400 RUN_SERIAL TRUE)
 endif()
+# The packaged unit on a Debian root with systemd as PID 1 (x86-64 builds only): systemd/.
+add_subdirectory(systemd)

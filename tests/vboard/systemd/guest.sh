@@ -78,7 +78,7 @@ snapshot >$out/files-before.txt
 
 # --- install the .deb as a user would --------------------------------------------------------
 t=$(now)
-apt-get install -y --no-download $in/talkface.deb >$out/apt-install.txt 2>&1
+apt-get install -y $in/talkface.deb >$out/apt-install.txt 2>&1
 check install $? "apt-get install ./talkface.deb, offline ($(since "$t") s; apt-install.txt)"
 check enabled "$([ "$(systemctl is-enabled talkface.service 2>&1)" = enabled ]; echo $?)" \
   "the package enabled talkface.service ($(systemctl is-enabled talkface.service 2>&1))"

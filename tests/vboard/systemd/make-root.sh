@@ -87,6 +87,9 @@ note "talkface's dependencies installed: $deps($((SECONDS - t0)) s)"
 mkdir -p "$root/lib/modules" && cp -a "/lib/modules/$kver" "$root/lib/modules/"
 cp "/boot/config-$kver" "$root/boot/"
 chroot "$root" depmod "$kver"
+# Only what mounts / on this board (MODULES=most takes minutes and gives a 36 MB initrd).
+echo MODULES=list >"$root/etc/initramfs-tools/conf.d/vboard"
+printf '%s\n' virtio_pci virtio_blk crc32c_generic ext4 >>"$root/etc/initramfs-tools/modules"
 chroot "$root" mkinitramfs -o "/boot/initrd.img-$kver" "$kver" >"$dir/initrd.log" 2>&1 ||
   { tail -n 20 "$dir/initrd.log" >&2; fail "mkinitramfs failed (log: $dir/initrd.log)"; }
 mv "$root/boot/initrd.img-$kver" "$dir/initrd.img"
@@ -119,7 +122,7 @@ chroot "$root" systemctl enable vboard.service >/dev/null 2>&1
 chroot "$root" systemctl mask apt-daily.timer apt-daily-upgrade.timer systemd-timesyncd.service >/dev/null 2>&1 || true
 
 size=$(( $(du -sm "$root" | cut -f1) * 5 / 4 + 512 ))
-mkfs.ext4 -q -F -L vboard-root -d "$root" "$dir/root.img" "${size}M" || fail "mkfs.ext4 -d $root failed"
+mkfs.ext4 -q -F -L vboard-root -d "$root" "$dir/root.img" "${size}M" >&2 || fail "mkfs.ext4 -d $root failed"
 rm -rf "$root"
 touch "$dir/done"
 note "root made in $((SECONDS - t0)) s: $dir/root.img (${size} MB)"

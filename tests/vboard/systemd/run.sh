@@ -56,7 +56,7 @@ fi
 step "vkms.ko ready"
 
 cache=${VBOARD_DEB_CACHE:-/var/cache/talkface-vboard}/systemd-root
-rootdir=$(bash "$here/make-root.sh" "$cache" "$kver" "$depends") || fail "no Debian root (see above)"
+rootdir=$(bash "$here/make-root.sh" "$cache" "$kver" "$depends" | tail -n 1) || fail "no Debian root (see above)"
 step "root ready: $rootdir"
 
 # The run's disk: a tar archive of guest.sh, its settings, the .deb and vkms.ko, which the guest
@@ -86,17 +86,13 @@ qpid=$!
 while kill -0 $qpid 2>/dev/null && ! grep -aq 'vboard: debian .* up ' "$con" 2>/dev/null; do sleep 0.2; done
 grep -aq 'vboard: debian .* up ' "$con" &&
   step "boot to systemd's multi-user.target and guest.sh: $(awk -v a="$boot0" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }') s host wall time"
-set +e
-wait $qpid
-qrc=$?
-set -e
-grep -a '^vboard:' "$con" | tr -d '\r' || true
+qrc=0
+wait $qpid || qrc=$?
+# The guest's lines come through the journal to the console, after its prefix.
+grep -ao 'vboard: .*' "$con" | tr -d '\r' || true
 step "qemu exited ($qrc)"
-[ $qrc -eq 124 ] && fail "qemu timed out after ${VBOARD_TIMEOUT:-1500} s (console: $con)"
-grep -aq 'vboard: done rc=' "$con" || {
-  tail -n 40 "$con" >&2
-  fail "the board did not finish its script (console: $con)"
-}
+[ $qrc -ne 124 ] || fail "qemu timed out after ${VBOARD_TIMEOUT:-1500} s (console: $con)"
+grep -aq 'vboard: done rc=' "$con" || { tail -n 40 "$con" >&2; fail "the board did not finish its script (console: $con)"; }
 tar -xf "$work/disk.img" -C "$work/results" || fail "no results archive on the board's disk"
 python3 "$here/check_board.py" "$work/results" || fail "checks failed (results: $work/results, console: $con)"
 step "PASS"
