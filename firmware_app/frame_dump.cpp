@@ -18,12 +18,15 @@ core::Result<FrameDump> FrameDump::open(const std::string& dir, int every) {
   d.every_ = std::max(1, every);
   d.tsv_.reset(std::fopen((dir + "/frames.tsv").c_str(), "w"));
   if (!d.tsv_) return core::Error{"--dump-frames " + dir + "/frames.tsv: cannot create"};
-  std::fprintf(d.tsv_.get(), "frame\tt_s\tmode\tviseme_a\tviseme_b\tc\ttyped\tspoken\n");
+  std::fprintf(d.tsv_.get(),
+               "frame\tt_s\tmode\tviseme_a\tviseme_b\tc\ttyped\tspoken\ttrack_s\tlast_flip_s\n");
   std::fflush(d.tsv_.get());
   return d;
 }
 
-void FrameDump::frame(std::uint64_t index, double t_s, const KioskFrame& f, int width, int height) {
+void FrameDump::frame(const platform::display::FrameTiming& t, const KioskFrame& f) {
+  const std::uint64_t index = t.index;
+  const int width = t.width, height = t.height;
   if (index % std::uint64_t(every_) != 0) return;
   platform::gl::read_bound_framebuffer(width, height, image_);  // the back buffer, top row first
   // Binary PPM, not PNG: no deflate on the frame path, which under qemu's TCG costs a large
@@ -48,12 +51,16 @@ void FrameDump::frame(std::uint64_t index, double t_s, const KioskFrame& f, int 
     return;
   }
   ++written_;
-  std::fprintf(tsv_.get(), "%llu\t%.4f\t%s\t%s\t%s\t%.3f\t%.*s\t%.*s\n",
-               static_cast<unsigned long long>(index), t_s, mode_name(f.mode),
+  // Not speaking: no track time ("-"); before the first flip: none either.
+  char track[24] = "-", flip[24] = "-";
+  if (f.mode == KioskMode::Speaking) std::snprintf(track, sizeof track, "%.4f", f.track_s);
+  if (t.last_flip_ns > 0) std::snprintf(flip, sizeof flip, "%.4f", double(t.last_flip_ns) * 1e-9);
+  std::fprintf(tsv_.get(), "%llu\t%.4f\t%s\t%s\t%s\t%.3f\t%.*s\t%.*s\t%s\t%s\n",
+               static_cast<unsigned long long>(index), t.clock_s, mode_name(f.mode),
                std::string(core::viseme_name(f.sample.keys[0].viseme)).c_str(),
                std::string(core::viseme_name(second_key(f.sample).viseme)).c_str(),
                double(second_key(f.sample).weight), int(f.typed.size()), f.typed.data(),
-               int(f.spoken.size()), f.spoken.data());
+               int(f.spoken.size()), f.spoken.data(), track, flip);
   std::fflush(tsv_.get());
 }
 

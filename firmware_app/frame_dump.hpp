@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "display/frame_timing.hpp"
 #include "kiosk_state.hpp"
 #include "talkface/core/image.hpp"
 #include "talkface/core/result.hpp"
@@ -22,9 +23,11 @@ class FrameDump {
   static core::Result<FrameDump> open(const std::string& dir, int every);
 
   /// Called with the frame's GL context current and the frame drawn into framebuffer 0, before
-  /// the swap. `t_s` is the frame's clock (CLOCK_MONOTONIC seconds, the predicted flip).
-  /// Failures are counted, not logged per frame.
-  void frame(std::uint64_t index, double t_s, const KioskFrame& f, int width, int height);
+  /// the swap. The line has the frame's clock (`t.clock_s`: CLOCK_MONOTONIC seconds, the
+  /// predicted flip), the track time sampled for it, and the last completed flip (so the next
+  /// frame's line says when this one really flipped): the board's lip-sync check compares them
+  /// with the sound it recorded (tests/vboard/check_sync.py). Failures are counted, not logged.
+  void frame(const platform::display::FrameTiming& t, const KioskFrame& f);
 
   /// Frames written and frames that failed to be written.
   std::uint64_t written() const { return written_; }

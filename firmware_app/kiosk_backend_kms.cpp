@@ -40,7 +40,7 @@ class KmsBackend final : public KioskBackend {
     renderer_.draw(face, t.width, t.height);
     if (caption_changed) overlay_.upload(caption_.image());
     if (!caption_.empty()) overlay_.draw(0, caption_.top(), t.width, t.height);
-    if (dump_) dump_->frame(t.index, t.clock_s, f, t.width, t.height);
+    if (dump_) dump_->frame(t, f);
     return std::nullopt;
   }
 
@@ -102,6 +102,7 @@ RunOutcome open_kms_backend(const AppConfig& config, const BackendArgs& args,
   if (!d) return RunError{kExitDisplay, d.error()};
   platform::gl::RendererOptions ro;
   ro.fit = config.fit;
+  ro.passes = config.passes;
   auto renderer = platform::gl::Gles2Renderer::create(face.face, face.mesh, face.bank, ro);
   if (!renderer) return RunError{kExitDisplay, renderer.error()};
   auto overlay = platform::gl::OverlayRenderer::create();

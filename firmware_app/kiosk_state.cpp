@@ -188,7 +188,8 @@ KioskFrame KioskState::frame(double now) {
   f.cursor_on = std::fmod(now - last_key_time_, 1.0) < 0.5;  // solid while typing, then blinks
   if (typed_.empty()) f.cursor_on = false;                   // waiting: the sent text, no cursor
   if (speaking_) {
-    f.sample = track_.sample(now - speech_start_, opt_.coarticulation);
+    f.track_s = now - speech_start_;
+    f.sample = track_.sample(f.track_s, opt_.coarticulation);
     last_sample_ = f.sample;
     f.spoken = speaking_text_;
     next_blink_ = -1;  // blink again some time after speech ends

@@ -34,6 +34,7 @@ struct KioskFrame {
   bool cursor_on = false;    ///< the cursor's blink phase
   std::string_view notice;   ///< a short message (dropped utterance, text limit), or empty
   std::size_t queued = 0;    ///< utterances waiting
+  double track_s = -1;       ///< where the track was sampled, s into the utterance (Speaking)
 };
 
 /// The second key of a frame's blend (the first again when it has one): with `off` the
