@@ -171,6 +171,16 @@ def main():
     caption_seen(mark("type again"), mark("idle-after-again"), "again, after the re-plug")
     mouth_moved_and_rested(mark("type again"), mark("idle-after-again"), mark("end-again"), "again, after the re-plug", 2)
 
+    # Issue 16: the question typed on the keyboard reached the agent on the control socket (a
+    # typed event), and its answer, said through the socket, moved the face.
+    agent = (res / "agent.log").read_text(errors="replace") if (res / "agent.log").exists() else ""
+    check('"typed"' in agent and "answered, rc 0" in agent, "the agent got the typed question and its say was taken")
+    answer = [f for f in between(mark("type question"), mark("idle-after-answer")) if f[2] == "speaking"
+              and tsv[frames.index(f)].split("\t")[7] == (res / "agent-answer").read_text().strip()]
+    check(len(answer) >= 1, f"the agent's answer was said ({len(answer)} frames)")
+    if answer:
+        mouth_moved_and_rested(answer[0][0], answer[-1][0], mark("type sync"), "the agent's answer", 1)
+
     # The text typed after the re-plug is not the first text: the caption bands differ.
     def caption_at_typing_end(t0, t1):
         seg = [f for f in between(t0, t1) if f[2] == "speaking"]

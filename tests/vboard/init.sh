@@ -23,6 +23,15 @@ out=/tmp/out
 # After the re-plug a longer text: under TCG the board draws about one frame a second, and
 # "hello" is said in well under a second; four words give several frames mid-speech.
 VBOARD_AGAIN="how are you today"
+# Issue 16's loop: typed on the keyboard, sent to an agent on the control socket, its answer said.
+# The answer is long (about 6 s): under TCG frames come about a second apart.
+VBOARD_QUESTION="what is your name"
+VBOARD_ANSWER="my name is talkface and I answer the questions you type on the keyboard"
+# Lip sync (check_sync.py): one chunk (at most 12 words, one sentence), about 5 s at 120 wpm.
+VBOARD_SYNC="one two three four five six seven eight nine ten"
+# The sound card goes away mid-speech: long enough (about 9 s) to unbind and bind it within.
+# talkface retries the card 0.25, 0.75, 1.75, 3.75 and 7.75 s after it went: about 14 s of text.
+VBOARD_LOSS="the sound card goes away while the face keeps on talking and then it comes back again so that the next thing the face says is heard on it as before without a restart"
 mkdir -p $out
 t0=$(cut -d' ' -f1 /proc/uptime)
 log() { echo "vboard: $*"; }
@@ -51,7 +60,7 @@ where_stuck() {
 fail() { log "FAIL: $*"; echo "$*" >>$out/failures.txt; where_stuck; finish 1; }
 
 log "kernel $(uname -r) up at ${t0} s"
-for m in configfs virtio_pci virtio_blk uhid hid_generic vkms gpio-sim; do
+for m in configfs virtio_pci virtio_blk uhid hid_generic vkms gpio-sim snd-aloop; do
   modprobe $m || fail "modprobe $m failed"
 done
 mount -t configfs none /sys/kernel/config || fail "configfs mount"
@@ -133,11 +142,21 @@ n=0
 while [ ! -S /run/notify.sock ] && [ $n -lt 50 ]; do sleep 0.1; n=$((n + 1)); done
 [ -S /run/notify.sock ] || fail "notify-sink did not make /run/notify.sock: $(cat $out/notify.log)"
 echo "$VBOARD_KMS_API" >$out/kms-api
+# --- the sound: talkface plays into snd-aloop's card, loop-rec records its other end ----------
+# Opened first, at the voices' 16 kHz mono, so the loopback's playback side takes that format.
+[ -d /sys/bus/platform/drivers/snd_aloop/snd_aloop.0 ] || fail "no snd_aloop.0 platform device (snd-aloop)"
+/bin/loop-rec hw:Loopback,1,0 16000 $out/loop.raw $out/loop-times.txt 2>>$out/loop-rec.log &
+rec=$!
+n=0
+while ! grep -q '^# open' $out/loop-times.txt 2>/dev/null && [ $n -lt 50 ]; do sleep 0.1; n=$((n + 1)); done
+grep -q '^# open' $out/loop-times.txt || fail "loop-rec could not open hw:Loopback,1,0: $(cat $out/loop-rec.log)"
+log "sound: snd-aloop card $(cat /proc/asound/Loopback/id 2>/dev/null), recording hw:Loopback,1,0"
 log "kms api $VBOARD_KMS_API"
 mark "talkface-start"
 NOTIFY_SOCKET=/run/notify.sock WATCHDOG_USEC=$((VBOARD_WATCHDOG_S * 1000000)) \
   /bin/talkface run --config /tmp/talkface.conf --display kms --kms-api "$VBOARD_KMS_API" --wpm "$VBOARD_WPM" \
-  --dump-frames $out/frames --dump-every "$VBOARD_DUMP_EVERY" >$out/talkface.log 2>&1 &
+  --dump-frames $out/frames --dump-every "$VBOARD_DUMP_EVERY" --audio-device plughw:Loopback,0,0 \
+  --control /run/talkface.sock --on-enter both >$out/talkface.log 2>&1 &
 tf=$!
 
 tsv=$out/frames/frames.tsv
@@ -165,8 +184,27 @@ wait_log() {  # wait_log TEXT SECONDS
   fail "talkface never logged \"$1\" within $2 s"
 }
 
-wait_log "hid: keyboard" 60
+wait_log "hid: keyboard" 120  # a loaded build machine: talkface takes long to start
 wait_log "gpio: button" 60
+
+# --- the agent: a shell loop on `talkface events` (the initramfs has no python3) that answers
+# one question with `talkface say`. on_enter = both: every typed text is said, as before, and
+# sent to the agent as a typed event.
+agent() {
+  /bin/talkface events --control /run/talkface.sock | while read -r line; do
+    case $line in
+      *'"typed"'*"$VBOARD_QUESTION"*)
+        echo "$(cut -d' ' -f1 /proc/uptime) typed: $line" >>$out/agent.log
+        /bin/talkface say --control /run/talkface.sock "$VBOARD_ANSWER" >>$out/agent.log 2>&1
+        echo "$(cut -d' ' -f1 /proc/uptime) answered, rc $?" >>$out/agent.log ;;
+    esac
+  done
+}
+wait_log "control: listening" 60
+agent 2>>$out/agent.log &
+n=0
+while [ "$(grep -c 'control: client' $out/talkface.log)" -lt 1 ] && [ $n -lt 300 ]; do sleep 0.1; n=$((n + 1)); done
+log "agent: $(grep 'control: client' $out/talkface.log | head -n 1)"
 n=0
 while [ "$(frames)" -lt 4 ] && [ $n -lt 900 ]; do
   kill -0 $tf 2>/dev/null || fail "talkface exited early: $(tail -n 3 $out/talkface.log)"
@@ -231,6 +269,47 @@ sleep 2
 
 mark "end-again"
 
+# --- the agent answers what the visitor typed (issue 16) --------------------------------------
+mark "type question"
+kbd "type $VBOARD_QUESTION"
+kbd "enter"
+n=0
+while ! grep -q "	$VBOARD_ANSWER	" $tsv && [ $n -lt 900 ]; do sleep 0.1; n=$((n + 1)); done
+grep -q "	$VBOARD_ANSWER	" $tsv || fail "the agent's answer was never said: $(cat $out/agent.log)"
+mark "answer"
+wait_mode idle 90
+mark "idle-after-answer"
+
+# --- lip sync: a text of one chunk, typed at full speed; check_sync.py compares each frame's
+# track time with the sound loop-rec heard at its predicted flip.
+mark "type sync"
+kbd "type $VBOARD_SYNC"
+kbd "enter"
+wait_mode speaking 60
+wait_mode idle 90
+mark "idle-after-sync"
+
+# --- the sound card goes away mid-speech and comes back: snd-aloop's platform device is
+# unbound from its driver (the card and its PCMs go, as when a USB speaker is pulled) and bound
+# again. talkface must say so once each way, keep the lips going on the frame clock, and play
+# the next utterance (the long text below) on the card again.
+aloop=/sys/bus/platform/drivers/snd_aloop
+mark "type loss"
+kbd "type $VBOARD_LOSS"
+kbd "enter"
+wait_mode speaking 60
+sleep 1
+mark "unbind"
+echo snd_aloop.0 >$aloop/unbind || fail "cannot unbind snd_aloop.0"
+wait_log "went away (No such device)" 30
+sleep 4
+mark "rebind"
+echo snd_aloop.0 >$aloop/bind || fail "cannot bind snd_aloop.0 again"
+wait_log "is back" 30
+mark "card-back"
+wait_mode idle 90
+mark "idle-after-loss"
+
 # --- SIGTERM mid-speech: talkface must leave its frame loop, restore the CRTC and exit 0 -----
 # About eight seconds of speech at 120 words a minute, typed at full speed (80 ms a key): the
 # text is not checked, only that the kiosk is speaking when the signal comes.
@@ -263,6 +342,14 @@ mark "talkface-exit $rc"
 kms_state after  # the card still held open (fd 4): this is what talkface put back
 exec 4<&-
 kms_state after-close  # the kernel's lastclose (fbdev restore) on top: for information
+kill -TERM $rec
+wait $rec
+# The sync text's samples as the voice makes them (the same binary, options and voice), for
+# check_sync.py to find them in the recording.
+/bin/talkface track --wpm "$VBOARD_WPM" --audio $out/sync-ref.wav "$VBOARD_SYNC" >/dev/null 2>>$out/talkface-track.log ||
+  fail "talkface track --audio failed: $(tail -n 2 $out/talkface-track.log)"
+echo "$VBOARD_SYNC" >$out/sync-text
+echo "$VBOARD_ANSWER" >$out/agent-answer
 kbd quit
 exec 3>&-
 wait $kbd_pid

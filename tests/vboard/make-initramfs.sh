@@ -7,7 +7,8 @@
 #
 #   make-initramfs.sh OUT.cpio TRIPLE MODROOT KVER EXTRA_KO_DIR HELPERS_DIR TALKFACE DATA_DIR FACE_DIR
 #
-# HELPERS_DIR: the board's static helper programs (uhid-kbd, notify-sink), put in /usr/bin.
+# HELPERS_DIR: the board's helper programs, put in /usr/bin: uhid-kbd, notify-sink (static) and
+# loop-rec (linked against alsa-lib, whose library and configuration come along).
 #
 # TRIPLE: x86_64-linux-gnu or aarch64-linux-gnu (libraries come from /usr/lib/TRIPLE, Debian's
 # multiarch, so the arm64 board uses the arm64 packages installed for the cross build).
@@ -41,7 +42,7 @@ fi
 cp "$busybox" "$root/usr/bin/busybox"
 cp "$here/init.sh" "$root/init"
 chmod +x "$root/init"
-for h in uhid-kbd notify-sink; do
+for h in uhid-kbd notify-sink loop-rec; do
   [ -x "$helpers/$h" ] || fail "no helper $helpers/$h"
   cp "$helpers/$h" "$root/usr/bin/$h"
 done
@@ -69,6 +70,7 @@ interp=$(readelf -l "$talkface" | sed -n 's/.*Requesting program interpreter: \(
 mkdir -p "$root$(dirname "$interp")"
 cp -L "$interp" "$root$interp" 2>/dev/null || cp -L "/usr/lib/$triple/$(basename "$interp")" "$root$interp"
 add_elf "$talkface"
+add_elf "$helpers/loop-rec"
 # What Mesa and glvnd dlopen rather than link: the EGL vendor library and the DRI drivers.
 mkdir -p "$root/usr/lib/$triple/dri" "$root/usr/share/glvnd/egl_vendor.d"
 for n in libEGL_mesa.so.0; do
@@ -101,6 +103,8 @@ cp -r "$face" "$root/talkface/face"
 cp /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf "$root/usr/share/fonts/truetype/dejavu/" ||
   fail "no DejaVuSans.ttf (install fonts-dejavu-core)"
 cp -r /usr/share/X11/xkb "$root/usr/share/X11/" || fail "no /usr/share/X11/xkb (install xkb-data)"
+# alsa-lib's configuration: alsa.conf defines hw: and plughw:, which talkface and loop-rec open.
+cp -r /usr/share/alsa "$root/usr/share/" || fail "no /usr/share/alsa (install libasound2-data)"
 
 # --- kernel modules ----------------------------------------------------------------------
 mods=$modroot/lib/modules/$kver
@@ -108,7 +112,7 @@ mods=$modroot/lib/modules/$kver
 mkdir -p "$root/lib/modules/$kver/extra"
 cp "$mods"/modules.builtin* "$mods/modules.order" "$root/lib/modules/$kver/"
 cp "$extra/vkms.ko" "$extra/gpio-sim.ko" "$root/lib/modules/$kver/extra/"
-wanted=(configfs virtio_pci virtio_blk uhid hid_generic)
+wanted=(configfs virtio_pci virtio_blk uhid hid_generic snd-aloop)
 for ko in "$extra/vkms.ko" "$extra/gpio-sim.ko"; do
   deps=$(modinfo -F depends "$ko")
   wanted+=(${deps//,/ })

@@ -2,7 +2,9 @@
 # The virtual board: boots Debian's kernel under qemu-system (TCG, no KVM) with vkms, gpio-sim
 # and uhid, runs `talkface run --display kms` inside (tests/vboard/init.sh) and checks the
 # frames it drew (tests/vboard/check_frames.py) and that it put the display back on SIGTERM
-# (tests/vboard/check_kms_state.py), once with the atomic and once with the legacy KMS API.
+# (tests/vboard/check_kms_state.py), once with the atomic and once with the legacy KMS API;
+# the voice plays into snd-aloop's card and tests/vboard/check_sync.py checks lip sync against
+# what the card played, and the card going away and coming back mid-speech.
 # docs/virtual-board.md explains it.
 #
 #   run.sh x86_64|aarch64 BUILD_DIR [WORK_DIR]
@@ -99,6 +101,9 @@ mkdir -p "$work/helpers"
 for h in uhid-kbd notify-sink; do
   $cc -static -O2 -Wall -Wextra -Werror -o "$work/helpers/$h" "$here/$h.c" || fail "$h did not build"
 done
+# The loopback recorder needs alsa-lib (Debian has no static one): linked against its library.
+$cc -O2 -Wall -Wextra -Werror -o "$work/helpers/loop-rec" "$here/loop-rec.c" -lasound ||
+  fail "loop-rec did not build (install libasound2-dev$([ $debarch = amd64 ] || echo :$debarch))"
 bash "$here/make-initramfs.sh" "$work/initramfs.cpio" "$triple" "$modroot" "$kver" "$work/modules" "$work/helpers" \
   "$talkface" "$build/assets" "$face"
 step "initramfs ready"
@@ -144,10 +149,12 @@ boot() {
   tar -xf "$work/results.img" -C "$res" || fail "$api: no results archive on the virtio disk"
   echo "--- talkface.log (guest, kms_api $api)"; cat "$res/talkface.log" || true
   # Both checkers run, so a failed run shows all that went wrong.
-  local frames_rc=0 kms_rc=0
+  local frames_rc=0 kms_rc=0 sync_rc=0
   python3 "$here/check_frames.py" "$res" "$api" || frames_rc=$?
   python3 "$here/check_kms_state.py" "$res" || kms_rc=$?
+  python3 "$here/check_sync.py" "$res" || sync_rc=$?
   [ $frames_rc -eq 0 ] || fail "$api: frame checks failed (frames: $res/frames)"
+  [ $sync_rc -eq 0 ] || fail "$api: the sound checks failed (lip sync, card loss: $res/loop.raw, frames.tsv)"
   [ $kms_rc -eq 0 ] || fail "$api: the display was not restored after SIGTERM (states: $res/kms-state-*.txt)"
   step "$api: PASS"
 }
