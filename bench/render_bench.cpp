@@ -10,6 +10,8 @@
 //                 passes of the paper's equation (--passes exact), static GL_SHORT maps and
 //                 streamed, and --passes auto (one pass where the keys are within the bound).
 // (b4)            the sentence's co-articulated frames of 4 keys, exact and auto.
+// "one pass forced": every frame in one pass whatever its spread (not a mode of the app): the
+// cost of the one-pass draw itself, against (a) and (a4).
 // CPU time outside GL: track.sample + FrameSampler::describe (+ positions when streamed),
 // per frame, measured on the thread's CPU clock around exactly that code.
 #include <time.h>
@@ -139,6 +141,9 @@ int main(int argc, char** argv) {
   streamed_opts.passes = gl::PassMode::Exact;
   fit_opts.passes = gl::PassMode::Exact;
   auto_opts.fit = gl::FitMode::Fill;
+  // Every frame of 2-4 keys in one pass, whatever its spread: what the one-pass draw costs.
+  gl::RendererOptions forced_opts = auto_opts;
+  forced_opts.one_pass_bound_px = 1e9f;
   auto r_static = gl::Gles2Renderer::create(rf.face, rf.mesh, rf.bank, static_opts);
   if (!r_static) return fail(r_static.error().message);
   auto r_streamed = gl::Gles2Renderer::create(rf.face, rf.mesh, rf.bank, streamed_opts);
@@ -147,6 +152,8 @@ int main(int argc, char** argv) {
   if (!r_fit) return fail(r_fit.error().message);
   auto r_auto = gl::Gles2Renderer::create(rf.face, rf.mesh, rf.bank, auto_opts);
   if (!r_auto) return fail(r_auto.error().message);
+  auto r_forced = gl::Gles2Renderer::create(rf.face, rf.mesh, rf.bank, forced_opts);
+  if (!r_forced) return fail(r_forced.error().message);
   const core::PassSpread& spread = r_auto.value().pass_spread();
   std::printf("one pass within %.2f px: %d of %d ordered pairs of the face; ", auto_opts.one_pass_bound_px,
               spread.pairs_within(auto_opts.one_pass_bound_px), spread.key_count() * (spread.key_count() - 1));
@@ -188,7 +195,9 @@ int main(int argc, char** argv) {
                                {"(b) talkface frames, auto, fill", &r_auto.value()},
                                {"(a4) bare blend of four 512x512 textures", nullptr, 4},
                                {"(b4) 4-key frames, static, fill", &r_static.value(), 4},
-                               {"(b4) 4-key frames, auto, fill", &r_auto.value(), 4}};
+                               {"(b4) 4-key frames, auto, fill", &r_auto.value(), 4},
+                               {"(b) one pass forced (no bound), fill", &r_forced.value()},
+                               {"(b4) one pass forced (no bound), fill", &r_forced.value(), 4}};
     // One frame of an item: the bare blend, or a frame of the sentence described as the app
     // does it per frame (track sample + describe), with that CPU time added to `cpu`.
     const auto draw_item = [&](Item& it, int i) {

@@ -100,6 +100,11 @@ std::string apply(AppConfig& c, std::string_view section, std::string_view key,
         return "must be fit or fill";
       return "";
     }
+    if (key == "passes") {
+      const auto m = platform::gl::parse_pass_mode(v);
+      if (m) c.passes = *m;
+      return m ? "" : "must be auto or exact";
+    }
   } else if (section == "input") {
     if (key == "sources") {
       const auto st = parse_input_list(v, c);

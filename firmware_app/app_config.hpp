@@ -12,6 +12,7 @@
 
 #include "display/kms_display.hpp"
 #include "gl/fit_mode.hpp"
+#include "gl/pass_mode.hpp"
 #include "speech_options.hpp"
 #include "talkface/core/result.hpp"
 #include "talkface/core/text/coarticulation.hpp"
@@ -25,6 +26,8 @@ enum class ButtonAction { SayOrRepeat, Say, Repeat, Clear, None };
 enum class OnEnter { Say, Send, Both };
 /// The renderer's FitMode, one type from the config file to the GL and CPU paths.
 using FitMode = platform::gl::FitMode;
+/// One pass per frame where measured indistinguishable, or always one pass per key.
+using PassMode = platform::gl::PassMode;
 /// The display's modesetting API, set by [display] kms_api or --kms-api.
 using KmsApi = platform::display::KmsApi;
 
@@ -35,6 +38,7 @@ struct AppConfig {
   std::string drm_device;          ///< empty: the first card with a connected connector
   std::string mode;                ///< "WxH[@Hz]"; empty: the connector's preferred mode
   FitMode fit = FitMode::Fit;
+  PassMode passes = PassMode::Auto;    ///< auto: one pass where within the bound (rendering.md)
   KmsApi kms_api = KmsApi::Automatic;  ///< auto: atomic where the driver accepts it, else legacy
   // [input]
   bool input_hid = true;

@@ -50,6 +50,7 @@ struct RenderArgs {
   std::string png_dir;
   std::string renderer = "gles2";
   std::string fit = "fit";
+  std::string passes = "auto";
   int sheet_tiles = 24;
   std::string coarticulation = "on";
   float motion = 0.3f;     // head motion and breathing, 0..1 (docs/motion.md)
@@ -153,6 +154,11 @@ int cmd_render(int argc, char** argv) {
                  "on: dominance functions over up to 4 keys; off: the paper's pairwise blend")
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
+  app.add_option("--passes", a.passes,
+                 "gles2: auto (one pass where the keys are within the measured bound) or exact "
+                 "(one pass per key, always)")
+      ->check(CLI::IsMember({"auto", "exact"}))
+      ->capture_default_str();
   app.add_option("--motion", a.motion,
                  "Head motion and breathing, 0 (only lips and blinks) to 1 (lively)")
       ->check(CLI::Range(0.0f, 1.0f))
@@ -186,6 +192,7 @@ int cmd_render(int argc, char** argv) {
   so.width = size.value().width;
   so.height = size.value().height;
   so.fit = a.fit == "fill" ? platform::render::FitMode::Fill : platform::render::FitMode::Fit;
+  so.passes = *platform::gl::parse_pass_mode(a.passes);
 
   // Every output can be made before the slow start (speech data, face, EGL), so that a typo in
   // a path costs nothing and leaves nothing behind.

@@ -37,6 +37,7 @@ struct RunArgs {
   std::string display, kms_api, input, layout, gpio_chip, gpio_line, face, data_dir, audio_device;
   double wpm = 0;
   std::string coarticulation;                 ///< empty: the config's
+  std::string passes;                         ///< empty: the config's
   double motion = -1;                         ///< < 0: the config's
   std::int64_t seed = -1;                     ///< < 0: 1 headless, new at each start on KMS
   std::string speech, voice, pronunciations;  ///< empty: the config's
@@ -85,6 +86,7 @@ core::Result<AppConfig> load_config(const RunArgs& a) {
   if (!a.audio_device.empty()) c.audio_device = a.audio_device;
   if (a.wpm > 0) c.wpm = a.wpm;
   if (!a.coarticulation.empty()) c.coarticulation = *core::parse_coarticulation(a.coarticulation);
+  if (!a.passes.empty()) c.passes = *platform::gl::parse_pass_mode(a.passes);
   if (a.motion >= 0) c.motion = a.motion;
   if (!a.speech.empty()) c.speech.engine = *parse_speech_engine(a.speech);
   if (!a.voice.empty()) c.speech.voice = a.voice;
@@ -171,6 +173,10 @@ int cmd_run(int argc, char** argv) {
   app.add_option("--coarticulation", a.coarticulation,
                  "on: dominance functions over up to 4 keys; off: the paper's pairwise blend")
       ->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--passes", a.passes,
+                 "auto (one pass where the keys are within the measured bound) or exact (one "
+                 "pass per key); default auto")
+      ->check(CLI::IsMember({"auto", "exact"}));
   app.add_option("--motion", a.motion,
                  "Head motion and breathing, 0 (only lips and blinks) to 1 (lively); default 0.3")
       ->check(CLI::Range(0.0, 1.0));

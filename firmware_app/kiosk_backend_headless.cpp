@@ -135,6 +135,7 @@ RunOutcome open_headless_backend(const AppConfig& config, const BackendArgs& arg
   so.width = size.value().width;
   so.height = size.value().height;
   so.fit = config.fit;
+  so.passes = config.passes;
   auto source = args.renderer == "cpu" ? platform::render::make_cpu_source(face, so)
                                        : platform::render::make_gl_source(face, so);
   if (!source) return RunError{kExitDisplay, source.error()};

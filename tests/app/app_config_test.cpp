@@ -13,6 +13,7 @@ headless_fallback = yes
 device = /dev/dri/card1
 mode = 1280x720@60
 fit = fill
+passes = exact
 kms_api = legacy
 [input]
 sources = hid, stdin
@@ -53,6 +54,7 @@ motion = 0.7
   EXPECT_EQ(c.drm_device, "/dev/dri/card1");
   EXPECT_EQ(c.mode, "1280x720@60");
   EXPECT_EQ(c.fit, FitMode::Fill);
+  EXPECT_EQ(c.passes, PassMode::Exact);
   EXPECT_EQ(c.kms_api, KmsApi::Legacy);
   EXPECT_TRUE(c.input_hid);
   EXPECT_FALSE(c.input_gpio);
@@ -88,6 +90,7 @@ TEST(AppConfigTest, EmptyTextKeepsDefaults) {
   EXPECT_EQ(r.value().queue, 4);
   EXPECT_EQ(r.value().audio_device, "default");
   EXPECT_EQ(r.value().coarticulation, core::Coarticulation::On);
+  EXPECT_EQ(r.value().passes, PassMode::Auto);
   EXPECT_EQ(r.value().debounce_ms, 20);
   EXPECT_EQ(r.value().long_press_ms, 800);
   EXPECT_DOUBLE_EQ(r.value().motion, 0.3);
@@ -108,6 +111,7 @@ const BadCase kBad[] = {
     {"[speech]\naudio_device =\n", "[speech] audio_device = '': must name an ALSA PCM"},
     {"[speech]\nmax_chars = 12abc\n", "must be a whole number from 1 to 100000"},
     {"[speech]\ncoarticulation = yes\n", "[speech] coarticulation = 'yes': must be on or off"},
+    {"[display]\npasses = one\n", "[display] passes = 'one': must be auto or exact"},
     {"[gpio]\nactive_low = maybe\n", "must be true or false"},
     {"[gpio]\nshort_press = dance\n", "must be say-or-repeat, say, repeat, clear or none"},
     {"[input]\nsources = hid,mouse\n", "unknown input 'mouse'"},
