@@ -5,8 +5,10 @@
 
 #include "control_kiosk.hpp"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <thread>
 
 #include "kiosk.hpp"
@@ -28,6 +30,9 @@ void ControlArgs::add_to(CLI::App& app) {
   app.add_option("--on-enter", on_enter,
                  "Enter: say the text, send it to the agents (a typed event), or both")
       ->check(CLI::IsMember({"say", "send", "both"}));
+  app.add_option("--frame-times", frame_times,
+                 "With --control: write each frame's start (steady clock, ns) to FILE, a line a "
+                 "frame");
 }
 
 core::Status open_control(Kiosk& k, const ControlArgs& args) {
@@ -38,20 +43,31 @@ core::Status open_control(Kiosk& k, const ControlArgs& args) {
       return core::Error{
           "on_enter = send or both needs a control socket (--control PATH or "
           "[control] control_socket)"};
+    if (!args.frame_times.empty())
+      return core::Error{"--frame-times needs a control socket (--control PATH)"};
     return {};
+  }
+  std::FILE* frame_times = nullptr;
+  if (!args.frame_times.empty()) {
+    frame_times = std::fopen(args.frame_times.c_str(), "we");
+    if (frame_times == nullptr)
+      return core::Error{"--frame-times " + args.frame_times + ": " + std::strerror(errno)};
   }
   ctl::ServerOptions o;
   o.path = k.config.control_socket;
   o.limits.max_say_bytes = std::size_t(k.config.max_say_bytes);
   auto server = ctl::ControlServer::listen(
       std::move(o), [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); });
-  if (!server) return server.error();
-  k.control = std::make_unique<KioskControl>(k, std::move(server.value()));
+  if (!server) {
+    if (frame_times) std::fclose(frame_times);
+    return server.error();
+  }
+  k.control = std::make_unique<KioskControl>(k, std::move(server.value()), frame_times);
   return {};
 }
 
-KioskControl::KioskControl(Kiosk& kiosk, ctl::ControlServer server)
-    : k_(kiosk), server_(std::move(server)) {
+KioskControl::KioskControl(Kiosk& kiosk, ctl::ControlServer server, std::FILE* frame_times)
+    : k_(kiosk), server_(std::move(server)), frame_times_(frame_times) {
   limits_.max_say_bytes = std::size_t(k_.config.max_say_bytes);
   k_.state->set_listener([this](const UtteranceNote& n) { on_note(n); });
   if (k_.config.on_enter != OnEnter::Say) {
@@ -61,6 +77,10 @@ KioskControl::KioskControl(Kiosk& kiosk, ctl::ControlServer server)
       return k_.config.on_enter == OnEnter::Send && server_.client_count() > 0;
     });
   }
+}
+
+KioskControl::~KioskControl() {
+  if (frame_times_) std::fclose(frame_times_);
 }
 
 void KioskControl::on_typed(std::string_view text, double now) {
@@ -195,6 +215,11 @@ void KioskControl::pace(double clock_s) {
 
 void KioskControl::frame(const platform::display::FrameTiming& ft, bool headless) {
   if (headless) pace(ft.clock_s);
+  if (frame_times_)  // buffered by stdio: a write(2) every few hundred frames
+    std::fprintf(frame_times_, "%lld\n",
+                 static_cast<long long>(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                            std::chrono::steady_clock::now().time_since_epoch())
+                                            .count()));
   const double now = ft.clock_s;
   server_.poll([&](ctl::ClientId c, std::string_view line) { on_line(c, line, now); },
                [](ctl::ClientId) {});

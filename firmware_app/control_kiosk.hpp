@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <cstdio>
 #include <deque>
 #include <map>
 #include <memory>
@@ -33,12 +34,17 @@ struct Kiosk;
 struct ControlArgs {
   std::string socket;    ///< --control PATH
   std::string on_enter;  ///< --on-enter say|send|both
+  /// --frame-times FILE: each frame's start on the steady clock, after its pacing (bench/
+  /// control_frames_bench.cpp measures the frame intervals with it).
+  std::string frame_times;
   void add_to(CLI::App& app);
 };
 
 class KioskControl {
  public:
-  KioskControl(Kiosk& kiosk, platform::control::ControlServer server);
+  /// `frame_times` (may be null): the file each frame's start is written to.
+  KioskControl(Kiosk& kiosk, platform::control::ControlServer server, std::FILE* frame_times);
+  ~KioskControl();
   KioskControl(const KioskControl&) = delete;
   KioskControl& operator=(const KioskControl&) = delete;
 
@@ -101,6 +107,7 @@ class KioskControl {
   std::uint64_t assigned_ = 0;  // names given to says without an id: u1, u2, ...
   std::uint64_t requests_ = 0, errors_ = 0;
   std::optional<std::chrono::steady_clock::time_point> wall_start_;
+  std::FILE* frame_times_ = nullptr;  // owned; one line a frame: nanoseconds
 };
 
 /// Opens the socket when --control or control_socket names one (k.control stays empty when
