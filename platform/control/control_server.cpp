@@ -134,26 +134,30 @@ void ControlServer::flush(Client& c) {
   }
 }
 
-void ControlServer::read_from(Client& c, const LineFn& on_line) {
-  // At most 4 reads a frame per client: one flooding client cannot hold the frame loop.
-  char buf[16384];
-  for (int i = 0; i < 4 && !c.gone; ++i) {
+bool ControlServer::read_from(Client& c, const LineFn& on_line,
+                              std::chrono::steady_clock::time_point deadline) {
+  // 4 KiB at a time (about a hundred short requests), the clock checked between: a flooding
+  // client holds the frame loop for the poll's budget and one read at most.
+  char buf[4096];
+  for (int i = 0; i < 16 && !c.gone; ++i) {
+    if (std::chrono::steady_clock::now() >= deadline) return false;
     const ssize_t n = ::recv(c.fd.get(), buf, sizeof buf, MSG_DONTWAIT);
     if (n == 0) {
       drop(c, "left");
-      return;
+      return true;
     }
     if (n < 0) {
       if (errno == EINTR) continue;
       if (errno != EAGAIN && errno != EWOULDBLOCK) drop(c, "left: " + errno_text(errno));
-      return;
+      return true;
     }
     const ClientId id = c.id;
     c.reader.feed(
         std::string_view(buf, std::size_t(n)), [&](std::string_view line) { on_line(id, line); },
         [&] { queue(c, reply_error(nullptr, overlong_line_message(opt_.limits))); });
-    if (std::size_t(n) < sizeof buf) return;  // drained
+    if (std::size_t(n) < sizeof buf) return true;  // drained
   }
+  return true;
 }
 
 void ControlServer::poll(const LineFn& on_line, const GoneFn& on_gone) {
@@ -164,11 +168,17 @@ void ControlServer::poll(const LineFn& on_line, const GoneFn& on_gone) {
   const bool ready = ::poll(pfds_.data(), pfds_.size(), 0) > 0;
   // on_line may send() or broadcast(), which touch clients_ in place (no push_back until
   // accept_all below), so the references here stay valid.
-  for (std::size_t i = 0; ready && i < clients_.size(); ++i) {
+  const auto deadline = std::chrono::steady_clock::now() + opt_.read_budget;
+  bool in_time = true;
+  const std::size_t n = clients_.size();
+  for (std::size_t k = 0; ready && k < n; ++k) {
+    const std::size_t i = (first_ + k) % n;
     const short re = pfds_[i + 1].revents;
     if (re & POLLOUT) flush(clients_[i]);
-    if (re & (POLLIN | POLLHUP | POLLERR)) read_from(clients_[i], on_line);
+    if (in_time && (re & (POLLIN | POLLHUP | POLLERR)))
+      in_time = read_from(clients_[i], on_line, deadline);
   }
+  if (n > 0) first_ = (first_ + 1) % n;
   // Clients dropped since the last poll (by a send that found them stuck, too) go here.
   for (std::size_t i = 0; i < clients_.size();) {
     if (clients_[i].gone) {

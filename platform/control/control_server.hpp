@@ -14,6 +14,7 @@
 #include <poll.h>
 #include <sys/types.h>
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -31,6 +32,10 @@ struct ServerOptions {
   std::string path;                     ///< the socket's path
   std::size_t max_clients = 16;         ///< connections at once
   std::size_t max_unread = 256 * 1024;  ///< bytes waiting for one client before it is dropped
+  /// Time one poll() may spend taking clients' lines: past it, what they sent waits in the
+  /// sockets for the next frame (read 4 KiB at a time, the first client taken in turn), so 8
+  /// clients flooding cost a frame about this much (bench/control_frames_bench.cpp).
+  std::chrono::microseconds read_budget{1000};
   ProtocolLimits limits;
 };
 
@@ -87,7 +92,8 @@ class ControlServer {
   };
   ControlServer(ServerOptions options, LogFn log, UniqueFd listener);
   void accept_all();
-  void read_from(Client& c, const LineFn& on_line);
+  // Reads while `deadline` is ahead; false once it has passed.
+  bool read_from(Client& c, const LineFn& on_line, std::chrono::steady_clock::time_point deadline);
   void flush(Client& c);
   void queue(Client& c, std::string_view line);
   void drop(Client& c, const std::string& why);
@@ -98,6 +104,7 @@ class ControlServer {
   std::vector<Client> clients_;
   ClientId next_id_ = 1;
   std::vector<pollfd> pfds_;  // reused by poll(), so an idle frame allocates nothing
+  std::size_t first_ = 0;     // the client read first by the next poll, in turn
   std::size_t refused_ = 0, dropped_ = 0;
 };
 
