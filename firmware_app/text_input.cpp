@@ -32,7 +32,8 @@ void add_speech_options(CLI::App& app, SpeechOptions& options) {
                                                             {"none", SpeechEngine::None}};
   app.add_option("--speech", options.engine,
                  "Speech engine: flite (the voice) or none (silent, Klatt's timing)")
-      ->transform(CLI::CheckedTransformer(kEngines, CLI::ignore_case));
+      ->transform(CLI::CheckedTransformer(kEngines, CLI::ignore_case).description(""))
+      ->type_name("flite|none");  // the help names the words, not the enum's values
   app.add_option("--voice", options.voice,
                  "Flite voice: slt, awb, rms, kal16, or the path of a .flitevox file")
       ->check(CLI::Validator(
