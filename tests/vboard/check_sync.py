@@ -150,7 +150,9 @@ def main():
             offsets.append(track - found[0])
     print(f"vboard: sync offsets (ms, mouth ahead of the sound is +; {silent} frames at silence, {poor} matched "
           f"poorly, left out): " + " ".join(f"{o * 1000:+.1f}" for o in offsets))
-    check(len(offsets) >= 3, f"{len(offsets)} frames of the sync text matched against its sound (of {len(seg)} speaking)")
+    # Under TCG about a frame a second: the 4.7 s text gives 4-8 speaking frames, 2-3 past its
+    # first 0.3 s with sound to match.
+    check(len(offsets) >= 2, f"{len(offsets)} frames of the sync text matched against its sound (of {len(seg)} speaking)")
     if offsets:
         mean = statistics.fmean(offsets)
         jitter = statistics.pstdev(offsets)
