@@ -72,9 +72,14 @@ snapshot() {
     -o -path /var/lib/dpkg -o -path /var/tmp -o -path /lib/modules -o -path /root \) -prune \
     -o -print | sort
 }
+# dpkg syncs every file it unpacks, which the emulated disk makes slow; the root is thrown away
+# after the run (snapshot=on).
+echo force-unsafe-io >/etc/dpkg/dpkg.cfg.d/vboard-unsafe-io
 # Two users: "agent", who will join group talkface, and "stranger", who will not.
 useradd -M -s /bin/sh agent && useradd -M -s /bin/sh stranger
+t=$(now)
 snapshot >$out/files-before.txt
+log "$(wc -l <$out/files-before.txt) paths on / before the package ($(since "$t") s)"
 
 # --- install the .deb as a user would --------------------------------------------------------
 t=$(now)
@@ -99,7 +104,9 @@ t=$(now)
 systemctl start talkface.service
 rc=$?
 check start $rc "systemctl start talkface: READY=1 after $(since "$t") s ($(prop ActiveState)/$(prop SubState))"
-[ $rc -eq 0 ] || finish 1
+# A kiosk that did not come up has no socket to try nor a watchdog to prove: on to the purge,
+# which is checked whatever happened before.
+if [ $rc -eq 0 ]; then
 pid=$(prop MainPID)
 check running "$([ "$(ps -o user= -p "$pid")" = talkface ]; echo $?)" \
   "the kiosk (pid $pid) runs as $(ps -o user= -p "$pid" 2>&1), not as root"
@@ -152,6 +159,8 @@ check watchdog-restart $rc "stopped kiosk $pid replaced by $(prop MainPID), $(pr
 check watchdog-timeout "$(grep -q 'Watchdog timeout' $out/talkface-journal.txt; echo $?)" \
   "systemd logged the watchdog's timeout ($(grep -m1 -o 'Watchdog timeout.*' $out/talkface-journal.txt))"
 kms_state restarted
+fi
+journalctl -u talkface -b --no-pager >$out/talkface-journal.txt 2>&1
 
 # --- apt-get purge leaves nothing behind ------------------------------------------------------
 # The test's own drop-in and group membership are the administrator's, not the package's: undone
