@@ -109,12 +109,34 @@ TEST(HeadMotion, ItSettlesAfterTheUtterance) {
     EXPECT_EQ(speaking.pose(t).dy, idle.pose(t).dy);
     EXPECT_EQ(speaking.pose(t).roll, idle.pose(t).roll);
   }
-  // Cut short at 0.5 s: no gesture after it, and the settling starts there.
+  // Cut short at 0.5 s: no gesture begins after it, and the settling starts there.
   HeadMotion cut({1.0f, 3, 300});
   cut.speak(hand_track(), 0.0);
   cut.quiet(0.5);
-  for (const HeadGesture& g : cut.gestures()) EXPECT_LE(g.time, 0.5);
+  for (const HeadGesture& g : cut.gestures()) EXPECT_LE(g.time - 0.5 * g.duration, 0.5);
   EXPECT_EQ(cut.pose(2.0).dy, idle.pose(2.0).dy);
+}
+
+// A second utterance made while the first settles (as the kiosk does when the queue moves on),
+// and a track that grows: the pose at the moment of the call is the same before and after.
+TEST(HeadMotion, ANewUtteranceOrAGrownTrackNeverMakesThePoseJump) {
+  HeadMotion m({1.0f, 8, 300});
+  const Track track = hand_track();
+  m.speak(track, 0.0);
+  for (const double t : {1.2, 1.5, 2.0}) {  // the end of speech (1.14) and its gesture under way
+    const HeadPose before = m.pose(t);
+    m.speak(track, t);
+    const HeadPose after = m.pose(t);
+    EXPECT_EQ(before.roll, after.roll) << t;
+    EXPECT_EQ(before.dy, after.dy) << t;
+    const std::vector<HeadGesture> made = m.gestures();
+    m.speak(track, t);  // the same utterance again (its track grew): the same gestures
+    ASSERT_EQ(m.gestures().size(), made.size());
+    for (std::size_t i = 0; i < made.size(); ++i) {
+      EXPECT_EQ(m.gestures()[i].time, made[i].time);
+      EXPECT_EQ(m.gestures()[i].nod, made[i].nod);
+    }
+  }
 }
 
 }  // namespace

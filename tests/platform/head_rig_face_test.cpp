@@ -49,7 +49,9 @@ TEST(HeadRig, TheDefaultFaceHasARigAndRingNodes) {
     EXPECT_EQ(m.head_weights[std::size_t(n)], 1.0f);
   }
   for (int n = 0; n < m.node_count(); ++n)
-    if (m.locks[std::size_t(n)] != core::kLockNone) EXPECT_EQ(m.head_weights[std::size_t(n)], 0.0f);
+    if (m.locks[std::size_t(n)] != core::kLockNone) {
+      EXPECT_EQ(m.head_weights[std::size_t(n)], 0.0f);
+    }
   std::printf("default face: %d nodes (%d in the head rings), %d triangles\n", m.node_count(),
               m.node_count() - m.head_node_begin, m.triangle_count());
 }
@@ -188,7 +190,9 @@ TEST(HeadRig, MotionOneStaysWithinItsBoundsOnTheMeshNodes) {
                            core::kHeadMaxShiftFraction * m.head_height);
       worst_excess = std::max(worst_excess, move - bound);
       largest = std::max(largest, move);
-      if (m.locks[std::size_t(n)] != core::kLockNone) ASSERT_EQ(move, 0.0f);
+      if (m.locks[std::size_t(n)] != core::kLockNone) {
+        ASSERT_EQ(move, 0.0f);
+      }
     }
   }
   EXPECT_LE(worst_excess, 1e-3f);

@@ -68,19 +68,39 @@ float HeadMotion::noise(double t, std::uint32_t channel) const {
 }
 
 float HeadMotion::envelope(double t) const {
-  if (t < speech_start_) return 0;
-  const double up = std::min(1.0, (t - speech_start_) / kRiseS);
-  const double down = t <= speech_end_ ? 1.0 : std::max(0.0, 1.0 - (t - speech_end_) / kSettleS);
-  return float(smootherstep(std::min(up, down)));
+  // Rising over kRiseS from an utterance's first phoneme, settling over kSettleS after its last.
+  auto bell = [t](double start, double end) {
+    if (t < start) return 0.0;
+    const double up = std::min(1.0, (t - start) / kRiseS);
+    return std::min(up, t <= end ? 1.0 : std::max(0.0, 1.0 - (t - end) / kSettleS));
+  };
+  // The utterance before may still be settling when this one is made: the larger of the two,
+  // so the liveliness never jumps.
+  double e = bell(speech_start_, speech_end_);
+  for (const auto& [s, end] : before_) e = std::max(e, bell(s, end));
+  return float(smootherstep(e));
 }
 
 void HeadMotion::quiet(double now) {
-  std::erase_if(gestures_, [now](const HeadGesture& g) { return g.time > now; });
+  // Gestures not begun are dropped; one under way finishes.
+  std::erase_if(gestures_, [now](const HeadGesture& g) { return g.time - 0.5 * g.duration > now; });
   speech_end_ = std::min(speech_end_, now);
 }
 
 void HeadMotion::speak(const Track& track, double start) {
-  gestures_.clear();
+  // A track that grew is the same utterance (same start): its gestures are made anew. Another
+  // utterance: the one before keeps settling, and its gestures under way finish; those not
+  // begun, and those long past, go.
+  const bool grown = start == utterance_start_;
+  if (!grown) {
+    std::copy_backward(before_.begin(), before_.end() - 1, before_.end());
+    before_[0] = {speech_start_, speech_end_};
+  }
+  utterance_start_ = start;
+  std::erase_if(gestures_, [start, grown](const HeadGesture& g) {
+    return (grown ? g.utterance == start : g.time - 0.5 * g.duration >= start) ||
+           g.time < start - 10.0;
+  });
   speech_start_ = 1e300;
   speech_end_ = -1e300;
   const auto& cues = track.cues();
@@ -139,17 +159,21 @@ void HeadMotion::speak(const Track& track, double start) {
             [](const Candidate& x, const Candidate& y) { return x.time < y.time; });
   const float a = options_.amount, h = options_.face_height;
   for (std::size_t i = 0; i < kept.size(); ++i) {
-    // Size and kind from the seed and the gesture's place: a nod two times in three, else a
-    // tilt to either side.
-    const std::uint32_t r = hash(options_.seed ^ hash(0x6e0d5u + std::uint32_t(i)));
+    // Size and kind from the seed, the utterance's start and the gesture's place: a nod two
+    // times in three, else a tilt to either side.
+    const std::uint32_t r = hash(options_.seed ^ hash(0x6e0d5u + std::uint32_t(i)) ^
+                                 hash(static_cast<std::uint32_t>(std::llround(start * 1000.0))));
     const float size = kept[i].gain * (0.6f + 0.4f * float(r & 0xffffu) / 65535.0f);
-    HeadGesture g{kept[i].time, kept[i].duration, 0, 0};
+    HeadGesture g{kept[i].time, kept[i].duration, 0, 0, start};
     if ((r >> 16) % 3 != 0)
       g.nod = a * size * kNodShift * h;
     else
       g.tilt = a * size * kTilt * ((r >> 18) & 1 ? 1.0f : -1.0f);
     gestures_.push_back(g);
   }
+  // The one before's gestures still under way may peak after this one's first.
+  std::sort(gestures_.begin(), gestures_.end(),
+            [](const HeadGesture& x, const HeadGesture& y) { return x.time < y.time; });
 }
 
 HeadPose HeadMotion::pose(double t) const {

@@ -18,7 +18,9 @@
 /// 1.5 % of the face height, 1 % scale). pose() allocates nothing; speak() does (once per
 /// utterance and whenever the caller's track has grown).
 
+#include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "talkface/core/head_pose.hpp"
@@ -34,21 +36,25 @@ struct HeadMotionOptions {
 
 /// A nod or a tilt of the head at one time of an utterance.
 struct HeadGesture {
-  double time = 0;      ///< seconds on the caller's clock: where the gesture peaks
-  double duration = 0;  ///< seconds, the whole bump
-  float nod = 0;        ///< peak downward shift, pixels
-  float tilt = 0;       ///< peak roll, radians
+  double time = 0;       ///< seconds on the caller's clock: where the gesture peaks
+  double duration = 0;   ///< seconds, the whole bump
+  float nod = 0;         ///< peak downward shift, pixels
+  float tilt = 0;        ///< peak roll, radians
+  double utterance = 0;  ///< the start of the utterance it belongs to (speak()'s `start`)
 };
 
 class HeadMotion {
  public:
   explicit HeadMotion(const HeadMotionOptions& options = {});
 
-  /// The utterance now said: `track`, begun at `start` on the caller's clock. Replaces the
-  /// gestures of the one before (whose settling then ends where this begins).
+  /// The utterance now said: `track`, begun at `start` on the caller's clock (the same start
+  /// again: its track grew, and its gestures are made anew). The one before keeps settling:
+  /// its gestures still under way and its liveliness fade as if it had not been replaced, so
+  /// the pose never jumps (for a caller whose clock only goes forward).
   void speak(const Track& track, double start);
-  /// No utterance from `now` on (it ended, or was cut short): the gestures after now are
-  /// dropped and the head settles from now (or from the utterance's end, if earlier).
+  /// No utterance from `now` on (it ended, or was cut short): the gestures not begun by now
+  /// are dropped (one under way finishes) and the head settles from now (or from the
+  /// utterance's end, if earlier).
   void quiet(double now);
 
   /// The pose at time t (seconds on the caller's clock).
@@ -58,6 +64,11 @@ class HeadMotion {
   const HeadMotionOptions& options() const { return options_; }
 
  private:
+  static std::array<std::pair<double, double>, 3> filled() {
+    std::array<std::pair<double, double>, 3> a;
+    a.fill({1e300, -1e300});
+    return a;
+  }
   float noise(double t, std::uint32_t channel) const;
   float envelope(double t) const;
 
@@ -65,7 +76,11 @@ class HeadMotion {
   std::vector<HeadGesture> gestures_;
   double speech_start_ = 1e300;  ///< the utterance's first phoneme, caller's clock
   double speech_end_ = -1e300;   ///< its last phoneme's end
-  double breath_phase_ = 0;      ///< radians, from the seed
+  /// The utterances before (speech start, end; newest first), still settling: utterances
+  /// rarely come closer than the settling time, three is plenty.
+  std::array<std::pair<double, double>, 3> before_ = filled();
+  double utterance_start_ = -1e300;  ///< the `start` speak() was given
+  double breath_phase_ = 0;          ///< radians, from the seed
 };
 
 }  // namespace talkface::core
