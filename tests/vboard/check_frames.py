@@ -173,13 +173,15 @@ def main():
 
     # Issue 16: the question typed on the keyboard reached the agent on the control socket (a
     # typed event), and its answer, said through the socket, moved the face.
-    agent = (res / "agent.log").read_text(errors="replace") if (res / "agent.log").exists() else ""
-    check('"typed"' in agent and "answered, rc 0" in agent, "the agent got the typed question and its say was taken")
-    answer = [f for f in between(mark("type question"), mark("idle-after-answer")) if f[2] == "speaking"
-              and tsv[frames.index(f)].split("\t")[7] == (res / "agent-answer").read_text().strip()]
-    check(len(answer) >= 1, f"the agent's answer was said ({len(answer)} frames)")
-    if answer:
-        mouth_moved_and_rested(answer[0][0], answer[-1][0], mark("type sync"), "the agent's answer", 1)
+    # Only on the boot that ran the sound and agent steps (init.sh's VBOARD_SOUND, the first).
+    if (res / "agent-answer").exists():
+        agent = (res / "agent.log").read_text(errors="replace") if (res / "agent.log").exists() else ""
+        check('"typed"' in agent and "answered, rc 0" in agent, "the agent got the typed question and its say was taken")
+        answer = [f for f in between(mark("type question"), mark("idle-after-answer")) if f[2] == "speaking"
+                  and tsv[frames.index(f)].split("\t")[7] == (res / "agent-answer").read_text().strip()]
+        check(len(answer) >= 1, f"the agent's answer was said ({len(answer)} frames)")
+        if answer:
+            mouth_moved_and_rested(answer[0][0], answer[-1][0], mark("type sync"), "the agent's answer", 1)
 
     # The text typed after the re-plug is not the first text: the caption bands differ.
     def caption_at_typing_end(t0, t1):

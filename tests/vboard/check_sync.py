@@ -97,7 +97,9 @@ def heard_position(rec, k, ref, ref_env, guess, step=32, window_s=0.25, search_s
     Local, so a gap in the recording (the card ran dry and caught up) does not shift it."""
     n = int(window_s * RATE) // step * step
     win = envelope(rec.samples, k - n, k, step)
-    if len(win) < n // step or sum(win) / len(win) < 100:
+    # A window mostly of silence (the sound's onset, or a gap where the card ran dry) matches
+    # anywhere: it is left out rather than guessed.
+    if len(win) < n // step or sum(v > 100 for v in win) < 0.8 * len(win):
         return None
     lo = max(0, int((guess - search_s) * RATE) // step - len(win))
     hi = min(len(ref_env) - len(win), int((guess + search_s) * RATE) // step)

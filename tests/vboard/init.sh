@@ -20,6 +20,8 @@ out=/tmp/out
 # The modesetting API of this boot (run.sh boots once per API): --kms-api, and recorded for the
 # host's check that talkface's start-up line names it.
 : "${VBOARD_KMS_API:=atomic}"
+# 1: this boot also runs the sound and agent steps (check_sync.py); run.sh sets it on the first.
+: "${VBOARD_SOUND:=1}"
 # After the re-plug a longer text: under TCG the board draws about one frame a second, and
 # "hello" is said in well under a second; four words give several frames mid-speech.
 VBOARD_AGAIN="how are you today"
@@ -269,46 +271,50 @@ sleep 2
 
 mark "end-again"
 
-# --- the agent answers what the visitor typed (issue 16) --------------------------------------
-mark "type question"
-kbd "type $VBOARD_QUESTION"
-kbd "enter"
-n=0
-while ! grep -q "	$VBOARD_ANSWER	" $tsv && [ $n -lt 900 ]; do sleep 0.1; n=$((n + 1)); done
-grep -q "	$VBOARD_ANSWER	" $tsv || fail "the agent's answer was never said: $(cat $out/agent.log)"
-mark "answer"
-wait_mode idle 90
-mark "idle-after-answer"
+# The sound and agent steps (about as long again as the steps above) run on the first boot of
+# each board only (run.sh: VBOARD_SOUND=1): they do not depend on the KMS API.
+if [ "$VBOARD_SOUND" = 1 ]; then
+  # --- the agent answers what the visitor typed (issue 16) --------------------------------------
+  mark "type question"
+  kbd "type $VBOARD_QUESTION"
+  kbd "enter"
+  n=0
+  while ! grep -q "	$VBOARD_ANSWER	" $tsv && [ $n -lt 900 ]; do sleep 0.1; n=$((n + 1)); done
+  grep -q "	$VBOARD_ANSWER	" $tsv || fail "the agent's answer was never said: $(cat $out/agent.log)"
+  mark "answer"
+  wait_mode idle 90
+  mark "idle-after-answer"
 
-# --- lip sync: a text of one chunk, typed at full speed; check_sync.py compares each frame's
-# track time with the sound loop-rec heard at its predicted flip.
-mark "type sync"
-kbd "type $VBOARD_SYNC"
-kbd "enter"
-wait_mode speaking 60
-wait_mode idle 90
-mark "idle-after-sync"
+  # --- lip sync: a text of one chunk, typed at full speed; check_sync.py compares each frame's
+  # track time with the sound loop-rec heard at its predicted flip.
+  mark "type sync"
+  kbd "type $VBOARD_SYNC"
+  kbd "enter"
+  wait_mode speaking 60
+  wait_mode idle 90
+  mark "idle-after-sync"
 
-# --- the sound card goes away mid-speech and comes back: snd-aloop's platform device is
-# unbound from its driver (the card and its PCMs go, as when a USB speaker is pulled) and bound
-# again. talkface must say so once each way, keep the lips going on the frame clock, and play
-# the next utterance (the long text below) on the card again.
-aloop=/sys/bus/platform/drivers/snd_aloop
-mark "type loss"
-kbd "type $VBOARD_LOSS"
-kbd "enter"
-wait_mode speaking 60
-sleep 1
-mark "unbind"
-echo snd_aloop.0 >$aloop/unbind || fail "cannot unbind snd_aloop.0"
-wait_log "went away (No such device)" 30
-sleep 4
-mark "rebind"
-echo snd_aloop.0 >$aloop/bind || fail "cannot bind snd_aloop.0 again"
-wait_log "is back" 30
-mark "card-back"
-wait_mode idle 90
-mark "idle-after-loss"
+  # --- the sound card goes away mid-speech and comes back: snd-aloop's platform device is
+  # unbound from its driver (the card and its PCMs go, as when a USB speaker is pulled) and bound
+  # again. talkface must say so once each way, keep the lips going on the frame clock, and play
+  # the next utterance (the long text below) on the card again.
+  aloop=/sys/bus/platform/drivers/snd_aloop
+  mark "type loss"
+  kbd "type $VBOARD_LOSS"
+  kbd "enter"
+  wait_mode speaking 60
+  sleep 1
+  mark "unbind"
+  echo snd_aloop.0 >$aloop/unbind || fail "cannot unbind snd_aloop.0"
+  wait_log "went away (No such device)" 30
+  sleep 4
+  mark "rebind"
+  echo snd_aloop.0 >$aloop/bind || fail "cannot bind snd_aloop.0 again"
+  wait_log "is back" 30
+  mark "card-back"
+  wait_mode idle 90
+  mark "idle-after-loss"
+fi
 
 # --- SIGTERM mid-speech: talkface must leave its frame loop, restore the CRTC and exit 0 -----
 # About eight seconds of speech at 120 words a minute, typed at full speed (80 ms a key): the
@@ -344,12 +350,14 @@ exec 4<&-
 kms_state after-close  # the kernel's lastclose (fbdev restore) on top: for information
 kill -TERM $rec
 wait $rec
-# The sync text's samples as the voice makes them (the same binary, options and voice), for
-# check_sync.py to find them in the recording.
-/bin/talkface track --wpm "$VBOARD_WPM" --audio $out/sync-ref.wav "$VBOARD_SYNC" >/dev/null 2>>$out/talkface-track.log ||
-  fail "talkface track --audio failed: $(tail -n 2 $out/talkface-track.log)"
-echo "$VBOARD_SYNC" >$out/sync-text
-echo "$VBOARD_ANSWER" >$out/agent-answer
+if [ "$VBOARD_SOUND" = 1 ]; then
+  # The sync text's samples as the voice makes them (the same binary, options and voice), for
+  # check_sync.py to find them in the recording.
+  /bin/talkface track --wpm "$VBOARD_WPM" --audio $out/sync-ref.wav "$VBOARD_SYNC" >/dev/null 2>>$out/talkface-track.log ||
+    fail "talkface track --audio failed: $(tail -n 2 $out/talkface-track.log)"
+  echo "$VBOARD_SYNC" >$out/sync-text
+  echo "$VBOARD_ANSWER" >$out/agent-answer
+fi
 kbd quit
 exec 3>&-
 wait $kbd_pid

@@ -120,6 +120,7 @@ boot() {
   local append="console=$console panic=-1 loglevel=4 VBOARD_MODE=${VBOARD_MODE:-640x480} VBOARD_WPM=${VBOARD_WPM:-120}"
   append+=" VBOARD_DUMP_EVERY=${VBOARD_DUMP_EVERY:-1} VBOARD_KEY_MS=${VBOARD_KEY_MS:-600}"
   append+=" VBOARD_EXIT_S=${VBOARD_EXIT_S:-30} VBOARD_WATCHDOG_S=${VBOARD_WATCHDOG_S:-20} VBOARD_KMS_API=$api"
+  append+=" VBOARD_SOUND=$sound"
   step "$api: booting qemu (TCG)"
   rm -f "$con"
   local boot0 boot qpid qrc
@@ -152,15 +153,19 @@ boot() {
   local frames_rc=0 kms_rc=0 sync_rc=0
   python3 "$here/check_frames.py" "$res" "$api" || frames_rc=$?
   python3 "$here/check_kms_state.py" "$res" || kms_rc=$?
-  python3 "$here/check_sync.py" "$res" || sync_rc=$?
+  [ "$sound" = 0 ] || python3 "$here/check_sync.py" "$res" || sync_rc=$?
   [ $frames_rc -eq 0 ] || fail "$api: frame checks failed (frames: $res/frames)"
   [ $sync_rc -eq 0 ] || fail "$api: the sound checks failed (lip sync, card loss: $res/loop.raw, frames.tsv)"
   [ $kms_rc -eq 0 ] || fail "$api: the display was not restored after SIGTERM (states: $res/kms-state-*.txt)"
   step "$api: PASS"
 }
 rm -rf "$work/results"
+# The sound and agent steps (lip sync, the card's loss, keyboard -> agent -> face) on the first
+# boot only: they do not depend on the KMS API, and they make a boot about twice as long.
+sound=1
 for api in ${VBOARD_KMS_APIS:-atomic legacy}; do
   case $api in atomic|legacy) ;; *) fail "VBOARD_KMS_APIS: '$api' is not atomic or legacy" ;; esac
   boot "$api"
+  sound=0
 done
 step "PASS"
