@@ -174,6 +174,7 @@ core::Result<Gles2Renderer> Gles2Renderer::create(const core::FaceModel& face,
     for (const Texture& t : r.textures_) names.textures.push_back(t.get());
     names.rest = r.rest_.get();
     names.maps = r.maps_.get();
+    names.head = r.head_.get();
     names.indices = r.indices_.get();
     names.index_count = r.index_count_;
     names.image_width = r.image_width_;
@@ -190,7 +191,6 @@ core::Result<Gles2Renderer> Gles2Renderer::create(const core::FaceModel& face,
 
 bool Gles2Renderer::draws_in_one_pass(const core::FrameDescription& d) const {
   if (!one_pass_ || d.pass_count < 2 || d.pass_count > core::kMaxBlendKeys) return false;
-  if (!d.head.identity()) return false;  // the one-pass shaders have no head term yet
   for (int k = 0; k < d.pass_count; ++k) {
     const core::PassDescription& pass = d.passes[std::size_t(k)];
     // Every pass moves towards every other key of the frame, as FrameSampler::describe gives.

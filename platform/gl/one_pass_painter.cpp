@@ -15,8 +15,8 @@ namespace {
 
 // KEYS (2-4) and STREAMED are defined in front. Q12.4 GL_SHORT attributes scaled in the shader,
 // as in Gles2Renderer's program. p is the frame's node position in image pixels x 16 before the
-// placement, where the per-key program computes its own: a head transform (a per-node head
-// weight attribute and a head uniform, issue 17's head motion) belongs there in both programs.
+// placement, where the head transform applies, as in the per-key program: T is affine, so the
+// mean of the passes moved by the head is the head-moved mean.
 constexpr const char* kVertexShader = R"(
 attribute vec2 a_pos;
 attribute vec2 a_r0;
@@ -29,7 +29,10 @@ attribute vec2 a_r3;
 #endif
 attribute vec2 a_d0;
 attribute vec2 a_d1;
+attribute float a_head;
 uniform vec4 u_xform;
+uniform vec4 u_head_m;
+uniform vec2 u_head_b;
 uniform vec2 u_uv_scale;
 uniform vec4 u_geometry;  // the blend weights again, highp: the fragment's are mediump
 uniform float u_cross;
@@ -48,6 +51,8 @@ void main() {
   // The mean of the two passes: w0 (r0 + w1 D01) + w1 (r1 + w0 D10).
   vec2 p = u_geometry.x * a_r0 + u_geometry.y * a_r1 + u_cross * (a_d0 + a_d1);
 #endif
+  // The head transform T(p) = M p + b (b in Q12.4) by the node's head weight (head_rig.hpp).
+  p += a_head * (vec2(dot(u_head_m.xy, p), dot(u_head_m.zw, p)) + u_head_b - p);
   v_uv0 = a_r0 * u_uv_scale;
   v_uv1 = a_r1 * u_uv_scale;
 #if KEYS > 2
@@ -88,7 +93,7 @@ void main() {
 }
 )";
 
-enum Attribute : GLuint { kPos = 0, kR0 = 1, kD0 = 5, kD1 = 6, kAttributeEnd = 7 };
+enum Attribute : GLuint { kPos = 0, kR0 = 1, kD0 = 5, kD1 = 6, kHead = 7, kAttributeEnd = 8 };
 
 }  // namespace
 
@@ -102,10 +107,10 @@ core::Result<OnePassPainter> OnePassPainter::create(const core::DisplacementBank
   for (int n = 2; n <= core::kMaxBlendKeys; ++n) {
     const bool streamed = n > 2 || !p.static_pairs_;
     const std::string defines = "#define KEYS " + std::to_string(n) + "\n";
-    auto program = link_program("OnePassPainter (" + std::to_string(n) + " keys)",
-                                defines + (streamed ? "#define STREAMED\n" : "") + kVertexShader,
-                                defines + kFragmentShader,
-                                {"a_pos", "a_r0", "a_r1", "a_r2", "a_r3", "a_d0", "a_d1"});
+    auto program = link_program(
+        "OnePassPainter (" + std::to_string(n) + " keys)",
+        defines + (streamed ? "#define STREAMED\n" : "") + kVertexShader, defines + kFragmentShader,
+        {"a_pos", "a_r0", "a_r1", "a_r2", "a_r3", "a_d0", "a_d1", "a_head"});
     if (!program) return program.error();
     Keyed& k = p.programs_[std::size_t(n - 2)];
     k.program = std::move(program.value());
@@ -115,6 +120,8 @@ core::Result<OnePassPainter> OnePassPainter::create(const core::DisplacementBank
     k.u_blend = glGetUniformLocation(id, "u_blend");
     k.u_geometry = glGetUniformLocation(id, "u_geometry");
     k.u_cross = glGetUniformLocation(id, "u_cross");
+    k.u_head_m = glGetUniformLocation(id, "u_head_m");
+    k.u_head_b = glGetUniformLocation(id, "u_head_b");
     glUseProgram(id);
     for (int t = 0; t < n; ++t)
       glUniform1i(glGetUniformLocation(id, ("u_tex" + std::to_string(t)).c_str()), t);
@@ -146,6 +153,11 @@ void OnePassPainter::draw(const core::FrameDescription& d, const Placement& plac
   for (int i = 0; i < n; ++i) blend[i] = float(d.passes[std::size_t(i)].blend_q15) / 32768.0f;
   glUniform4f(k.u_blend, blend[0], blend[1], blend[2], blend[3]);
   glUniform4f(k.u_geometry, blend[0], blend[1], blend[2], blend[3]);
+  glUniform4f(k.u_head_m, d.head.m00, d.head.m01, d.head.m10, d.head.m11);
+  glUniform2f(k.u_head_b, d.head.bx * float(core::kQ4One), d.head.by * float(core::kQ4One));
+  glBindBuffer(GL_ARRAY_BUFFER, names_.head);
+  glVertexAttribPointer(kHead, 1, GL_FLOAT, GL_FALSE, 0, nullptr);
+  glEnableVertexAttribArray(kHead);
 
   const std::size_t block_bytes = mean_.size() * 2;
   glBindBuffer(GL_ARRAY_BUFFER, names_.rest);

@@ -33,11 +33,11 @@ enum class VertexPath : std::uint8_t;
 class OnePassPainter {
  public:
   /// The renderer's GL names the painter draws with (it owns none of them): the key textures,
-  /// the buffer of the bank's rest layouts, of its blocks (static path; 0 otherwise) and the
-  /// triangles, and the key images' size.
+  /// the buffer of the bank's rest layouts, of its blocks (static path; 0 otherwise), of the
+  /// nodes' head weights (GL_FLOAT) and the triangles, and the key images' size.
   struct Borrowed {
     std::vector<GLuint> textures;
-    GLuint rest = 0, maps = 0, indices = 0;
+    GLuint rest = 0, maps = 0, head = 0, indices = 0;
     int index_count = 0;
     int image_width = 0, image_height = 0;
   };
@@ -58,6 +58,7 @@ class OnePassPainter {
   struct Keyed {
     Program program;
     GLint u_xform = -1, u_uv_scale = -1, u_blend = -1, u_geometry = -1, u_cross = -1;
+    GLint u_head_m = -1, u_head_b = -1;
   };
   OnePassPainter() = default;
 

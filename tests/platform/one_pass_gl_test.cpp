@@ -20,6 +20,7 @@
 #include "image_compare.hpp"
 #include "render/frame_source.hpp"
 #include "talkface/core/text/track.hpp"
+#include "talkface/core/warp/head_transform.hpp"
 
 namespace {
 
@@ -186,6 +187,38 @@ TEST_F(OnePassTest, ThreeAndFourKeyFramesInOnePassMeet40DbAgainstTheReference) {
         "%.2f dB\n",
         sets.size(), n, sets.front().spread, sets.back().spread, worst);
   }
+}
+
+// The head transform at its extremes (head_rig.hpp) on the pairs within the bound: drawn in one
+// pass, the head term applied to the mean geometry, as close to the reference as without it.
+TEST_F(OnePassTest, OnePassFramesCarryTheHeadTransform) {
+  const render::RenderFace& rf = default_face();
+  ASSERT_TRUE(rf.mesh.has_head_rig());
+  auto r = make();
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  const core::PassSpread& s = r.value().pass_spread();
+  const float shift = 0.015f * rf.mesh.head_height;
+  double worst = std::numeric_limits<double>::infinity();
+  int drawn = 0;
+  for (int a = 0; a < s.key_count(); ++a)
+    for (int b = a + 1; b < s.key_count(); ++b) {
+      if (s.px(a, b) > gl::kOnePassBoundPx) continue;
+      for (const core::HeadPose pose : {core::HeadPose{0.0349f, shift, 0, 0.01f},
+                                        core::HeadPose{-0.0349f, 0, -shift, -0.01f}}) {
+        core::FrameDescription d = two(a, b, 0.5f);
+        d.head = core::head_transform(pose, rf.mesh.head_pivot);
+        ASSERT_FALSE(d.head.identity());
+        ASSERT_TRUE(r.value().draws_in_one_pass(d));
+        worst = std::min(worst, talkface::test::psnr(draw(r.value(), d), reference(d)));
+        ++drawn;
+      }
+    }
+  ASSERT_GT(drawn, 0);
+  EXPECT_EQ(r.value().one_pass_frames(), std::uint32_t(drawn));
+  EXPECT_GE(worst, 40.0);
+  std::printf(
+      "[ figures  ] %d one-pass frames with the head at an extreme, worst PSNR vs CPU %.2f dB\n",
+      drawn, worst);
 }
 
 TEST_F(OnePassTest, TheChoiceIsMadePerFrameByTheSpreadOfItsPairs) {
