@@ -146,7 +146,7 @@ def main():
         found = heard_position(rec, int(rec.at(t)), ref, ref_env, track)
         if found is None:
             silent += 1
-        elif found[1] < 0.8:
+        elif found[1] < 0.9:
             poor += 1
         else:
             offsets.append(track - found[0])
