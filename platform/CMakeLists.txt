@@ -43,7 +43,7 @@ add_library(talkface_platform_video STATIC
 )
 add_library(talkface::platform_video ALIAS talkface_platform_video)
 target_include_directories(talkface_platform_video PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(talkface_platform_video PUBLIC talkface::core PRIVATE PNG::PNG Freetype::Freetype)
+target_link_libraries(talkface_platform_video PUBLIC talkface::core talkface::platform_io PRIVATE PNG::PNG Freetype::Freetype)
 target_compile_definitions(talkface_platform_video PRIVATE TALKFACE_DEFAULT_FONT="${TALKFACE_DEFAULT_FONT}")
 talkface_warnings(talkface_platform_video)
 

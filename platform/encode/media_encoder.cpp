@@ -5,15 +5,11 @@
 
 #include "encode/media_encoder.hpp"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <cstring>
 #include <vector>
 
+#include "io/output_file.hpp"
 #include "video/y4m_writer.hpp"
 
 extern "C" {
@@ -40,9 +36,8 @@ std::string av_error(int code) {
 
 struct MediaEncoder::State {
   EncoderOptions opt;
-  std::string path;        ///< what the user named
-  std::string write_path;  ///< PATH.tmp, or PATH for an output that is not a regular file
-  bool temporary = false;  ///< write_path is ours to remove or rename
+  std::string path;     ///< what the user named
+  StagedOutput staged;  ///< PATH.tmp until finish, removed if it never comes
   AVFormatContext* oc = nullptr;
   AVCodecContext* venc = nullptr;
   AVCodecContext* aenc = nullptr;
@@ -70,7 +65,6 @@ struct MediaEncoder::State {
     av_frame_free(&aframe);
     av_packet_free(&pkt);
     swr_free(&swr);
-    if (temporary && !finished) ::unlink(write_path.c_str());
   }
 
   core::Error fail(const std::string& what, int code) const {
@@ -155,18 +149,16 @@ core::Result<std::unique_ptr<MediaEncoder>> MediaEncoder::open(const std::string
   auto s = std::make_unique<State>();
   s->opt = o;
   s->path = path;
-  struct stat st {};
-  const bool straight = ::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode);
-  if (straight && o.container == VideoContainer::Mp4)
+  s->staged = StagedOutput(path);
+  if (s->staged.straight() && o.container == VideoContainer::Mp4)
     return core::Error{path +
                        ": not a regular file: an MP4 is finished by moving its index to the front "
                        "(faststart), which needs a file it can read back; write a .mkv, which "
                        "streams, or a regular file"};
-  s->temporary = !straight;
-  s->write_path = straight ? path : path + ".tmp";
 
   const char* format = o.container == VideoContainer::Mp4 ? "mp4" : "matroska";
-  if (const int r = avformat_alloc_output_context2(&s->oc, nullptr, format, s->write_path.c_str());
+  if (const int r =
+          avformat_alloc_output_context2(&s->oc, nullptr, format, s->staged.write_path().c_str());
       r < 0)
     return s->fail(std::string("cannot make a ") + format + " muxer", r);
 
@@ -246,8 +238,8 @@ core::Result<std::unique_ptr<MediaEncoder>> MediaEncoder::open(const std::string
     if (const int r = swr_init(s->swr); r < 0) return s->fail("cannot resample the voice", r);
   }
 
-  if (const int r = avio_open(&s->oc->pb, s->write_path.c_str(), AVIO_FLAG_WRITE); r < 0)
-    return core::Error{s->write_path + ": cannot create: " + av_error(r)};
+  if (const int r = avio_open(&s->oc->pb, s->staged.write_path().c_str(), AVIO_FLAG_WRITE); r < 0)
+    return core::Error{s->staged.write_path() + ": cannot create: " + av_error(r)};
   AVDictionary* mux = nullptr;
   if (o.container == VideoContainer::Mp4) av_dict_set(&mux, "movflags", "+faststart", 0);
   const int r = avformat_write_header(s->oc, &mux);
@@ -307,19 +299,7 @@ core::Status MediaEncoder::finish() {
   if (const int r = av_write_trailer(s.oc); r < 0) return s.fail("cannot finish the file", r);
   if (s.oc->pb->error < 0) return s.fail("write failed", s.oc->pb->error);
   if (const int r = avio_closep(&s.oc->pb); r < 0) return s.fail("cannot finish writing", r);
-  if (s.temporary) {
-    // On disk before it takes the name, as write_file_atomic does.
-    const int fd = ::open(s.write_path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0 || ::fsync(fd) != 0) {
-      const std::string reason = std::strerror(errno);
-      if (fd >= 0) ::close(fd);
-      return core::Error{s.write_path + ": fsync failed: " + reason};
-    }
-    ::close(fd);
-    if (::rename(s.write_path.c_str(), s.path.c_str()) != 0)
-      return core::Error{s.path + ": cannot rename " + s.write_path +
-                         " over it: " + std::strerror(errno)};
-  }
+  if (auto st = s.staged.commit(); !st) return st;
   s.finished = true;
   return {};
 }

@@ -6,6 +6,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <utility>
 
 #include "io/file_io.hpp"
 #include "io/unique_fd.hpp"
@@ -26,6 +27,49 @@ core::Status write_output_file(const std::string& path, std::string_view bytes) 
     }
     done += std::size_t(n);
   }
+  return {};
+}
+
+StagedOutput::StagedOutput(std::string path) : path_(std::move(path)) {
+  if (path_.empty()) return;
+  struct stat st {};
+  temporary_ = ::stat(path_.c_str(), &st) != 0 || S_ISREG(st.st_mode);
+  write_path_ = temporary_ ? path_ + ".tmp" : path_;
+}
+
+StagedOutput::StagedOutput(StagedOutput&& o) noexcept
+    : path_(std::move(o.path_)), write_path_(std::move(o.write_path_)), temporary_(o.temporary_) {
+  o.temporary_ = false;
+}
+
+StagedOutput& StagedOutput::operator=(StagedOutput&& o) noexcept {
+  if (this != &o) {
+    discard();
+    path_ = std::move(o.path_);
+    write_path_ = std::move(o.write_path_);
+    temporary_ = std::exchange(o.temporary_, false);
+  }
+  return *this;
+}
+
+StagedOutput::~StagedOutput() { discard(); }
+
+void StagedOutput::discard() {
+  if (temporary_) ::unlink(write_path_.c_str());
+  temporary_ = false;
+}
+
+core::Status StagedOutput::commit() {
+  if (!temporary_) return {};
+  // On disk before it takes the name, as write_file_atomic does: a power cut after the rename
+  // must not leave an empty PATH.
+  UniqueFd f(::open(write_path_.c_str(), O_RDONLY | O_CLOEXEC));
+  if (!f || ::fsync(f.get()) != 0)
+    return core::Error{write_path_ + ": fsync failed: " + std::strerror(errno)};
+  if (::rename(write_path_.c_str(), path_.c_str()) != 0)
+    return core::Error{path_ + ": cannot rename " + write_path_ +
+                       " over it: " + std::strerror(errno)};
+  temporary_ = false;
   return {};
 }
 

@@ -7,6 +7,9 @@
 #include <png.h>
 
 #include <cstring>
+#include <string>
+
+#include "io/output_file.hpp"
 
 namespace talkface::platform::video {
 
@@ -18,12 +21,22 @@ core::Status write_png(const std::string& path, const core::ImageRgba8& image) {
   png.width = static_cast<png_uint_32>(image.width);
   png.height = static_cast<png_uint_32>(image.height);
   png.format = PNG_FORMAT_RGBA;
-  const bool ok = png_image_write_to_file(&png, path.c_str(), 0, image.pixels.data(),
-                                          4 * image.width, nullptr) != 0;
+  // Encoded in memory (the first call sizes it), then written whole under a temporary name, so
+  // a failed write never leaves half a PNG where a contact sheet or frame was.
+  png_alloc_size_t size = 0;
+  std::string bytes;
+  bool ok = png_image_write_to_memory(&png, nullptr, &size, 0, image.pixels.data(), 4 * image.width,
+                                      nullptr) != 0;
+  if (ok) {
+    bytes.resize(size);
+    ok = png_image_write_to_memory(&png, bytes.data(), &size, 0, image.pixels.data(),
+                                   4 * image.width, nullptr) != 0;
+    bytes.resize(size);
+  }
   const std::string message = png.message;
   png_image_free(&png);
-  if (!ok) return core::Error{path + ": cannot write PNG: " + message};
-  return {};
+  if (!ok) return core::Error{path + ": cannot encode PNG: " + message};
+  return write_output_file(path, bytes);
 }
 
 core::Result<core::ImageRgba8> read_png_rgba(const std::string& path) {

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iterator>
 #include <sstream>
+#include <utility>
 
 namespace talkface::platform::video {
 
@@ -70,8 +71,10 @@ core::Result<Y4mWriter> Y4mWriter::open(const std::string& path, int width, int 
                        std::to_string(height) + " at " + std::to_string(fps_num) + "/" +
                        std::to_string(fps_den) + " fps"};
   Y4mWriter w;
-  w.file_.reset(std::fopen(path.c_str(), "wb"));
-  if (!w.file_) return core::Error{path + ": cannot create: " + os_error()};
+  StagedOutput staged(path);
+  w.file_.reset(std::fopen(staged.write_path().c_str(), "wb"));
+  if (!w.file_) return core::Error{staged.write_path() + ": cannot create: " + os_error()};
+  w.staged_ = std::move(staged);
   w.path_ = path;
   w.width_ = width;
   w.height_ = height;
@@ -109,7 +112,7 @@ core::Status Y4mWriter::close() {
     errno = flushed ? errno : saved;
     return core::Error{path_ + ": cannot finish writing: " + os_error()};
   }
-  return {};
+  return staged_.commit();
 }
 
 core::Result<Y4mVideo> read_y4m(const std::string& path) {

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "io/output_file.hpp"
 #include "talkface/core/image.hpp"
 #include "talkface/core/result.hpp"
 
@@ -25,8 +26,10 @@ void rgba_to_yuv420(const core::ImageRgba8& rgba, std::vector<std::uint8_t>& yuv
 /// Writes one Y4M stream. Not thread-safe; one writer per file.
 class Y4mWriter {
  public:
-  /// Creates (truncates) `path` and writes the stream header. Width, height and the frame rate
-  /// fps_num/fps_den must be positive.
+  /// Writes the stream header to `path`, under PATH.tmp until close() (platform/io's
+  /// StagedOutput: a writer dropped unclosed, or one whose close fails, leaves PATH as it was;
+  /// a FIFO or device is written straight). Width, height and the frame rate fps_num/fps_den
+  /// must be positive.
   static core::Result<Y4mWriter> open(const std::string& path, int width, int height, int fps_num,
                                       int fps_den = 1);
 
@@ -34,8 +37,8 @@ class Y4mWriter {
   /// the first frame.
   core::Status write_frame(const core::ImageRgba8& frame);
 
-  /// Flushes and closes; reports a write error the OS noticed late (full disk). Idempotent; the
-  /// destructor closes too but cannot report.
+  /// Flushes, closes and renames the file into place; reports a write error the OS noticed late
+  /// (full disk). Idempotent. The destructor of an unclosed writer removes what it wrote.
   core::Status close();
 
   int frames_written() const { return frames_; }
@@ -45,6 +48,7 @@ class Y4mWriter {
   struct FileCloser {
     void operator()(std::FILE* f) const { std::fclose(f); }
   };
+  StagedOutput staged_;  // before file_, so it is destroyed after the file is closed
   std::unique_ptr<std::FILE, FileCloser> file_;
   std::string path_;
   int width_ = 0;

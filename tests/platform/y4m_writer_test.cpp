@@ -1,10 +1,16 @@
 // Video output without GL: RGBA to YUV of known colours, a Y4M written and parsed back (odd
-// sizes included), PNG round trip, and a labelled contact sheet.
+// sizes included), written under a temporary name until it is complete, PNG round trip, and a
+// labelled contact sheet.
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <ostream>
 #include <string>
 
@@ -29,7 +35,8 @@ ImageRgba8 solid(int w, int h, int r, int g, int b) {
 
 std::string temp_path(const std::string& name) {
   return (std::filesystem::temp_directory_path() /
-          ("talkface_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" + name))
+          ("talkface_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+           name))
       .string();
 }
 
@@ -53,8 +60,10 @@ TEST_P(RgbaToYuv, MatchesBt601LimitedRange) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Colours, RgbaToYuv,
-                         ::testing::Values(ColourCase{0, 0, 0, 16, 128, 128}, ColourCase{255, 255, 255, 235, 128, 128},
-                                           ColourCase{255, 0, 0, 82, 90, 240}, ColourCase{0, 255, 0, 145, 54, 34},
+                         ::testing::Values(ColourCase{0, 0, 0, 16, 128, 128},
+                                           ColourCase{255, 255, 255, 235, 128, 128},
+                                           ColourCase{255, 0, 0, 82, 90, 240},
+                                           ColourCase{0, 255, 0, 145, 54, 34},
                                            ColourCase{0, 0, 255, 41, 240, 110},
                                            ColourCase{128, 128, 128, 126, 128, 128}));
 
@@ -82,10 +91,12 @@ class Y4mRoundTrip : public ::testing::TestWithParam<SizeCase> {};
 
 TEST_P(Y4mRoundTrip, HeaderAndFramesParseBack) {
   const SizeCase c = GetParam();
-  const std::string path = temp_path("rt_" + std::to_string(c.w) + "x" + std::to_string(c.h) + ".y4m");
+  const std::string path =
+      temp_path("rt_" + std::to_string(c.w) + "x" + std::to_string(c.h) + ".y4m");
   auto w = video::Y4mWriter::open(path, c.w, c.h, 30);
   ASSERT_TRUE(w.ok()) << w.error().message;
-  for (int i = 0; i < c.frames; ++i) ASSERT_TRUE(w.value().write_frame(solid(c.w, c.h, i * 40, 100, 255 - i * 40)).ok());
+  for (int i = 0; i < c.frames; ++i)
+    ASSERT_TRUE(w.value().write_frame(solid(c.w, c.h, i * 40, 100, 255 - i * 40)).ok());
   EXPECT_FALSE(w.value().write_frame(solid(c.w + 1, c.h, 0, 0, 0)).ok());
   ASSERT_TRUE(w.value().close().ok());
   auto v = video::read_y4m(path);
@@ -105,8 +116,8 @@ TEST_P(Y4mRoundTrip, HeaderAndFramesParseBack) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Sizes, Y4mRoundTrip,
-                         ::testing::Values(SizeCase{16, 8, 3}, SizeCase{5, 3, 2}, SizeCase{64, 36, 1},
-                                           SizeCase{2, 2, 0}));
+                         ::testing::Values(SizeCase{16, 8, 3}, SizeCase{5, 3, 2},
+                                           SizeCase{64, 36, 1}, SizeCase{2, 2, 0}));
 
 TEST(Y4mReader, RefusesTruncatedFrames) {
   const std::string path = temp_path("trunc.y4m");
@@ -131,6 +142,65 @@ TEST(Y4mWriter, RefusesBadParametersAndUnwritablePaths) {
   EXPECT_NE(w.error().message.find("/nonexistent-dir/x.y4m"), std::string::npos);
 }
 
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+// Until close() the frames go to PATH.tmp: a writer dropped mid-stream (a failed or interrupted
+// command) leaves a file that was there as it was, and no temporary.
+TEST(Y4mWriter, WritesUnderATemporaryNameUntilClosed) {
+  const std::string path = temp_path("staged.y4m");
+  { std::ofstream(path) << "the old file"; }
+  {
+    auto w = video::Y4mWriter::open(path, 4, 4, 25);
+    ASSERT_TRUE(w.ok()) << w.error().message;
+    ASSERT_TRUE(w.value().write_frame(solid(4, 4, 9, 9, 9)).ok());
+    EXPECT_TRUE(std::filesystem::exists(path + ".tmp"));
+    EXPECT_EQ(slurp(path), "the old file");
+  }  // dropped unclosed
+  EXPECT_EQ(slurp(path), "the old file");
+  EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+
+  auto w = video::Y4mWriter::open(path, 4, 4, 25);
+  ASSERT_TRUE(w.ok());
+  ASSERT_TRUE(w.value().write_frame(solid(4, 4, 9, 9, 9)).ok());
+  ASSERT_TRUE(w.value().close().ok());
+  EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+  auto v = video::read_y4m(path);
+  ASSERT_TRUE(v.ok()) << v.error().message;
+  EXPECT_EQ(v.value().frames.size(), 1u);
+  std::remove(path.c_str());
+}
+
+// A FIFO (or /dev/null, a terminal) is written straight, never renamed over.
+TEST(Y4mWriter, WritesAFifoStraight) {
+  const std::string path = temp_path("fifo.y4m");
+  ASSERT_EQ(::mkfifo(path.c_str(), 0600), 0);
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {  // the reader: copies the FIFO into PATH.copy
+    std::ofstream(path + ".copy", std::ios::binary) << slurp(path);
+    ::_exit(0);
+  }
+  {
+    auto w = video::Y4mWriter::open(path, 4, 4, 25);
+    ASSERT_TRUE(w.ok()) << w.error().message;
+    ASSERT_TRUE(w.value().write_frame(solid(4, 4, 1, 2, 3)).ok());
+    ASSERT_TRUE(w.value().close().ok());
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  struct stat st {};
+  ASSERT_EQ(::stat(path.c_str(), &st), 0);
+  EXPECT_TRUE(S_ISFIFO(st.st_mode)) << "the FIFO is still there, not renamed over";
+  EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+  const std::string got = slurp(path + ".copy");
+  EXPECT_EQ(got.rfind("YUV4MPEG2 W4 H4", 0), 0u) << got.substr(0, 40);
+  std::remove(path.c_str());
+  std::remove((path + ".copy").c_str());
+}
+
 TEST(PngWriter, RoundTripsExactly) {
   ImageRgba8 img(7, 5);
   for (std::size_t i = 0; i < img.pixels.size(); ++i) img.pixels[i] = std::uint8_t(i * 37 + 11);
@@ -147,7 +217,9 @@ TEST(ContactSheet, LaysOutTilesAndDrawsLabels) {
   auto painter = video::TextPainter::open(video::default_font_path(), 14);
   ASSERT_TRUE(painter.ok()) << painter.error().message;
   video::ContactSheet sheet(painter.value(), 2, 64);
-  for (int i = 0; i < 3; ++i) ASSERT_TRUE(sheet.add(solid(128, 96, 200, 60 * i, 0), "0.0" + std::to_string(i) + " s  AA").ok());
+  for (int i = 0; i < 3; ++i)
+    ASSERT_TRUE(
+        sheet.add(solid(128, 96, 200, 60 * i, 0), "0.0" + std::to_string(i) + " s  AA").ok());
   EXPECT_FALSE(sheet.add(solid(10, 10, 0, 0, 0), "wrong size").ok());
   auto img = sheet.compose();
   ASSERT_TRUE(img.ok()) << img.error().message;
