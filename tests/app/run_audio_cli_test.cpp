@@ -59,7 +59,10 @@ std::size_t count(const std::string& haystack, const std::string& needle) {
 // The kiosk saying `text` (typed in its first second, Enter at kEnter) into out.y4m, sound to
 // `device`.
 std::string kiosk_args(const fs::path& dir, const std::string& text, const std::string& device) {
-  std::ofstream(dir / "kiosk.conf") << "[idle]\nblink = false\n[caption]\nsize_px = 8\n";
+  // Motion off: the head's idle motion runs on the kiosk's clock from its start, render's from
+  // the utterance's, so only a still head lets the frames compare pixel for pixel.
+  std::ofstream(dir / "kiosk.conf")
+      << "[idle]\nblink = false\nmotion = 0\n[caption]\nsize_px = 8\n";
   // Typed fast (a burst would overflow the 64-event input queue), done well before the Enter.
   std::ofstream(dir / "say.script") << "pace 0.01\n0.1 type " << text << "\n"
                                     << kEnter << " key enter\n";
@@ -130,7 +133,7 @@ TEST(RunAudioCliTest, TheLipsFollowTheRecordedSound) {
   const std::string text = "Hello there, how are you.";  // one chunk: render says it alike
   const fs::path raw = dir / "one.raw", err = dir / "one.err";
   ASSERT_EQ(run(kiosk_args(dir, text, "file:'" + raw.string() + "',raw"), err), 0) << slurp(err);
-  ASSERT_EQ(run("render --renderer cpu --size 160x120 --fps " + std::to_string(kFps) +
+  ASSERT_EQ(run("render --renderer cpu --motion 0 --size 160x120 --fps " + std::to_string(kFps) +
                     " --data-dir '" + TALKFACE_BUILD_ASSETS_DIR + "' --text '" + text +
                     "' --out '" + (dir / "render.y4m").string() + "'",
                 dir / "render.err"),
