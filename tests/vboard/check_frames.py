@@ -163,7 +163,7 @@ def main():
 
     said(mark("type hello"), mark("idle-after-hello"), "hello", "hello")
     said(mark("button-down 0.2"), mark("idle-after-repeat"), "hello", "button: short press repeats")
-    said(mark("type again"), mark("idle-after-again"), "how are you today", "again, after the re-plug")
+    said(mark("type again"), mark("idle-after-again"), "how are you today it is good to see you", "again, after the re-plug")
     caption_seen(mark("type hello"), mark("idle-after-hello"), "hello")
     mouth_moved_and_rested(mark("type hello"), mark("idle-after-hello"), mark("button-down 0.2"), "hello", 0)
     mouth_moved_and_rested(mark("button-down 0.2"), mark("idle-after-repeat"), mark("button-down 1.5"),

@@ -23,8 +23,10 @@ out=/tmp/out
 # 1: this boot also runs the sound and agent steps (check_sync.py); run.sh sets it on the first.
 : "${VBOARD_SOUND:=1}"
 # After the re-plug a longer text: under TCG the board draws about one frame a second, and
-# "hello" is said in well under a second; four words give several frames mid-speech.
-VBOARD_AGAIN="how are you today"
+# "hello" is said in well under a second. With the voice on, the lips wait for the sound, which
+# on a loaded host starts seconds after the Enter: nine words (about 4.5 s of speech) give
+# several frames mid-speech even then.
+VBOARD_AGAIN="how are you today it is good to see you"
 # Issue 16's loop: typed on the keyboard, sent to an agent on the control socket, its answer said.
 # The answer is long (about 6 s): under TCG frames come about a second apart.
 VBOARD_QUESTION="what is your name"
