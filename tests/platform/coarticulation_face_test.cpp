@@ -4,14 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
-#include <iterator>
 #include <string>
 #include <vector>
 
-#include "face/face_loader.hpp"
-#include "face_test_util.hpp"
-#include "render/frame_source.hpp"
+#include "default_render_face.hpp"
 #include "talkface/core/text/lexicon.hpp"
 #include "talkface/core/text/phonemizer.hpp"
 #include "talkface/core/text/text_normalizer.hpp"
@@ -24,30 +20,9 @@ namespace {
 using core::Coarticulation;
 using FP = core::FeaturePoint;
 
-const platform::render::RenderFace& face() {
-  static const platform::render::RenderFace f = [] {
-    platform::face::FaceLoadOptions o;
-    o.check_fold_overs = false;
-    auto loaded = platform::face::load_face(test::default_face_dir().string(), o);
-    if (!loaded) ADD_FAILURE() << loaded.error().message;
-    auto prepared = platform::render::prepare_face(std::move(loaded).value());
-    if (!prepared) ADD_FAILURE() << prepared.error().message;
-    return std::move(prepared).value();
-  }();
-  return f;
-}
-
-const core::Lexicon& lexicon() {
-  static const core::Lexicon lex = [] {
-    const std::string path = std::string(TALKFACE_BUILD_ASSETS_DIR) + "/lexicon.bin";
-    std::ifstream in(path, std::ios::binary);
-    std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in), {}};
-    auto r = core::Lexicon::from_bytes(std::move(bytes), path);
-    if (!r) ADD_FAILURE() << r.error().message;
-    return std::move(r).value();
-  }();
-  return lex;
-}
+// The default face and the lexicon, loaded once for the whole binary (default_render_face.hpp).
+const platform::render::RenderFace& face() { return test::default_render_face(); }
+const core::Lexicon& lexicon() { return test::build_lexicon(); }
 
 core::Track track_of(const std::string& text) {
   const core::NormalizedText t = core::normalize_text(text);
