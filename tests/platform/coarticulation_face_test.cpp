@@ -233,6 +233,59 @@ TEST(CoarticulationFaceTest, VowelsShowAtTheirTargets) {
   EXPECT_GE(sum / n, 0.5);
 }
 
+// A vowel between two bilabials opens the mouth nearly as far as the same vowel between tongue
+// consonants. Each pair has the same vowel in the same place (the word's first), its
+// consonants of the same voicing, so Klatt's rules give it nearly the same duration. The
+// opening is the lip gap at the vowel's target above the closed lips (P's key gap), as a
+// share of the same in the neutral word. The bound: in speech the lips part for the vowel of
+// "bob" about as far as for that of "dodd" (the vowel's opening is mostly the jaw's, and the
+// lip closing overlaps it only at its edges: A. Löfqvist and V. L. Gracco, "Lip and jaw
+// kinematics in bilabial stop consonant production", JSLHR 40, 1997), and Lindblom's undershoot
+// lets a short vowel fall somewhat short. The issue's own smoothness check sets the other side:
+// the more the vowel opens between two closures 150 ms apart, the faster the lips move, and
+// over the dominance tables tried (docs/timing.md) the labial-heavy sentences' jerk reached the
+// pairwise blend's once the least share passed about 0.7. So each word keeps at least 0.6 of
+// its neutral twin's opening and the table 0.7 on average; the earlier table left them 0.40 to
+// 0.57, 0.50 on average: the mouth half open on "mama".
+TEST(CoarticulationFaceTest, VowelsBetweenLabialsOpen) {
+  struct Pair {
+    const char* labial;
+    const char* neutral;
+  };
+  const Pair pairs[] = {{"bob", "dodd"},  {"pop", "tot"},   {"mom", "non"}, {"mama", "dada"},
+                        {"papa", "tata"}, {"baby", "katy"}, {"pup", "tut"}, {"bam", "dad"},
+                        {"map", "tat"},   {"mob", "nod"},   {"pap", "tack"}};
+  Frames frames;
+  const float closed = key_gap(core::Viseme::P);
+  // The opening at the target of the word's first vowel, with its viseme.
+  auto opening = [&](const char* word, core::Viseme& vowel) {
+    const core::Track track = track_of(word);
+    for (const core::TrackCue& c : track.cues()) {
+      if (!c.phoneme || !core::is_vowel(*c.phoneme)) continue;
+      vowel = c.viseme;
+      const double t = c.start + core::target_fraction(*c.phoneme) * (c.end - c.start);
+      return frames.lips_at(track, t, Coarticulation::On).gap - closed;
+    }
+    ADD_FAILURE() << word << " has no vowel";
+    return 0.f;
+  };
+  double sum = 0;
+  for (const Pair& p : pairs) {
+    core::Viseme vl{}, vn{};
+    const float l = opening(p.labial, vl);
+    const float n = opening(p.neutral, vn);
+    ASSERT_EQ(vl, vn) << p.labial << " " << p.neutral;
+    ASSERT_GT(n, 0.f) << p.neutral;
+    const float share = l / n;
+    sum += share;
+    std::printf("%-5s %5.1f px, %-5s %5.1f px (%.2f), key %s %5.1f px\n", p.labial, l, p.neutral, n,
+                share, std::string(core::viseme_name(vl)).c_str(), key_gap(vl) - closed);
+    EXPECT_GE(share, 0.6f) << p.labial << " " << l << " px, " << p.neutral << " " << n << " px";
+  }
+  std::printf("mean share %.2f\n", sum / double(std::size(pairs)));
+  EXPECT_GE(sum / double(std::size(pairs)), 0.7);
+}
+
 // The blends of up to 4 keys the model produces fold no triangle of the mesh, in any pass,
 // at any frame (60 fps) of any sentence.
 TEST(CoarticulationFaceTest, NoFoldOversInTheBlends) {
