@@ -234,27 +234,28 @@ TEST(CoarticulationFaceTest, VowelsShowAtTheirTargets) {
 }
 
 // A vowel between two bilabials opens the mouth nearly as far as the same vowel between tongue
-// consonants. Each pair has the same vowel in the same place (the word's first), its
-// consonants of the same voicing, so Klatt's rules give it nearly the same duration. The
-// opening is the lip gap at the vowel's target above the closed lips (P's key gap), as a
-// share of the same in the neutral word. The bound: in speech the lips part for the vowel of
-// "bob" about as far as for that of "dodd" (the vowel's opening is mostly the jaw's, and the
-// lip closing overlaps it only at its edges: A. Löfqvist and V. L. Gracco, "Lip and jaw
-// kinematics in bilabial stop consonant production", JSLHR 40, 1997), and Lindblom's undershoot
-// lets a short vowel fall somewhat short. The issue's own smoothness check sets the other side:
-// the more the vowel opens between two closures 150 ms apart, the faster the lips move, and
-// over the dominance tables tried (docs/timing.md) the labial-heavy sentences' jerk reached the
-// pairwise blend's once the least share passed about 0.7. So each word keeps at least 0.6 of
-// its neutral twin's opening and the table 0.7 on average; the earlier table left them 0.40 to
-// 0.57, 0.50 on average: the mouth half open on "mama".
+// consonants, the rounded ones included. Each pair has the same vowel in the same place (the word's
+// first), its consonants of the same voicing, so Klatt's rules give it nearly the same duration.
+// The opening is the lip gap at the vowel's target above the closed lips (P's key gap), as a share
+// of the same in the neutral word. The bound: in speech the lips part for the vowel of "bob" about
+// as far as for that of "dodd" (the vowel's opening is mostly the jaw's, and the lip closing
+// overlaps it only at its edges: A. Löfqvist and V. L. Gracco, "Lip and jaw kinematics in bilabial
+// stop consonant production", JSLHR 40, 1997), and Lindblom's undershoot lets a short vowel fall
+// somewhat short. The issue's own smoothness check sets the other side: the more the vowel opens
+// between two closures 150 ms apart, the faster the lips move, and over the dominance tables tried
+// (docs/timing.md) the labial-heavy sentences' jerk reached the pairwise blend's once the least
+// share passed about 0.7. So each word keeps at least 0.6 of its neutral twin's opening and the
+// table 0.7 on average; the earlier table left them 0.39 to 0.57, 0.48 on average: the mouth half
+// open on "mama".
 TEST(CoarticulationFaceTest, VowelsBetweenLabialsOpen) {
   struct Pair {
     const char* labial;
     const char* neutral;
   };
-  const Pair pairs[] = {{"bob", "dodd"},  {"pop", "tot"},   {"mom", "non"}, {"mama", "dada"},
-                        {"papa", "tata"}, {"baby", "katy"}, {"pup", "tut"}, {"bam", "dad"},
-                        {"map", "tat"},   {"mob", "nod"},   {"pap", "tack"}};
+  const Pair pairs[] = {{"bob", "dodd"},  {"pop", "tot"},   {"mom", "non"},  {"mama", "dada"},
+                        {"papa", "tata"}, {"baby", "katy"}, {"pup", "tut"},  {"bam", "dad"},
+                        {"map", "tat"},   {"mob", "nod"},   {"pap", "tack"}, {"boob", "dude"},
+                        {"mope", "tote"}, {"poop", "toot"}};
   Frames frames;
   const float closed = key_gap(core::Viseme::P);
   // The opening at the target of the word's first vowel, with its viseme.
