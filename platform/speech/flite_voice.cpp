@@ -1,7 +1,12 @@
 #include "speech/flite_voice.hpp"
 
 #include <dlfcn.h>
+#include <fcntl.h>
 #include <flite.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include <map>
 #include <mutex>
@@ -128,6 +133,32 @@ int stream_chunk(const cst_wave* w, int start, int size, int last, cst_audio_str
   return CST_AUDIO_STREAM_CONT;
 }
 
+// flite_voice_load says only "null" for every failure: a file that is missing, unreadable, a
+// directory or no voice at all. The file's own errno and Flite's header (cst_cg_map.c reads
+// "CMU_FLITE_CG_VOXDATA-v2.0" and its NUL first) give the reason, before Flite opens it.
+constexpr char kVoxHeader[] = "CMU_FLITE_CG_VOXDATA-v2.0";
+
+core::Status check_voice_file(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return core::Error{"voice " + path + ": cannot read it: " + std::strerror(errno)};
+  char head[sizeof kVoxHeader] = {};
+  std::size_t got = 0;
+  int err = 0;
+  while (got < sizeof head) {
+    const ssize_t n = ::read(fd, head + got, sizeof head - got);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) err = errno;
+    if (n <= 0) break;
+    got += std::size_t(n);
+  }
+  ::close(fd);
+  if (err != 0) return core::Error{"voice " + path + ": cannot read it: " + std::strerror(err)};
+  if (got < sizeof head || std::memcmp(head, kVoxHeader, sizeof head) != 0)
+    return core::Error{"voice " + path + ": not a Flite voice file that loads (.flitevox): it " +
+                       "does not begin with Flite's header " + kVoxHeader};
+  return {};
+}
+
 struct UttDeleter {
   void operator()(cst_utterance* u) const { delete_utterance(u); }
 };
@@ -177,6 +208,7 @@ core::Result<FliteVoice> FliteVoice::load(const std::string& voice) {
     return FliteVoice(std::move(impl));
   }
   if (is_voice_file(voice)) {
+    if (auto ok = check_voice_file(voice); !ok) return ok.error();
     // flite_voice_load prints its own complaint on stderr and returns null.
     impl->voice = flite_voice_load(voice.c_str());
     if (impl->voice == nullptr)

@@ -64,7 +64,9 @@ class FliteVoice {
   /// "unknown voice 'X' (built-in voices: slt, awb, rms, kal16; or a path to a .flitevox file)".
   static core::Status check_name(std::string_view voice);
 
-  /// Loads a built-in voice or a .flitevox file. Errors name the voice or file and the reason.
+  /// Loads a built-in voice or a .flitevox file. Errors name the voice or file and the reason
+  /// (missing, unreadable, a directory, not a Flite voice file). Reads the file, which may take
+  /// long: the kiosk calls it on its speech worker, never in a frame (kiosk_voice.hpp).
   static core::Result<FliteVoice> load(const std::string& voice);
 
   FliteVoice(FliteVoice&&) noexcept;

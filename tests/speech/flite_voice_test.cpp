@@ -118,6 +118,19 @@ TEST(FliteVoice, AFileThatIsNoVoiceFails) {
   std::ofstream(path) << "not a voice";
   const auto v = sp::FliteVoice::load(path);
   ASSERT_FALSE(v);
-  EXPECT_NE(v.error().message.find(path), std::string::npos);
+  EXPECT_EQ(v.error().message, "voice " + path +
+                                   ": not a Flite voice file that loads (.flitevox): it does not "
+                                   "begin with Flite's header CMU_FLITE_CG_VOXDATA-v2.0");
   std::remove(path.c_str());
+}
+
+// flite_voice_load says only "null": the file's own errno is the reason.
+TEST(FliteVoice, AMissingFileOrAFolderSaysWhy) {
+  const std::string missing = testing::TempDir() + "/no_such_voice.flitevox";
+  const auto m = sp::FliteVoice::load(missing);
+  ASSERT_FALSE(m);
+  EXPECT_EQ(m.error().message, "voice " + missing + ": cannot read it: No such file or directory");
+  const auto d = sp::FliteVoice::load(testing::TempDir());  // a path: it has a '/'
+  ASSERT_FALSE(d);
+  EXPECT_EQ(d.error().message, "voice " + testing::TempDir() + ": cannot read it: Is a directory");
 }
