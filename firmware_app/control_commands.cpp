@@ -137,26 +137,35 @@ std::string KioskControl::status(const ctl::Request& r, double now) {
                                 {"refused", server_.refused()},
                                 {"clients_dropped", server_.dropped()},
                                 {"requests", requests_},
-                                {"errors", errors_}}}});
+                                {"errors", errors_},
+                                {"frames", frames_}}}});
 }
 
-std::string KioskControl::set(const ctl::Request& r) {
-  // Everything is checked before anything changes: a set is taken whole or refused whole.
-  AppConfig& c = k_.config;
-  std::shared_ptr<const sp::FliteVoice> voice;
-  const bool new_voice = r.voice && *r.voice != c.speech.voice;
+std::optional<std::string> KioskControl::set(ctl::ClientId client, const ctl::Request& r) {
+  // Everything is checked before anything changes: a set is taken whole or refused whole. The
+  // ranges were checked by parse_request, the voice's name here; a voice to open goes to the
+  // speech worker, and the set is taken (or refused) when it has (sets_frame).
+  const bool new_voice = r.voice && *r.voice != k_.config.speech.voice;
   if (new_voice) {
     if (k_.speech.options().engine == SpeechEngine::None)
       return ctl::reply_error(r.id,
                               "set: \"voice\": the speech engine is none (silent), there is "
                               "no voice to change");
-    // A built-in voice is opened (its library mapped) or a .flitevox read here, in the frame:
-    // once per voice, as Flite keeps every voice it opened (docs/control.md has the cost).
-    auto loaded = sp::FliteVoice::load(*r.voice);
-    if (!loaded) return ctl::reply_error(r.id, "set: " + loaded.error().message);
-    if (*r.voice != k_.speech.options().voice)  // back to the pipeline's own: none needed
-      voice = std::make_shared<const sp::FliteVoice>(std::move(loaded).value());
+    if (auto ok = sp::FliteVoice::check_name(*r.voice); !ok)
+      return ctl::reply_error(r.id, "set: " + ok.error().message);
+    // Back to the pipeline's own voice: nothing to open (LiveSpeech's null).
+    if (k_.voice && *r.voice != k_.speech.options().voice) {
+      pending_sets_[k_.voice->open_voice(*r.voice)] = PendingSet{client, r};
+      return std::nullopt;
+    }
   }
+  return apply_set(r, nullptr);
+}
+
+std::string KioskControl::apply_set(const ctl::Request& r,
+                                    std::shared_ptr<const sp::FliteVoice> voice) {
+  AppConfig& c = k_.config;
+  const bool new_voice = r.voice && *r.voice != c.speech.voice;
   ctl::Json changed = ctl::Json::object();
   if (new_voice) c.speech.voice = *r.voice;
   if (r.voice) changed["voice"] = c.speech.voice;
@@ -178,7 +187,22 @@ std::string KioskControl::set(const ctl::Request& r) {
   return ctl::reply_ok(r.id, changed);
 }
 
-std::string KioskControl::handle(ctl::ClientId client, const ctl::Request& r, double now) {
+void KioskControl::sets_frame() {
+  if (!k_.voice || pending_sets_.empty()) return;
+  for (OpenedVoice& o : k_.voice->take_opened()) {
+    const auto it = pending_sets_.find(o.ticket);
+    if (it == pending_sets_.end()) continue;
+    const PendingSet p = std::move(it->second);
+    pending_sets_.erase(it);
+    // A voice that did not open leaves everything as it was: the kiosk speaks on in its voice.
+    // The set is taken even if its client has left (send drops the reply then).
+    server_.send(p.client, o.voice ? apply_set(p.request, std::move(o.voice))
+                                   : ctl::reply_error(p.request.id, "set: " + o.error));
+  }
+}
+
+std::optional<std::string> KioskControl::handle(ctl::ClientId client, const ctl::Request& r,
+                                                double now) {
   using ctl::Command;
   switch (r.cmd) {
     case Command::Hello:
@@ -193,7 +217,7 @@ std::string KioskControl::handle(ctl::ClientId client, const ctl::Request& r, do
     case Command::Append: return append(r, now);
     case Command::Stop: k_.state->stop(r.clear_queue, now); return ctl::reply_ok(r.id);
     case Command::Status: return status(r, now);
-    case Command::Set: return set(r);
+    case Command::Set: return set(client, r);
     case Command::Subscribe:
       server_.subscribe_visemes(client, *r.viseme);
       return ctl::reply_ok(r.id, {{"viseme", *r.viseme}});

@@ -221,8 +221,10 @@ void KioskControl::frame(const platform::display::FrameTiming& ft, bool headless
                                             std::chrono::steady_clock::now().time_since_epoch())
                                             .count()));
   const double now = ft.clock_s;
+  ++frames_;
   server_.poll([&](ctl::ClientId c, std::string_view line) { on_line(c, line, now); },
                [](ctl::ClientId) {});
+  sets_frame();
   streams_frame(now);
   if (waiting_since_ >= 0 && now - waiting_since_ >= k_.config.answer_timeout_s) {
     waiting_since_ = -1;
@@ -245,7 +247,8 @@ void KioskControl::on_line(ctl::ClientId client, std::string_view line, double n
     server_.send(client, ctl::reply_error(e->id, e->message));
     return;
   }
-  server_.send(client, handle(client, std::get<ctl::Request>(parsed), now));
+  if (auto reply = handle(client, std::get<ctl::Request>(parsed), now))
+    server_.send(client, *reply);
 }
 
 }  // namespace talkface::app

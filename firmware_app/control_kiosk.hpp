@@ -22,6 +22,7 @@
 #include "control/control_server.hpp"
 #include "display/frame_timing.hpp"
 #include "kiosk_state.hpp"
+#include "speech/flite_voice.hpp"
 #include "talkface/core/result.hpp"
 
 #include <CLI/CLI.hpp>
@@ -78,12 +79,18 @@ class KioskControl {
   void on_line(platform::control::ClientId client, std::string_view line, double now);
   void on_note(const UtteranceNote& n);
   void on_typed(std::string_view text, double now);
-  std::string handle(platform::control::ClientId client, const platform::control::Request& r,
-                     double now);  // control_commands.cpp: the reply line
+  // control_commands.cpp: the reply line, or none yet (a set whose voice the worker opens)
+  std::optional<std::string> handle(platform::control::ClientId client,
+                                    const platform::control::Request& r, double now);
   std::string say(const platform::control::Request& r, double now);
   std::string append(const platform::control::Request& r, double now);
   std::string status(const platform::control::Request& r, double now);
-  std::string set(const platform::control::Request& r);
+  std::optional<std::string> set(platform::control::ClientId client,
+                                 const platform::control::Request& r);
+  // A set taken whole: `voice` is the one opened for it (null: the pipeline's own, or unchanged)
+  std::string apply_set(const platform::control::Request& r,
+                        std::shared_ptr<const platform::speech::FliteVoice> voice);
+  void sets_frame();  // the sets whose voices the worker has opened (or not): taken, answered
   void release(const std::string& name, std::string text, double now);  // a chunk to the state
   void bind(const std::string& name, std::size_t serial);  // after state.say: a queued one
   void finish(Named& n, UtteranceEnd how);                 // utterance-end, and the name freed
@@ -103,6 +110,12 @@ class KioskControl {
   std::deque<std::string> ended_streams_;
   std::optional<KioskMode> said_mode_;
   Cursor cursor_;
+  struct PendingSet {  // a set waiting for its voice to open on the speech worker
+    platform::control::ClientId client = 0;
+    platform::control::Request request;
+  };
+  std::map<std::size_t, PendingSet> pending_sets_;  // by KioskVoice::open_voice's ticket
+  std::uint64_t frames_ = 0;                        // frames seen, for status
   double waiting_since_ = -1;
   std::uint64_t assigned_ = 0;  // names given to says without an id: u1, u2, ...
   std::uint64_t requests_ = 0, errors_ = 0;

@@ -5,6 +5,9 @@
 #include "kiosk_voice.hpp"
 
 #include <cstdio>
+#include <utility>
+
+#include "speech/flite_voice.hpp"
 
 namespace talkface::app {
 
@@ -46,16 +49,46 @@ void KioskVoice::stop() {
   if (audio_) audio_->fade_out(through);
 }
 
+std::size_t KioskVoice::open_voice(std::string voice) {
+  const std::size_t ticket = ++next_ticket_;
+  {
+    std::lock_guard lk(m_);
+    to_open_.push_back(OpenedVoice{ticket, std::move(voice), nullptr, {}});
+  }
+  cv_.notify_all();
+  return ticket;
+}
+
+std::vector<OpenedVoice> KioskVoice::take_opened() {
+  std::lock_guard lk(m_);
+  return std::exchange(opened_, {});
+}
+
+// Utterances first: the visitor waits for the face, an agent's set only for its reply. A stop
+// clears the utterances asked, never the voices: every open_voice gets its outcome.
 void KioskVoice::work() {
   std::unique_lock lk(m_);
   for (;;) {
-    cv_.wait(lk, [&] { return quit_ || !asked_.empty(); });
+    cv_.wait(lk, [&] { return quit_ || !asked_.empty() || !to_open_.empty(); });
     if (quit_) return;
-    const Asked a = std::move(asked_.front());
-    asked_.pop_front();
+    if (!asked_.empty()) {
+      const Asked a = std::move(asked_.front());
+      asked_.pop_front();
+      lk.unlock();
+      say(a);
+      lk.lock();
+      continue;
+    }
+    OpenedVoice o = std::move(to_open_.front());
+    to_open_.pop_front();
     lk.unlock();
-    say(a);
+    auto loaded = platform::speech::FliteVoice::load(o.name);
+    if (loaded)
+      o.voice = std::make_shared<const platform::speech::FliteVoice>(std::move(loaded).value());
+    else
+      o.error = loaded.error().message;
     lk.lock();
+    opened_.push_back(std::move(o));
   }
 }
 

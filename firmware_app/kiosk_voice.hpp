@@ -14,7 +14,10 @@
 /// The control socket's `set` changes the voice, the rate and the volume while the kiosk runs
 /// (set_live, on the frame loop's thread): each utterance is made with the settings in force
 /// when the state starts it, handed to the worker with its text, so the worker never reads a
-/// setting the frame loop writes.
+/// setting the frame loop writes. A new voice is opened by the worker too (open_voice), between
+/// utterances, since a .flitevox read from a slow disk would be a late frame: the frame loop
+/// only asks, and takes the outcome from take_opened() in a later frame. All of Flite is then
+/// used from the worker's thread alone.
 
 #include <condition_variable>
 #include <cstdint>
@@ -24,6 +27,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "audio/alsa_output.hpp"
 #include "display/frame_timing.hpp"
@@ -50,6 +54,14 @@ struct LiveSpeech {
   int volume = 100;  ///< 0-100
 };
 
+/// The outcome of an open_voice: the voice, or why it did not open.
+struct OpenedVoice {
+  std::size_t ticket = 0;  ///< as open_voice returned it
+  std::string name;        ///< the voice as asked: a built-in name or a path
+  std::shared_ptr<const platform::speech::FliteVoice> voice;  ///< null when it did not open
+  std::string error;  ///< FliteVoice::load's message ("voice F: cannot read it: ...")
+};
+
 class KioskVoice {
  public:
   /// Starts the worker. `pipeline` must outlive the voice; `audio` may be null (no sound out:
@@ -67,6 +79,11 @@ class KioskVoice {
   /// ones already started keep theirs.
   void set_live(LiveSpeech live) { live_ = std::move(live); }
   const LiveSpeech& live() const { return live_; }
+  /// Asks the worker to open `voice` (FliteVoice::load): after the utterance it is making, if
+  /// any, and before the next. Never waits; returns the ticket its OpenedVoice will carry.
+  std::size_t open_voice(std::string voice);
+  /// The voices opened, or refused, since the last call, in the order asked. Never waits.
+  std::vector<OpenedVoice> take_opened();
   /// Before the frame `t` is sampled: hands `state` the track made so far of the utterance
   /// being said and, with a sound card playing it, the sound's time at the predicted flip.
   void frame(KioskState& state, const platform::display::FrameTiming& t);
@@ -102,11 +119,14 @@ class KioskVoice {
   mutable std::mutex m_;
   std::condition_variable cv_;  // the worker waits for text; headless frames for chunks
   std::deque<Asked> asked_;
-  LiveSpeech live_;               // frame loop only; copied into each Asked
-  std::size_t next_id_ = 0;       // frame loop only
-  std::size_t cancel_below_ = 0;  // utterances below this id are not made further
-  std::size_t said_ = 0;          // frame loop: the utterance the state was saying
-  double said_s_ = 0;             // frame loop: its track's length as last handed over
+  std::deque<OpenedVoice> to_open_;  // name and ticket: voices for the worker to open
+  std::vector<OpenedVoice> opened_;  // the worker's outcomes, for take_opened
+  std::size_t next_ticket_ = 0;      // frame loop only
+  LiveSpeech live_;                  // frame loop only; copied into each Asked
+  std::size_t next_id_ = 0;          // frame loop only
+  std::size_t cancel_below_ = 0;     // utterances below this id are not made further
+  std::size_t said_ = 0;             // frame loop: the utterance the state was saying
+  double said_s_ = 0;                // frame loop: its track's length as last handed over
   Made made_;
   bool quit_ = false;
   std::thread worker_;  // last: started once the rest is ready

@@ -6,21 +6,31 @@
 //   what the speech pipeline makes of each utterance with its settings);
 // - status reports what was set; an unknown voice and a voice file that does not load are
 //   refused with their reasons, and nothing of such a set is taken;
-// - with --speech none (no voice), a set wpm changes the next utterance's duration.
+// - with --speech none (no voice), a set wpm changes the next utterance's duration;
+// - a voice is opened on the speech worker, not in a frame: with the set's voice file a FIFO
+//   that nobody writes yet, the open blocks the worker and the frames go on (status's frame
+//   count rises, other requests are answered) until the test writes the FIFO; a voice that is
+//   missing, a directory or no voice file is refused naming the file and the reason, and the
+//   kiosk goes on speaking in the voice it had.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <poll.h>
 #include <signal.h>
 #include <sys/socket.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "kiosk_process.hpp"
@@ -150,6 +160,9 @@ std::vector<std::int16_t> synthesised(const std::string& text, const std::string
   return all;
 }
 
+constexpr char kNoVoiceFile[] =
+    ": not a Flite voice file that loads (.flitevox): it does not begin with Flite's header "
+    "CMU_FLITE_CG_VOXDATA-v2.0";
 constexpr char kFirst[] = "Good morning. The desk opens at nine.";
 constexpr char kSecond[] = "Hello there, welcome.";
 
@@ -183,7 +196,7 @@ TEST(RunSetCliTest, ASetTakesEffectFromTheNextUtterance) {
   std::ofstream(dir / "broken.flitevox") << "not a voice";
   const std::string broken = (dir / "broken.flitevox").string();
   EXPECT_EQ(k.request({{"cmd", "set"}, {"voice", broken}}, 7)["error"],
-            "set: voice " + broken + ": not a Flite voice file that loads (.flitevox)");
+            "set: voice " + broken + kNoVoiceFile);
   const json after = k.request({{"cmd", "status"}}, 8);
   EXPECT_EQ(after["voice"], "awb");
   EXPECT_EQ(after["wpm"], 250.0);
@@ -225,6 +238,87 @@ TEST(RunSetCliTest, WithoutAVoiceWpmStillCountsAndVoiceIsRefused) {
   EXPECT_EQ(k.request({{"cmd", "set"}, {"voice", "awb"}}, 7)["error"],
             "set: \"voice\": the speech engine is none (silent), there is no voice to change");
   EXPECT_EQ(k.stop(), 0) << tt::slurp(dir / "kiosk.err");
+  fs::remove_all(dir);
+}
+
+// Writes `text` into the FIFO at `path` once its reader (the kiosk's worker) has it open; false
+// if no reader came within 60 s.
+bool feed_fifo(const fs::path& path, const std::string& text) {
+  for (int i = 0; i < 600; ++i) {
+    const int fd = ::open(path.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC);  // ENXIO: no reader
+    if (fd >= 0) {
+      const bool ok = ::write(fd, text.data(), text.size()) == ssize_t(text.size());
+      ::close(fd);
+      return ok;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  return false;
+}
+
+TEST(RunSetCliTest, AVoiceOpensOnTheWorkerWhileTheFramesGoOn) {
+  const fs::path dir = scratch("slow");
+  const fs::path raw = dir / "sound.raw";
+  Kiosk k(dir, {"--audio-device", "file:'" + raw.string() + "',raw"});
+  ASSERT_TRUE(k.connect()) << tt::slurp(dir / "kiosk.err");
+  // A built-in voice opened on the worker: the reply comes once it is open, and counts.
+  EXPECT_EQ(k.request({{"cmd", "set"}, {"voice", "awb"}}, 1),
+            json({{"id", 1}, {"ok", true}, {"voice", "awb"}}));
+  k.request({{"cmd", "say"}, {"text", kSecond}}, 2);
+  k.wait_end("2");
+
+  // The open of a FIFO blocks until someone writes it: the worker waits, the frame loop not.
+  const fs::path slow = dir / "slow.flitevox";
+  ASSERT_EQ(::mkfifo(slow.c_str(), 0600), 0) << std::strerror(errno);
+  k.send({{"cmd", "set"}, {"id", 3}, {"voice", slow.string()}, {"wpm", 300}});
+  const json first = k.request({{"cmd", "status"}}, 4);
+  ASSERT_FALSE(first.is_null()) << "no status reply: the frame loop waits for the voice";
+  const std::uint64_t from = first["counters"]["frames"];
+  std::uint64_t frames = from;
+  for (int id = 5; frames < from + 25 && id < 1000; ++id) {  // a second of frames at 25 fps
+    const json st = k.request({{"cmd", "status"}}, id);
+    ASSERT_FALSE(st.is_null()) << "no status reply while the voice opens";
+    EXPECT_EQ(st["voice"], "awb");  // nothing of the set is taken before its voice is open
+    EXPECT_EQ(st["wpm"], 165.0);
+    EXPECT_GE(st["counters"]["frames"].get<std::uint64_t>(), frames);
+    frames = st["counters"]["frames"];
+  }
+  EXPECT_GE(frames, from + 25);
+  for (const json& j : k.seen()) EXPECT_NE(j.value("id", json()), json(3)) << "answered early";
+
+  // Written: no voice file, refused naming it and why; nothing of the set taken.
+  ASSERT_TRUE(feed_fifo(slow, "not a voice\n"));
+  EXPECT_EQ(k.reply(3)["error"], "set: voice " + slow.string() + kNoVoiceFile);
+  const fs::path missing = dir / "missing.flitevox";
+  EXPECT_EQ(k.request({{"cmd", "set"}, {"voice", missing.string()}}, 1001)["error"],
+            "set: voice " + missing.string() + ": cannot read it: No such file or directory");
+  const fs::path folder = dir / "voices/";
+  fs::create_directories(folder);
+  EXPECT_EQ(k.request({{"cmd", "set"}, {"voice", folder.string()}}, 1002)["error"],
+            "set: voice " + folder.string() + ": cannot read it: Is a directory");
+  if (::geteuid() != 0) {  // root reads a file of mode 0000 all the same
+    const fs::path locked = dir / "locked.flitevox";
+    std::ofstream(locked) << "CMU_FLITE_CG_VOXDATA-v2.0";
+    fs::permissions(locked, fs::perms::none);
+    EXPECT_EQ(k.request({{"cmd", "set"}, {"voice", locked.string()}}, 1003)["error"],
+              "set: voice " + locked.string() + ": cannot read it: Permission denied");
+  }
+  const json after = k.request({{"cmd", "status"}}, 1004);
+  EXPECT_EQ(after["voice"], "awb");
+  EXPECT_EQ(after["wpm"], 165.0);
+
+  // And the kiosk speaks on in awb, to the sample. Made in the same order as the kiosk made
+  // them: Flite carries state from one synthesis to the next in a process (the second of two
+  // alike differed from the first after 19 samples), so the second is not the first's copy.
+  k.request({{"cmd", "say"}, {"text", kSecond}}, 1005);
+  k.wait_end("1005");
+  EXPECT_EQ(k.stop(), 0) << tt::slurp(dir / "kiosk.err");
+  std::vector<std::int16_t> want = synthesised(kSecond, "awb", 165, 100);
+  const std::vector<std::int16_t> again = synthesised(kSecond, "awb", 165, 100);
+  want.insert(want.end(), again.begin(), again.end());
+  const auto got = tt::raw_samples(raw);
+  ASSERT_EQ(got.size(), want.size());
+  EXPECT_TRUE(got == want) << "the recorded samples differ from awb's";
   fs::remove_all(dir);
 }
 

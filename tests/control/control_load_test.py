@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """A headless kiosk driven through its control socket by 8 clients sending 1,000 mixed requests
-(say, say with interrupt, append streams, stop, status, set, subscribe and garbage), as fast as
-each gets its replies. Checks: the kiosk runs on (no crash, exit 0 on SIGTERM), every request
-gets exactly one reply, every utterance a reply named gets exactly one utterance-end, a client
-that reads nothing is dropped, and the kiosk holds as many descriptors after as before.
+(say, say with interrupt, append streams, stop, status, set of captions and voices, subscribe and
+garbage), as fast as each gets its replies. Checks: the kiosk runs on (no crash, exit 0 on
+SIGTERM), every request gets exactly one reply, every utterance a reply named gets exactly one
+utterance-end, a client that reads nothing is dropped, and the kiosk holds as many descriptors
+after as before.
 
     control_load_test.py TALKFACE_BIN [WORK_DIR]
 """
@@ -114,7 +115,20 @@ def run_client(ci, n):
         elif kind == "status":
             req = {"cmd": "status", "id": rid}
         elif kind == "set":
-            req = {"cmd": "set", "id": rid, "captions": rnd.random() < 0.5}
+            # A voice is opened on the kiosk's speech worker and answered when it is: every
+            # such set still gets its one reply, and a voice file that is not there is refused.
+            pick = rnd.random()
+            if pick < 0.5:
+                req = {"cmd": "set", "id": rid, "captions": rnd.random() < 0.5}
+            elif pick < 0.85:
+                req = {"cmd": "set", "id": rid, "voice": rnd.choice(["slt", "awb"])}
+            else:
+                req = {"cmd": "set", "id": rid, "voice": os.path.join(WORK, "no-such.flitevox")}
+                c.send(req)
+                r = c.read_until(lambda j: j.get("id") == rid)
+                if r["ok"] or "cannot read it: No such file or directory" not in r["error"]:
+                    fail("a missing voice file taken: %s" % r)
+                continue
         elif kind == "subscribe":
             req = {"cmd": "subscribe", "id": rid, "viseme": rnd.random() < 0.5}
         elif kind == "garbage":
