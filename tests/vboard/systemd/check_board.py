@@ -56,7 +56,10 @@ def main():
             check(False, f"guest {name}: not reached (the board's script stopped before it)")
 
     states = {}
-    speaking = [f"speaking-{i}" for i in range(1, 9)]
+    # guest.sh samples 8 to 40 times while the agent's sentence is spoken.
+    speaking = sorted((p.stem[len("kms-state-"):] for p in res.glob("kms-state-speaking-*.txt")),
+                      key=lambda n: int(n.rsplit("-", 1)[1]))
+    check(len(speaking) >= 8, f"vkms was sampled at least 8 times while speaking ({len(speaking)})")
     for name in ["before", "running"] + speaking + ["restarted"]:
         p = res / f"kms-state-{name}.txt"
         states[name] = parse_state(p.read_text(errors="replace")) if p.exists() else None

@@ -123,10 +123,13 @@ adduser --quiet agent talkface
 t=$(now)
 runuser -u agent -- talkface say --wait "Hello, I am the agent." >$out/agent-say.txt 2>&1 &
 say=$!
-# While it speaks, vkms's state eight times, half a second apart: a kiosk that draws flips
-# between its framebuffers (check_board.py wants more than one of them shown).
+# While it speaks, vkms's state every half second (at least 8 times, at most 40): a kiosk that
+# draws flips between its framebuffers (check_board.py wants more than one of them shown). The
+# samples go on until `say --wait` returns, as on a loaded host the speech may begin seconds late.
 sleep 1
-for i in 1 2 3 4 5 6 7 8; do
+i=0
+while [ $i -lt 40 ] && { [ $i -lt 8 ] || kill -0 $say 2>/dev/null; }; do
+  i=$((i + 1))
   kms_state speaking-$i
   sleep 0.5
 done
