@@ -1,4 +1,5 @@
 // talkface phonemes TEXT: one line a word: the word, its phonemes, and where they came from.
+#include <CLI/CLI.hpp>
 #include <cstdio>
 
 #include "commands.hpp"

@@ -8,6 +8,7 @@
 // An .mp4 or .mkv --out is encoded with the voice inside (video_output.hpp), where the build has
 // the encoder.
 #include <unistd.h>
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <cmath>

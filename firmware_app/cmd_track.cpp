@@ -2,6 +2,7 @@
 // JSON has the shape of Rhubarb Lip Sync's output (metadata, then mouthCues with start, end and
 // value) plus the phoneme of each cue, so tools that read Rhubarb can read it. With --audio the
 // voice is written as a WAV and named in metadata.soundFile, as Rhubarb does for its input.
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>

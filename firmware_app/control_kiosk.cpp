@@ -5,6 +5,7 @@
 
 #include "control_kiosk.hpp"
 
+#include <CLI/CLI.hpp>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>

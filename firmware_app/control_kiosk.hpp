@@ -25,7 +25,11 @@
 #include "speech/flite_voice.hpp"
 #include "talkface/core/result.hpp"
 
-#include <CLI/CLI.hpp>
+// Forward-declared: the options are added in the .cpp, so that every file that includes this
+// header does not parse CLI11 (about a fifth of a translation unit's compile time here).
+namespace CLI {
+class App;
+}  // namespace CLI
 
 namespace talkface::app {
 

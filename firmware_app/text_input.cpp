@@ -1,5 +1,6 @@
 #include "text_input.hpp"
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
 #include <iterator>

@@ -4,11 +4,16 @@
 /// --wpm, --speech, --voice, --pronunciations), added to a CLI11 app, and the step that turns
 /// them into a spoken track and its voice.
 
-#include <CLI/CLI.hpp>
 #include <optional>
 #include <string>
 
 #include "speech_pipeline.hpp"
+
+// Forward-declared: the options are added in the .cpp, so that every file that includes this
+// header does not parse CLI11 (about a fifth of a translation unit's compile time here).
+namespace CLI {
+class App;
+}  // namespace CLI
 
 namespace talkface::app {
 

@@ -15,7 +15,7 @@
 #include "face/face_error.hpp"
 #include "talkface/core/result.hpp"
 #include "talkface/core/warp/face_model.hpp"
-#include "talkface/core/warp/rbf_warp.hpp"
+#include "talkface/core/warp/warp_settings.hpp"
 
 namespace talkface::platform::face {
 

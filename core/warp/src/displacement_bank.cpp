@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "talkface/core/warp/fold_check.hpp"
+#include "talkface/core/warp/rbf_warp.hpp"
 
 namespace talkface::core {
 

@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "talkface/core/warp/displacement_bank.hpp"
+#include "talkface/core/warp/rbf_warp.hpp"
 
 namespace talkface::core {
 

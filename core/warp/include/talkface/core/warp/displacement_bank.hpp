@@ -22,7 +22,7 @@
 
 #include "talkface/core/result.hpp"
 #include "talkface/core/warp/face_mesh.hpp"
-#include "talkface/core/warp/rbf_warp.hpp"
+#include "talkface/core/warp/warp_settings.hpp"
 
 namespace talkface::core {
 
