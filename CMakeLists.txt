@@ -23,6 +23,19 @@ set_property(CACHE TALKFACE_ENCODER PROPERTY STRINGS auto on off)
 set(TALKFACE_CMUDICT "/usr/share/pocketsphinx/model/en-us/cmudict-en-us.dict"
     CACHE FILEPATH "CMUdict source file (Debian package pocketsphinx-en-us)")
 
+# ccache, when it is installed (scripts/debian-packages.txt lists it). With the source folder as
+# its base, objects are shared between build folders of one tree: the CI's pkg build takes the
+# release build's, and a second preset costs little more than its link. TALKFACE_CCACHE=OFF, or
+# a CMAKE_CXX_COMPILER_LAUNCHER of one's own, to do without.
+option(TALKFACE_CCACHE "Compile through ccache when it is installed" ON)
+if(TALKFACE_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(TALKFACE_CCACHE_PROGRAM ccache)
+  if(TALKFACE_CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER
+        ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} ${TALKFACE_CCACHE_PROGRAM})
+  endif()
+endif()
+
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)

@@ -34,8 +34,11 @@ target_link_libraries(talkface_app_speech PUBLIC talkface::core talkface::platfo
   talkface::platform_speech)
 talkface_warnings(talkface_app_speech)
 target_link_libraries(talkface PRIVATE talkface::app_speech)
-target_compile_definitions(talkface PRIVATE
-  TALKFACE_VERSION="${PROJECT_VERSION}"
+# Each definition on the files that read it, so that the rest compile alike in every build
+# folder, install prefix and encoder setting (ccache serves the pkg build from the release one).
+set_property(SOURCE main.cpp control_commands.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  TALKFACE_VERSION="${PROJECT_VERSION}")
+set_property(SOURCE data_paths.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   TALKFACE_INSTALL_DATADIR="${CMAKE_INSTALL_FULL_DATADIR}/talkface")
 talkface_warnings(talkface)
 install(TARGETS talkface RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -48,7 +51,7 @@ add_dependencies(talkface talkface_default_face)
 # render says so and suggests .y4m).
 if(TARGET talkface::platform_encode)
   target_link_libraries(talkface PRIVATE talkface::platform_encode)
-  target_compile_definitions(talkface PRIVATE TALKFACE_HAS_ENCODER=1)
+  set_property(SOURCE video_output.cpp APPEND PROPERTY COMPILE_DEFINITIONS TALKFACE_HAS_ENCODER=1)
 endif()
 
 # The kiosk's pure logic (config, state machine) as a library of its own, so that tests link it

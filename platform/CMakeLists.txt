@@ -91,7 +91,9 @@ target_include_directories(talkface_platform_face PUBLIC ${CMAKE_CURRENT_SOURCE_
 target_link_libraries(talkface_platform_face
   PUBLIC talkface::core talkface::platform_video nlohmann_json::nlohmann_json
   PRIVATE talkface::platform_io PNG::PNG JPEG::JPEG)
-target_compile_definitions(talkface_platform_face PRIVATE
+# On the one file that reads them, so that the other files compile alike in every build folder
+# and install prefix (ccache then serves the pkg build from the release build's objects).
+set_property(SOURCE face/face_loader.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   TALKFACE_BUILD_FACE_DIR="${PROJECT_BINARY_DIR}/assets/faces/default"
   TALKFACE_INSTALLED_FACE_DIR="${CMAKE_INSTALL_FULL_DATADIR}/talkface/faces/default")
 talkface_warnings(talkface_platform_face)
