@@ -1,10 +1,17 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# talkface_test(name SOURCES... [LIBS ...]): one GoogleTest binary, its cases registered with
-# CTest one by one so that the summary shows what ran.
+# talkface_test(name SOURCES... [COST seconds] [LIBS ...]): one GoogleTest binary, its cases
+# registered with CTest one by one so that the summary shows what ran. COST: about the longest
+# case's seconds under ASan (the slowest build CI runs). CTest starts the costliest tests first
+# when it has no timings of its own (a fresh clone), so that the long ones do not come last and
+# leave one core idle: in the CI of stop 20 the sanitize tests took 512 s for 718 s of work on
+# 2 cores.
 function(talkface_test name)
-  cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "COST" "LIBS" ${ARGN})
+  if(NOT T_COST)
+    set(T_COST 0)
+  endif()
   add_executable(${name} ${T_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main ${T_LIBS})
   target_compile_definitions(${name} PRIVATE
@@ -12,7 +19,7 @@ function(talkface_test name)
     TALKFACE_BUILD_ASSETS_DIR="${PROJECT_BINARY_DIR}/assets")
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   talkface_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 COST ${T_COST})
 endfunction()
 
 talkface_test(viseme_test core/viseme_test.cpp LIBS talkface::core)
@@ -47,8 +54,8 @@ talkface_test(warp_test core/rbf_warp_test.cpp core/face_mesh_test.cpp core/fold
   core/displacement_bank_test.cpp core/frame_sampler_test.cpp core/cpu_renderer_test.cpp
   core/pass_spread_test.cpp core/test_face.cpp LIBS talkface::core)
 # Faces: the loader's table of malformed faces and the generated default face, measured on pixels.
-talkface_test(face_loader_test platform/face_loader_test.cpp LIBS talkface::platform_face talkface::platform_io)
-talkface_test(default_face_test platform/default_face_test.cpp LIBS talkface::platform_face)
+talkface_test(face_loader_test platform/face_loader_test.cpp COST 20 LIBS talkface::platform_face talkface::platform_io)
+talkface_test(default_face_test platform/default_face_test.cpp COST 6 LIBS talkface::platform_face)
 add_dependencies(face_loader_test talkface_default_face)
 add_dependencies(default_face_test talkface_default_face)
 # Co-articulation (docs/timing.md): the dominance model on tracks made by hand (the binary counts
@@ -56,7 +63,7 @@ add_dependencies(default_face_test talkface_default_face)
 talkface_test(coarticulation_test core/coarticulation_test.cpp LIBS talkface::core)
 # Head motion (docs/motion.md): the generator on hand-made tracks; the head rig on the default face.
 talkface_test(head_motion_test core/head_motion_test.cpp LIBS talkface::core)
-talkface_test(head_rig_face_test platform/head_rig_face_test.cpp
+talkface_test(head_rig_face_test platform/head_rig_face_test.cpp COST 12
   LIBS talkface::platform_render talkface::platform_face)
 add_dependencies(head_rig_face_test talkface_default_face talkface_lexicon)
 talkface_test(coarticulation_face_test platform/coarticulation_face_test.cpp
@@ -159,10 +166,10 @@ talkface_cli_golden(phonemes_truncated ARGS phonemes --speech none --max-chars 2
                     STDERR "text of 33 characters cut at a word boundary before 20")
 # GLES2 renderer on headless EGL (llvmpipe in CI): against the key images, the CPU reference
 # renderer, and for leaks.
-talkface_test(gles2_renderer_gl_test platform/gles2_renderer_gl_test.cpp LIBS talkface::platform_render)
+talkface_test(gles2_renderer_gl_test platform/gles2_renderer_gl_test.cpp COST 10 LIBS talkface::platform_render)
 talkface_test(gl_vs_cpu_gl_test platform/gl_vs_cpu_gl_test.cpp LIBS talkface::platform_render talkface::platform_face)
 add_dependencies(gl_vs_cpu_gl_test talkface_default_face)
-talkface_test(one_pass_gl_test platform/one_pass_gl_test.cpp LIBS talkface::platform_render talkface::platform_face)
+talkface_test(one_pass_gl_test platform/one_pass_gl_test.cpp COST 25 LIBS talkface::platform_render talkface::platform_face)
 add_dependencies(one_pass_gl_test talkface_default_face)
 talkface_test(app_config_test app/app_config_test.cpp LIBS talkface::app_logic)
 talkface_test(kiosk_state_test app/kiosk_state_test.cpp LIBS talkface::app_logic)
@@ -171,7 +178,7 @@ talkface_test(kiosk_state_growing_test app/kiosk_state_growing_test.cpp LIBS tal
 talkface_test(frame_size_test app/frame_size_test.cpp LIBS talkface::app_logic)
 # `talkface render` end to end: a sentence to Y4M, parsed back; determinism; exit codes.
 find_package(nlohmann_json 3 REQUIRED)
-talkface_test(render_cli_gl_test platform/render_cli_gl_test.cpp
+talkface_test(render_cli_gl_test platform/render_cli_gl_test.cpp COST 25
   LIBS talkface::platform_render talkface::platform_face talkface::platform_video nlohmann_json::nlohmann_json)
 target_compile_definitions(render_cli_gl_test PRIVATE TALKFACE_BIN="${TALKFACE_TEST_BIN}")
 add_dependencies(render_cli_gl_test talkface talkface_default_face)
@@ -180,7 +187,7 @@ add_dependencies(render_cli_gl_test talkface talkface_default_face)
 # failed encodes leaving nothing; without it, the binary's refusal of an .mp4 (exit 5).
 talkface_test(video_container_test platform/video_container_test.cpp LIBS talkface::platform_video)
 if(TARGET talkface::platform_encode)
-  talkface_test(encode_test platform/encode_test.cpp
+  talkface_test(encode_test platform/encode_test.cpp COST 40
     LIBS talkface::platform_encode talkface::platform_video PkgConfig::TALKFACE_FFMPEG)
   target_compile_definitions(encode_test PRIVATE TALKFACE_BIN="${TALKFACE_TEST_BIN}")
   add_dependencies(encode_test talkface talkface_default_face)
@@ -212,22 +219,22 @@ talkface_test(input_test platform/hid_report_descriptor_test.cpp platform/keyboa
 # The service manager's side: sd_notify messages to a socket standing in for systemd's.
 talkface_test(service_notifier_test platform/service_notifier_test.cpp LIBS talkface::platform_service)
 # `talkface run` headless end to end: a scripted kiosk session to Y4M, checked on pixels.
-talkface_test(run_cli_gl_test app/run_cli_gl_test.cpp LIBS talkface::platform_video)
+talkface_test(run_cli_gl_test app/run_cli_gl_test.cpp COST 6 LIBS talkface::platform_video)
 target_compile_definitions(run_cli_gl_test PRIVATE TALKFACE_BIN="${TALKFACE_TEST_BIN}")
 add_dependencies(run_cli_gl_test talkface talkface_default_face)
 # The kiosk's sound through ALSA's file plugin: recorded samples, lips and a missing device.
-talkface_test(run_audio_cli_test app/run_audio_cli_test.cpp
+talkface_test(run_audio_cli_test app/run_audio_cli_test.cpp COST 30
   LIBS talkface::platform_video talkface::app_speech)
 target_compile_definitions(run_audio_cli_test PRIVATE TALKFACE_BIN="${TALKFACE_TEST_BIN}")
 add_dependencies(run_audio_cli_test talkface talkface_default_face talkface_lts_assets)
 # The control socket's live set of voice, wpm and volume: recorded samples per utterance.
-talkface_test(run_set_cli_test app/run_set_cli_test.cpp
+talkface_test(run_set_cli_test app/run_set_cli_test.cpp COST 35
   LIBS talkface::app_speech nlohmann_json::nlohmann_json)
 target_compile_definitions(run_set_cli_test PRIVATE TALKFACE_BIN="${TALKFACE_TEST_BIN}")
 add_dependencies(run_set_cli_test talkface talkface_default_face talkface_lts_assets)
 # Faults through the binary (docs/reliability.md): bad data exits 3, missing devices run on,
 # unplug keeps the text, SIGTERM exits 0 with the video closed, a key flood neither crashes nor stalls.
-talkface_test(faults_test app/faults_test.cpp LIBS talkface::platform_video)
+talkface_test(faults_test app/faults_test.cpp COST 15 LIBS talkface::platform_video)
 target_compile_definitions(faults_test PRIVATE TALKFACE_BIN="${TALKFACE_TEST_BIN}")
 add_dependencies(faults_test talkface talkface_default_face talkface_lts_assets)
 # The control socket: the line protocol's table of errors and the server on a real socket.
@@ -246,12 +253,12 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME control_load
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/control/control_load_test.py ${TALKFACE_TEST_BIN}
           ${CMAKE_CURRENT_BINARY_DIR}/control_load)
-set_tests_properties(control_load PROPERTIES TIMEOUT 300)
+set_tests_properties(control_load PROPERTIES TIMEOUT 300 COST 120)
 # examples/faq-agent against a headless kiosk with a scripted visitor (on_enter = send).
 add_test(NAME faq_agent_example
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/control/faq_agent_test.sh ${TALKFACE_TEST_BIN}
           ${CMAKE_CURRENT_BINARY_DIR}/faq_agent)
-set_tests_properties(faq_agent_example PROPERTIES TIMEOUT 300)
+set_tests_properties(faq_agent_example PROPERTIES TIMEOUT 300 COST 18)
 # The unit's hardening as `systemd-analyze security` rates it: at most 3.0 (issue 16).
 add_test(NAME packaging_unit_security
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/packaging/security_unit.sh ${PROJECT_SOURCE_DIR}/packaging/talkface.service
