@@ -7,7 +7,10 @@
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$" AND NOT CMAKE_CROSSCOMPILING)
   add_test(NAME vboard_x86_64
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run.sh x86_64 ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/x86_64)
-  set_tests_properties(vboard_x86_64 PROPERTIES LABELS vboard TIMEOUT 1800 RUN_SERIAL TRUE)
+  # The atomic boot only: the legacy KMS path is proven on the aarch64 board (the same code), and
+  # a second boot here costs a minute and a half of CI (docs/virtual-board.md).
+  set_tests_properties(vboard_x86_64 PROPERTIES LABELS vboard TIMEOUT 1800 RUN_SERIAL TRUE
+                       ENVIRONMENT VBOARD_KMS_APIS=atomic)
 endif()
 # The arm64 cross build boots its talkface on Debian's arm64 kernel under qemu-system-aarch64.
 # run.sh is a host script: it runs as it is, not through CMAKE_CROSSCOMPILING_EMULATOR (which
