@@ -1,6 +1,6 @@
 // talkface render --text TEXT --out FILE.y4m|FILE.mp4|FILE.mkv [--size WxH] [--fps N] [--face DIR]
 //                 [--contact-sheet FILE.png] [--png-dir DIR] [--renderer gles2|cpu] [--fit
-//                 fit|fill]
+//                 fit|fill] [--points FILE.tsv]
 //
 // Renders an utterance headless at a fixed frame rate. Frame i shows time i / fps (never a
 // clock), the frame count is ceil(duration * fps), and both renderers are integer- or
@@ -26,7 +26,9 @@
 #include "face_setup.hpp"
 #include "frame_size.hpp"
 #include "io/output_check.hpp"
+#include "io/output_file.hpp"
 #include "io/stop_signal_guard.hpp"
+#include "render/frame_points.hpp"
 #include "render/frame_source.hpp"
 #include "speech/wav_writer.hpp"
 #include "talkface/core/text/head_motion.hpp"
@@ -49,6 +51,7 @@ struct RenderArgs {
   std::string face_dir;
   std::string contact_sheet;
   std::string png_dir;
+  std::string points;  // every frame's true feature points (TSV, frame_points.hpp)
   std::string renderer = "gles2";
   std::string fit = "fit";
   std::string passes = "auto";
@@ -75,11 +78,13 @@ std::string wav_beside(const RenderArgs& a, const TextInput& in) {
   return a.out.substr(0, a.out.size() - ext.size()) + ".wav";
 }
 
-/// Checks --out, the WAV beside it, --contact-sheet and --png-dir (docs/cli.md: exit 5 for an
-/// output error).
+/// Checks --out, the WAV beside it, --contact-sheet, --points and --png-dir (docs/cli.md: exit 5
+/// for an output error).
 int check_outputs(const RenderArgs& a, const std::string& wav) {
-  const std::pair<const char*, const std::string*> files[] = {
-      {"--out", &a.out}, {"the voice", &wav}, {"--contact-sheet", &a.contact_sheet}};
+  const std::pair<const char*, const std::string*> files[] = {{"--out", &a.out},
+                                                              {"the voice", &wav},
+                                                              {"--contact-sheet", &a.contact_sheet},
+                                                              {"--points", &a.points}};
   for (const auto& [option, path] : files) {
     if (path->empty()) continue;
     if (auto st = platform::check_output_file(*path); !st) {
@@ -144,6 +149,8 @@ int cmd_render(int argc, char** argv) {
       ->check(CLI::Range(1, 400))
       ->capture_default_str();
   app.add_option("--png-dir", a.png_dir, "Also write every frame as DIR/frame_00000.png ...");
+  app.add_option("--points", a.points,
+                 "Also write every frame's true feature-point positions, output pixels (TSV)");
   app.add_option("--renderer", a.renderer,
                  "gles2 (headless EGL) or cpu (reference renderer, no EGL)")
       ->check(CLI::IsMember({"gles2", "cpu"}))
@@ -244,6 +251,17 @@ int cmd_render(int argc, char** argv) {
       return kExitOutput;
     }
   }
+  std::optional<platform::render::FramePoints> points;
+  std::string points_tsv;
+  if (!a.points.empty()) {
+    auto fp = platform::render::FramePoints::create(rf, so);
+    if (!fp) {
+      std::fprintf(stderr, "talkface render: %s\n", fp.error().message.c_str());
+      return kExitData;
+    }
+    points.emplace(std::move(fp.value()));
+    points_tsv = platform::render::points_tsv_header();
+  }
   std::optional<platform::video::TextPainter> painter;
   std::unique_ptr<platform::video::ContactSheet> sheet;
   std::vector<int> sheet_frames;
@@ -289,6 +307,8 @@ int cmd_render(int argc, char** argv) {
       return kExitFailure;
     }
     desc.head = core::head_transform(motion.pose(t), rf.mesh.head_pivot);
+    if (core::FeaturePoints p; points && points->compute(desc, p))  // desc comes from rf's bank
+      platform::render::append_points_tsv_row(points_tsv, i, t, p);
     if (auto st = src.render(desc, frame); !st) {
       std::fprintf(stderr, "%stalkface render: frame %d: %s\n", progress ? "\n" : "", i,
                    st.error().message.c_str());
@@ -334,6 +354,11 @@ int cmd_render(int argc, char** argv) {
       return kExitOutput;
     }
   }
+  if (points)
+    if (auto st = platform::write_output_file(a.points, points_tsv); !st) {
+      std::fprintf(stderr, "talkface render: --points %s\n", st.error().message.c_str());
+      return kExitOutput;
+    }
   if (!wav.empty()) {
     if (auto st = platform::speech::write_wav(wav, spoken->audio); !st) {
       std::fprintf(stderr, "talkface render: %s\n", st.error().message.c_str());

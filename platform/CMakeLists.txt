@@ -98,8 +98,9 @@ set_property(SOURCE face/face_loader.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   TALKFACE_INSTALLED_FACE_DIR="${CMAKE_INSTALL_FULL_DATADIR}/talkface/faces/default")
 talkface_warnings(talkface_platform_face)
 
-# Frame sources for offline rendering: the GLES2 renderer headless, or the CPU reference.
-add_library(talkface_platform_render STATIC render/frame_source.cpp)
+# Frame sources for offline rendering: the GLES2 renderer headless, or the CPU reference; the
+# true feature-point positions of their frames (render --points).
+add_library(talkface_platform_render STATIC render/frame_source.cpp render/frame_points.cpp)
 add_library(talkface::platform_render ALIAS talkface_platform_render)
 target_include_directories(talkface_platform_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(talkface_platform_render PUBLIC talkface::core talkface::platform_gl)
