@@ -20,6 +20,11 @@ option(TALKFACE_FUZZ "Build the libFuzzer targets in fuzz/ (clang; instruments t
 # off: not built (the package presets: the kiosk package needs no FFmpeg). docs/packaging.md.
 set(TALKFACE_ENCODER auto CACHE STRING "MP4/MKV encoder through FFmpeg: auto, on or off")
 set_property(CACHE TALKFACE_ENCODER PROPERTY STRINGS auto on off)
+# make-face's parts (platform/align: MFCCs through aubio, banded DTW; docs/make-face.md), which
+# the kiosk never runs. auto: built when pkg-config finds aubio; on: the configure fails
+# without it; off: not built (the package and cross presets).
+set(TALKFACE_MAKE_FACE auto CACHE STRING "make-face (aubio for the alignment): auto, on or off")
+set_property(CACHE TALKFACE_MAKE_FACE PROPERTY STRINGS auto on off)
 set(TALKFACE_CMUDICT "/usr/share/pocketsphinx/model/en-us/cmudict-en-us.dict"
     CACHE FILEPATH "CMUdict source file (Debian package pocketsphinx-en-us)")
 

@@ -75,6 +75,29 @@ else()
   message(STATUS "talkface: no MP4/MKV encoder (TALKFACE_ENCODER=${TALKFACE_ENCODER}): render writes Y4M")
 endif()
 
+# make-face's alignment (TALKFACE_MAKE_FACE, top-level CMakeLists.txt): MFCCs through aubio,
+# banded DTW, times through the path (docs/make-face.md, Alignment). A part of its own like the
+# encoder: the kiosk's package and the cross builds leave it out.
+string(TOLOWER "${TALKFACE_MAKE_FACE}" _make_face)
+if(NOT _make_face MATCHES "^(auto|on|off)$")
+  message(FATAL_ERROR "TALKFACE_MAKE_FACE is '${TALKFACE_MAKE_FACE}': expected auto, on or off")
+endif()
+if(_make_face STREQUAL "on")
+  pkg_check_modules(TALKFACE_AUBIO REQUIRED IMPORTED_TARGET aubio)
+elseif(_make_face STREQUAL "auto")
+  pkg_check_modules(TALKFACE_AUBIO IMPORTED_TARGET aubio)
+endif()
+if(TALKFACE_AUBIO_FOUND AND NOT _make_face STREQUAL "off")
+  add_library(talkface_platform_align STATIC align/banded_dtw.cpp align/mfcc.cpp align/time_map.cpp)
+  add_library(talkface::platform_align ALIAS talkface_platform_align)
+  target_include_directories(talkface_platform_align PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(talkface_platform_align PUBLIC talkface::core PRIVATE PkgConfig::TALKFACE_AUBIO)
+  talkface_warnings(talkface_platform_align)
+  message(STATUS "talkface: make-face's alignment is built (aubio ${TALKFACE_AUBIO_VERSION})")
+else()
+  message(STATUS "talkface: no make-face (TALKFACE_MAKE_FACE=${TALKFACE_MAKE_FACE}): install libaubio-dev")
+endif()
+
 # Faces: face.json, key images (PNG via libpng, JPEG via libjpeg-turbo), LabelMe point files,
 # validation that lists every problem (docs/face-format.md).
 find_package(JPEG REQUIRED)

@@ -199,6 +199,14 @@ else()
     PASS_REGULAR_EXPRESSION "built without the video encoder.*--out [^ ]*/no-encoder[.]y4m.*exit 5"
     FAIL_REGULAR_EXPRESSION "left a file")
 endif()
+# make-face's alignment (TALKFACE_MAKE_FACE): MFCCs, banded DTW and the time map on made-up
+# sequences; then on Flite's slt against rms at 140 wpm, phone boundaries against rms's own.
+if(TARGET talkface::platform_align)
+  talkface_test(align_test align/mfcc_test.cpp align/banded_dtw_test.cpp LIBS talkface::platform_align)
+  talkface_test(flite_alignment_test align/flite_alignment_test.cpp COST 10
+    LIBS talkface::platform_align talkface::app_speech)
+  add_dependencies(flite_alignment_test talkface_lexicon talkface_lts_assets)
+endif()
 talkface_test(caption_test platform/caption_test.cpp LIBS talkface::platform_caption)
 # KMS display: mode requests and choice, the flip clock (pure); open's errors with no display.
 talkface_test(kms_mode_test platform/kms_mode_test.cpp platform/flip_clock_test.cpp LIBS talkface::platform_kms)

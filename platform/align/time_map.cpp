@@ -1,0 +1,61 @@
+#include "align/time_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace talkface::platform::align {
+
+core::Result<TimeMap> TimeMap::from_path(const WarpPath& path, const MfccFeatures& query,
+                                         const MfccFeatures& reference) {
+  const std::size_t n = query.frames(), m = reference.frames();
+  if (path.steps.empty() || n == 0 || m == 0 || path.steps.front().query != 0 ||
+      path.steps.front().reference != 0 || path.steps.back().query != n - 1 ||
+      path.steps.back().reference != m - 1)
+    return core::Error{
+        "alignment: the warp path does not join the two sounds' first and last "
+        "frames (" +
+        std::to_string(n) + " and " + std::to_string(m) + " frames)"};
+  TimeMap t;
+  std::vector<double> sum(n, 0.0);
+  std::vector<std::size_t> count(n, 0);
+  for (const WarpStep& s : path.steps) {
+    if (s.query >= n || s.reference >= m)
+      return core::Error{"alignment: the warp path leaves the two sounds' frames"};
+    sum[s.query] += s.reference;
+    ++count[s.query];
+  }
+  t.reference_frame_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (count[i] == 0) return core::Error{"alignment: the warp path skips a frame"};
+    t.reference_frame_[i] = sum[i] / double(count[i]);
+  }
+  t.query_first_s_ = query.frame_time(0);
+  t.query_hop_s_ = query.hop_s();
+  t.reference_first_s_ = reference.frame_time(0);
+  t.reference_hop_s_ = reference.hop_s();
+  t.reference_duration_s_ = reference.duration_s();
+  return t;
+}
+
+double TimeMap::operator()(double query_s) const {
+  const auto last = double(reference_frame_.size() - 1);
+  const double f = (query_s - query_first_s_) / query_hop_s_;
+  const double inside = std::clamp(f, 0.0, last);
+  const auto k = std::size_t(inside);
+  const double frac = inside - double(k);
+  double r = reference_frame_[k];
+  if (k + 1 < reference_frame_.size()) r += frac * (reference_frame_[k + 1] - r);
+  // Before the first frame centre or after the last, time runs at the same rate in both.
+  const double t = reference_first_s_ + r * reference_hop_s_ + (f - inside) * query_hop_s_;
+  return std::clamp(t, 0.0, reference_duration_s_);
+}
+
+std::vector<double> TimeMap::map(std::span<const double> query_s) const {
+  std::vector<double> out;
+  out.reserve(query_s.size());
+  for (double t : query_s) out.push_back((*this)(t));
+  return out;
+}
+
+}  // namespace talkface::platform::align
