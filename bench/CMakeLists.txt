@@ -67,3 +67,14 @@ add_executable(motion_bench motion_bench.cpp ${PROJECT_SOURCE_DIR}/tests/core/te
 target_include_directories(motion_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
 target_link_libraries(motion_bench PRIVATE talkface::core benchmark::benchmark)
 talkface_warnings(motion_bench)
+
+# align_bench: make-face's alignment on a minute of sound: MFCCs (aubio) and the banded DTW at
+# three bands (docs/make-face.md, Alignment). Only where TALKFACE_MAKE_FACE builds it.
+if(TARGET talkface::platform_align)
+  add_executable(align_bench align_bench.cpp)
+  target_link_libraries(align_bench PRIVATE talkface::platform_align talkface::app_speech
+    benchmark::benchmark)
+  target_compile_definitions(align_bench PRIVATE TALKFACE_BUILD_ASSETS_DIR="${PROJECT_BINARY_DIR}/assets")
+  add_dependencies(align_bench talkface_lexicon talkface_lts_assets)
+  talkface_warnings(align_bench)
+endif()
