@@ -94,8 +94,10 @@ if(TALKFACE_AUBIO_FOUND AND NOT _make_face STREQUAL "off")
   target_link_libraries(talkface_platform_align PUBLIC talkface::core PRIVATE PkgConfig::TALKFACE_AUBIO)
   talkface_warnings(talkface_platform_align)
   message(STATUS "talkface: make-face's alignment is built (aubio ${TALKFACE_AUBIO_VERSION})")
+elseif(_make_face STREQUAL "off")
+  message(STATUS "talkface: make-face left out (TALKFACE_MAKE_FACE=off)")
 else()
-  message(STATUS "talkface: no make-face (TALKFACE_MAKE_FACE=${TALKFACE_MAKE_FACE}): install libaubio-dev")
+  message(STATUS "talkface: no make-face: pkg-config finds no aubio (Debian package libaubio-dev)")
 endif()
 
 # Faces: face.json, key images (PNG via libpng, JPEG via libjpeg-turbo), LabelMe point files,
