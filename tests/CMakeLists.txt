@@ -182,6 +182,15 @@ talkface_test(render_cli_gl_test platform/render_cli_gl_test.cpp COST 25
   LIBS talkface::platform_render talkface::platform_face talkface::platform_video nlohmann_json::nlohmann_json)
 target_compile_definitions(render_cli_gl_test PRIVATE TALKFACE_BIN="${TALKFACE_TEST_BIN}")
 add_dependencies(render_cli_gl_test talkface talkface_default_face)
+# `render --points` (platform/render/frame_points): the true feature points of every frame, in
+# process on the default face and end to end through the binary (CPU renderer).
+talkface_test(frame_points_test platform/frame_points_test.cpp
+  LIBS talkface::platform_render talkface::platform_face)
+add_dependencies(frame_points_test talkface_default_face talkface_lexicon)
+talkface_test(render_points_cli_test platform/render_points_cli_test.cpp COST 15
+  LIBS talkface::platform_render talkface::platform_face talkface::platform_video)
+target_compile_definitions(render_points_cli_test PRIVATE TALKFACE_BIN="${TALKFACE_TEST_BIN}")
+add_dependencies(render_points_cli_test talkface talkface_default_face)
 # The output container of `render --out` (pure, every configuration); with the encoder built,
 # `render --out F.mp4|F.mkv` decoded back with FFmpeg against the Y4M of the same render, and
 # failed encodes leaving nothing; without it, the binary's refusal of an .mp4 (exit 5).

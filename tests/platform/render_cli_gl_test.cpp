@@ -249,7 +249,11 @@ INSTANTIATE_TEST_SUITE_P(
         EarlyCase{"png_dir_under_a_file", "--out @DIR/v.y4m --png-dir @DIR/file/frames",
                   "talkface render: --png-dir @DIR/file/frames: cannot create: Not a directory\n"},
         EarlyCase{"png_dir_is_a_file", "--out @DIR/v.y4m --png-dir @DIR/file",
-                  "talkface render: --png-dir @DIR/file: cannot write into: it is not a folder\n"}),
+                  "talkface render: --png-dir @DIR/file: cannot write into: it is not a folder\n"},
+        EarlyCase{"points_in_missing_folder", "--out @DIR/v.y4m --points @DIR/no/such/p.tsv",
+                  "talkface render: --points @DIR/no/such/p.tsv: cannot create: folder @DIR/no/such does not exist\n"},
+        EarlyCase{"points_is_a_folder", "--out @DIR/v.y4m --points @DIR/folder",
+                  "talkface render: --points @DIR/folder: cannot write: it is a folder\n"}),
     [](const auto& p) { return std::string(p.param.name); });
 
 // Outputs that can be made pass the check and are not made by it: a face that fails to load
