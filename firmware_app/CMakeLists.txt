@@ -20,6 +20,7 @@ add_executable(talkface
   kiosk_motion.cpp
   kiosk_voice.cpp
   main.cpp
+  sheet_label.cpp
   text_input.cpp
   video_output.cpp
 )

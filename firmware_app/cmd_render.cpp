@@ -30,6 +30,7 @@
 #include "io/stop_signal_guard.hpp"
 #include "render/frame_points.hpp"
 #include "render/frame_source.hpp"
+#include "sheet_label.hpp"
 #include "speech/wav_writer.hpp"
 #include "talkface/core/text/head_motion.hpp"
 #include "talkface/core/warp/fold_check.hpp"
@@ -98,32 +99,6 @@ int check_outputs(const RenderArgs& a, const std::string& wav) {
       return kExitOutput;
     }
   return kExitOk;
-}
-
-std::string tile_label(double t, const core::VisemeBlend& blend, core::Coarticulation mode) {
-  char buf[96];
-  if (mode == core::Coarticulation::On) {
-    // The keys heaviest first, each with its weight; the three that a tile has room for, and
-    // only those that show (5 % or more).
-    int n = std::snprintf(buf, sizeof buf, "%.2f s ", t);
-    for (int i = 0; i < std::min<int>(blend.count, 3) &&
-                    (i == 0 || blend.keys[i].weight >= 0.05f) && n > 0 && n < int(sizeof buf);
-         ++i)
-      n += std::snprintf(buf + n, sizeof buf - std::size_t(n), " %s %.2f",
-                         std::string(core::viseme_name(blend.keys[i].viseme)).c_str(),
-                         double(blend.keys[i].weight));
-    return buf;
-  }
-  const core::TrackSample s{blend.keys[0].viseme, blend.keys[1].viseme, blend.keys[1].weight};
-  const std::string a(core::viseme_name(s.a)), b(core::viseme_name(s.b));
-  // The key that dominates the picture first; the transition and its position after it.
-  const std::string& shown = s.c < 0.5f ? a : b;
-  if (s.a == s.b || s.c <= 0.0f || s.c >= 1.0f)
-    std::snprintf(buf, sizeof buf, "%.2f s  %s", t, shown.c_str());
-  else
-    std::snprintf(buf, sizeof buf, "%.2f s  %s (%s>%s %.2f)", t, shown.c_str(), a.c_str(),
-                  b.c_str(), double(s.c));
-  return buf;
 }
 
 }  // namespace
@@ -303,7 +278,7 @@ int cmd_render(int argc, char** argv) {
     const core::BlendState bs = face.blend(s, /*blink=*/0.0f);  // render has no blinks
     if (!sampler.describe(bs, desc)) {
       std::fprintf(stderr, "%stalkface render: frame %d: the sampler refused %s\n",
-                   progress ? "\n" : "", i, tile_label(t, s, core::Coarticulation::On).c_str());
+                   progress ? "\n" : "", i, sheet_label(t, s, core::Coarticulation::On).c_str());
       return kExitFailure;
     }
     desc.head = core::head_transform(motion.pose(t), rf.mesh.head_pivot);
@@ -332,7 +307,7 @@ int cmd_render(int argc, char** argv) {
     }
     while (sheet && next_tile < sheet_frames.size() && sheet_frames[next_tile] == i) {
       (void)sheet->add(frame,
-                       tile_label(t, s, coarticulation));  // every frame has the source's size
+                       sheet_label(t, s, coarticulation));  // every frame has the source's size
       ++next_tile;
     }
     if (progress && (i % 5 == 0 || i + 1 == frames))
