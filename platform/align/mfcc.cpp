@@ -2,7 +2,9 @@
 
 #include <aubio/aubio.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <memory>
 #include <string>
 
@@ -35,6 +37,7 @@ core::Result<MfccFeatures> compute_mfcc(std::span<const std::int16_t> samples, i
                            " Hz: MFCCs need 16000 to 192000 Hz (the mel bands reach 6.9 kHz)");
   if (!(options.window_s > 0) || !(options.hop_s > 0) || options.hop_s > options.window_s)
     return error(name, "MFCC frames need 0 < hop <= window");
+  if (!(options.floor_db > 0)) return error(name, "the MFCC floor must be above 0 dB");
   if (options.filters < 2 || options.coefficients < 2 || options.coefficients > options.filters)
     return error(name, "MFCC needs 2 <= coefficients <= filters");
   if (samples.empty()) return error(name, "the sound is empty (no samples)");
@@ -70,10 +73,17 @@ core::Result<MfccFeatures> compute_mfcc(std::span<const std::int16_t> samples, i
   f.first_end = first_end;
   const std::size_t hops = samples.size() / hop;
   f.values.reserve((hops - warmup) * f.coefficients);
+  // aubio_pvoc's magnitude of a full-scale sine is window / 4.
+  int peak = 1;
+  for (std::int16_t x : samples) peak = std::max(peak, std::abs(int(x)));
+  const auto floor =
+      smpl_t(double(peak) / 32768 * double(window) / 4 * std::pow(10.0, -options.floor_db / 20));
   for (std::size_t h = 0; h < hops; ++h) {
     for (std::size_t i = 0; i < hop; ++i) in->data[i] = smpl_t(samples[h * hop + i]) / 32768;
     aubio_pvoc_do(pvoc.get(), in.get(), spectrum.get());
     if (h < warmup) continue;
+    for (uint_t i = 0; i < spectrum->length; ++i)
+      spectrum->norm[i] = std::max(spectrum->norm[i], floor);
     aubio_mfcc_do(mfcc.get(), spectrum.get(), out.get());
     f.values.insert(f.values.end(), out->data, out->data + f.coefficients);
   }

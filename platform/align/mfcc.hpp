@@ -26,6 +26,12 @@ struct MfccOptions {
   double hop_s = 0.010;        ///< frame step, seconds
   unsigned filters = 40;       ///< mel bands (40: Slaney's layout, which needs ≥ 16 kHz)
   unsigned coefficients = 13;  ///< cepstral coefficients kept, c0 (the loudness) first
+  /// The spectrum is floored this many dB under a full-scale sine at the sound's peak level
+  /// (HTK's silence floor is 50 dB under the peak; 60 dB keeps weak fricatives, measured in
+  /// flite_alignment_test): Flite's pauses are digital zeros and a recording's are a room's hiss,
+  /// and both must become the same flat frames, or the alignment stretches a quiet phone over the
+  /// speaker's pause instead of Flite's.
+  double floor_db = 60;
 };
 
 /// One sound's MFCCs, frame by frame.

@@ -17,18 +17,21 @@ core::Result<TimeMap> TimeMap::from_path(const WarpPath& path, const MfccFeature
         "frames (" +
         std::to_string(n) + " and " + std::to_string(m) + " frames)"};
   TimeMap t;
-  std::vector<double> sum(n, 0.0);
+  t.first_.assign(n, -1.0);
+  t.last_.assign(n, -1.0);
+  t.mean_.assign(n, 0.0);
   std::vector<std::size_t> count(n, 0);
   for (const WarpStep& s : path.steps) {
     if (s.query >= n || s.reference >= m)
       return core::Error{"alignment: the warp path leaves the two sounds' frames"};
-    sum[s.query] += s.reference;
+    if (count[s.query] == 0) t.first_[s.query] = s.reference;
+    t.last_[s.query] = s.reference;
+    t.mean_[s.query] += s.reference;
     ++count[s.query];
   }
-  t.reference_frame_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     if (count[i] == 0) return core::Error{"alignment: the warp path skips a frame"};
-    t.reference_frame_[i] = sum[i] / double(count[i]);
+    t.mean_[i] /= double(count[i]);
   }
   t.query_first_s_ = query.frame_time(0);
   t.query_hop_s_ = query.hop_s();
@@ -39,13 +42,12 @@ core::Result<TimeMap> TimeMap::from_path(const WarpPath& path, const MfccFeature
 }
 
 double TimeMap::operator()(double query_s) const {
-  const auto last = double(reference_frame_.size() - 1);
+  const auto last = double(mean_.size() - 1);
   const double f = (query_s - query_first_s_) / query_hop_s_;
   const double inside = std::clamp(f, 0.0, last);
   const auto k = std::size_t(inside);
   const double frac = inside - double(k);
-  double r = reference_frame_[k];
-  if (k + 1 < reference_frame_.size()) r += frac * (reference_frame_[k + 1] - r);
+  const double r = frac == 0 ? mean_[k] : last_[k] + frac * (first_[k + 1] - last_[k]);
   // Before the first frame centre or after the last, time runs at the same rate in both.
   const double t = reference_first_s_ + r * reference_hop_s_ + (f - inside) * query_hop_s_;
   return std::clamp(t, 0.0, reference_duration_s_);

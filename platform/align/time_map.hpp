@@ -21,11 +21,13 @@ class TimeMap {
                                          const MfccFeatures& reference);
 
   /// The reference time of query time `query_s` (seconds; both from their sound's start).
-  /// Each query frame stands at the mean of the reference frames the path pairs it with (a
-  /// frame the path holds while the reference pauses longer stands mid-pause), and times
-  /// between frame centres are interpolated. Never decreasing in `query_s`; times outside the
-  /// query's frames are held at its first and last frame and then shifted by the same amount,
-  /// clamped to [0, the reference's duration].
+  /// A time between two query frames' centres falls where the path passes from the one to
+  /// the other: between the last reference frame paired with the first and the first paired
+  /// with the second. So a phone boundary next to a pause the speaker held longer than Flite
+  /// lands at the pause's edge, where the speech starts or stops, not inside it (the path
+  /// spends the extra pause on one query frame). A time exactly at a frame's centre stands at
+  /// the mean of its reference frames. Never decreasing in `query_s`; times outside the
+  /// query's frames run on at the same rate, clamped to [0, the reference's duration].
   double operator()(double query_s) const;
 
   /// Every time of `query_s` mapped, in order.
@@ -33,7 +35,8 @@ class TimeMap {
 
  private:
   TimeMap() = default;
-  std::vector<double> reference_frame_;  // per query frame: mean reference frame index
+  // Per query frame: the first, last and mean reference frame the path pairs it with.
+  std::vector<double> first_, last_, mean_;
   double query_first_s_ = 0, query_hop_s_ = 0;
   double reference_first_s_ = 0, reference_hop_s_ = 0, reference_duration_s_ = 0;
 };

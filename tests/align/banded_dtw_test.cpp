@@ -78,11 +78,13 @@ TEST(BandedDtw, HalfThePaceMapsEachFrameOntoItsTwoCopies) {
     for (const WarpStep& s : p.value().steps) ASSERT_EQ(s.reference / 2, s.query) << band;
     const auto map = TimeMap::from_path(p.value(), f, g);
     ASSERT_TRUE(map.ok()) << map.error().message;
-    // Query frame i stands at reference frames 2i and 2i + 1: their mean is 2i + 0.5.
-    for (std::size_t i : {std::size_t(0), std::size_t(57), std::size_t(399)})
-      EXPECT_NEAR(map.value()(f.frame_time(i)),
-                  g.frame_time(0) + (2.0 * double(i) + 0.5) * g.hop_s(), 1e-9)
+    // Query frame i is paired with reference frames 2i and 2i + 1; a quarter of a frame after
+    // its centre lies a quarter frame after the last of them, where the path moves on.
+    for (std::size_t i : {std::size_t(0), std::size_t(57), std::size_t(398)}) {
+      const double t = f.frame_time(i) + 0.25 * f.hop_s();
+      EXPECT_NEAR(map.value()(t), g.frame_time(0) + (2.0 * double(i) + 1.25) * g.hop_s(), 1e-9)
           << i;
+    }
     // Outside the frames, time runs on at the query's rate and stays within the reference.
     EXPECT_DOUBLE_EQ(map.value()(-1.0), 0.0);
     EXPECT_DOUBLE_EQ(map.value()(1e6), g.duration_s());

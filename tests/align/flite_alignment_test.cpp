@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <random>
 #include <vector>
 
 #include "align/banded_dtw.hpp"
@@ -101,10 +102,45 @@ TEST(FliteAlignment, SltsPhonesLandOnRmssPhones) {
       path.value().mean_cost);
   RecordProperty("median_ms", int(median));
   RecordProperty("worst_ms", int(worst));
-  // Measured 9.3 ms median, 111 ms worst (120 boundaries). aeneas-style aligners reach 20-40 ms
+  // Measured 11.7 ms median, 186.9 ms worst (120 boundaries). aeneas-style aligners reach 20-40 ms
   // median on read speech; 40 ms is four frames, and a phone boundary misplaced by that is
   // still inside its phone (a key is picked at a phone's middle). The worst case is a pause's
   // edge, where silence matches silence anywhere: 250 ms keeps a boundary in its word.
+  EXPECT_LE(median, 40.0);
+  EXPECT_LE(worst, 250.0);
+}
+
+// A recording as make-face gets one: the speaker sits still for 1.5 s before reading and 1 s
+// after, and the room's hiss (seeded noise some 40 dB under the voice) runs under all of it.
+TEST(FliteAlignment, ARecordingWithAStillStartAndRoomNoise) {
+  const Spoken& s = spoken();
+  const int rate = s.rms.audio.sample_rate;
+  const double lead_s = 1.5;
+  std::vector<std::int16_t> rec(std::size_t(lead_s * rate), 0);
+  rec.insert(rec.end(), s.rms.audio.samples.begin(), s.rms.audio.samples.end());
+  rec.resize(rec.size() + std::size_t(rate), 0);
+  std::mt19937 rng(18);
+  std::normal_distribution<double> hiss(0, 30);
+  for (std::int16_t& x : rec)
+    x = std::int16_t(std::clamp(std::lround(x + hiss(rng)), -32768L, 32767L));
+  const auto rec_f = compute_mfcc(rec, rate, "recording");
+  ASSERT_TRUE(rec_f.ok()) << rec_f.error().message;
+  const auto path = banded_dtw(s.slt_f, rec_f.value());
+  ASSERT_TRUE(path.ok()) << path.error().message;
+  const auto map = TimeMap::from_path(path.value(), s.slt_f, rec_f.value());
+  ASSERT_TRUE(map.ok()) << map.error().message;
+  const auto mapped = map.value().map(boundaries(s.slt));
+  const auto truth = boundaries(s.rms);
+  std::vector<double> error_ms;
+  for (std::size_t i = 0; i < truth.size(); ++i)
+    error_ms.push_back(1000 * std::abs(mapped[i] - (truth[i] + lead_s)));
+  std::sort(error_ms.begin(), error_ms.end());
+  const double median = error_ms[error_ms.size() / 2], worst = error_ms.back();
+  std::printf(
+      "alignment slt -> rms@140 after 1.5 s of hiss: median %.1f ms, worst %.1f ms, "
+      "mean cost %.4f\n",
+      median, worst, path.value().mean_cost);
+  // Measured 11.1 ms median, 186.9 ms worst: the bounds of the clean case hold.
   EXPECT_LE(median, 40.0);
   EXPECT_LE(worst, 250.0);
 }
@@ -117,7 +153,7 @@ TEST(FliteAlignment, AScriptThatWasNotSaidCostsClearlyMore) {
   std::printf("mean cost: matching script %.4f, other script %.4f (ratio %.2f)\n",
               match.value().mean_cost, mismatch.value().mean_cost,
               mismatch.value().mean_cost / match.value().mean_cost);
-  // Measured 0.323 against 0.458 (ratio 1.42): a 30 % margin is what make-face's "the script
+  // Measured 0.228 against 0.330 (ratio 1.45): a 30 % margin is what make-face's "the script
   // does not match" error can rely on between two voices this different.
   EXPECT_GT(mismatch.value().mean_cost, 1.3 * match.value().mean_cost);
 }

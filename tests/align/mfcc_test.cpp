@@ -111,3 +111,19 @@ TEST(Mfcc, LoudnessMovesOnlyC0AndTheSpectrumMovesTheRest) {
   }
   EXPECT_LT(loud_rest, 0.01 * tone_rest) << loud_rest << " vs " << tone_rest;
 }
+
+TEST(Mfcc, DigitalSilenceAndQuietHissGiveTheSameFloorFrames) {
+  // A tone at half scale, then 0.3 s of zeros (Flite's pauses), then 0.3 s of hiss 70 dB under
+  // the tone (a quiet room): both pauses are floored 60 dB under the peak, into one frame.
+  std::vector<std::int16_t> s = tone(500, 0.3, 0.5);
+  s.resize(s.size() + 4800, 0);
+  std::mt19937 rng(3);
+  std::normal_distribution<double> hiss(0, 5);
+  for (int i = 0; i < 4800; ++i) s.push_back(std::int16_t(std::lround(hiss(rng))));
+  const auto f = compute_mfcc(s, 16000, "pauses");
+  ASSERT_TRUE(f.ok()) << f.error().message;
+  const auto zeros = f.value().frame(45), room = f.value().frame(75);
+  for (std::size_t c = 0; c < zeros.size(); ++c) EXPECT_NEAR(zeros[c], room[c], 1e-4) << c;
+  // The tone's frames are not the floor's (its bands stand 3 decades above it).
+  EXPECT_GT(f.value().frame(10)[0] - zeros[0], 1.0f);
+}
