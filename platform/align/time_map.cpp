@@ -45,11 +45,19 @@ double TimeMap::operator()(double query_s) const {
   const auto last = double(mean_.size() - 1);
   const double f = (query_s - query_first_s_) / query_hop_s_;
   const double inside = std::clamp(f, 0.0, last);
+  // A time computed as a frame's centre may come out a rounding error either side of it:
+  // within a millionth of a frame it is the centre.
+  const double nearest = std::round(inside);
+  if (std::abs(inside - nearest) < 1e-6) return finish(mean_[std::size_t(nearest)], f - inside);
   const auto k = std::size_t(inside);
   const double frac = inside - double(k);
-  const double r = frac == 0 ? mean_[k] : last_[k] + frac * (first_[k + 1] - last_[k]);
+  return finish(last_[k] + frac * (first_[k + 1] - last_[k]), f - inside);
+}
+
+double TimeMap::finish(double reference_frame, double frames_outside) const {
   // Before the first frame centre or after the last, time runs at the same rate in both.
-  const double t = reference_first_s_ + r * reference_hop_s_ + (f - inside) * query_hop_s_;
+  const double t =
+      reference_first_s_ + reference_frame * reference_hop_s_ + frames_outside * query_hop_s_;
   return std::clamp(t, 0.0, reference_duration_s_);
 }
 

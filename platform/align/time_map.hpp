@@ -35,6 +35,9 @@ class TimeMap {
 
  private:
   TimeMap() = default;
+  // Seconds in the reference of a (fractional) reference frame, plus query frames beyond the
+  // query's first or last centre; clamped to the reference's duration.
+  double finish(double reference_frame, double frames_outside) const;
   // Per query frame: the first, last and mean reference frame the path pairs it with.
   std::vector<double> first_, last_, mean_;
   double query_first_s_ = 0, query_hop_s_ = 0;

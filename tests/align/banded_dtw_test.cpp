@@ -94,6 +94,27 @@ TEST(BandedDtw, HalfThePaceMapsEachFrameOntoItsTwoCopies) {
   }
 }
 
+TEST(BandedDtw, APauseHeldLongerMovesTheBoundaryAfterItToItsEnd) {
+  // The reference holds query frame 49 for 30 frames more (a speaker's longer pause).
+  const auto f = walk(100, 6);
+  MfccFeatures g = f;
+  g.values.assign(f.values.begin(), f.values.begin() + 50 * 13);
+  for (int r = 0; r < 30; ++r)
+    g.values.insert(g.values.end(), f.frame(49).begin(), f.frame(49).end());
+  g.values.insert(g.values.end(), f.values.begin() + 50 * 13, f.values.end());
+  g.samples = g.first_end + (g.frames() - 1) * g.hop;
+  const auto p = banded_dtw(f, g);
+  ASSERT_TRUE(p.ok()) << p.error().message;
+  const auto map = TimeMap::from_path(p.value(), f, g);
+  ASSERT_TRUE(map.ok()) << map.error().message;
+  const auto at = [&](double frame) { return map.value()(f.frame_time(0) + frame * f.hop_s()); };
+  const auto ref = [&](double frame) { return g.frame_time(0) + frame * g.hop_s(); };
+  EXPECT_NEAR(at(48.5), ref(48.5), 1e-9);  // before the pause: unmoved
+  EXPECT_NEAR(at(49.0), ref(64.0), 1e-9);  // the held frame's centre: mid-pause
+  EXPECT_NEAR(at(49.5), ref(79.5), 1e-9);  // the boundary after it: at the pause's end
+  EXPECT_NEAR(at(70.25), ref(100.25), 1e-9);
+}
+
 TEST(BandedDtw, DifferentSequencesCostMore) {
   const auto a = walk(300, 3), b = walk(300, 4);
   const auto same = banded_dtw(a, a), other = banded_dtw(a, b);
