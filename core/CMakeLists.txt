@@ -10,6 +10,7 @@ add_library(talkface_core STATIC
   src/viseme.cpp
   text/src/coarticulation.cpp
   text/src/head_motion.cpp
+  text/src/key_picking.cpp
   text/src/cmudict_reader.cpp
   text/src/letter_to_sound.cpp
   text/src/lexicon.cpp

@@ -61,6 +61,8 @@ add_dependencies(default_face_test talkface_default_face)
 # Co-articulation (docs/timing.md): the dominance model on tracks made by hand (the binary counts
 # allocations), and measured on the default face's lip nodes over a table of sentences.
 talkface_test(coarticulation_test core/coarticulation_test.cpp LIBS talkface::core)
+# make-face's key picking: the clearest instance per class, the stillest frame, blinks.
+talkface_test(key_picking_test core/key_picking_test.cpp LIBS talkface::core)
 # Head motion (docs/motion.md): the generator on hand-made tracks; the head rig on the default face.
 talkface_test(head_motion_test core/head_motion_test.cpp LIBS talkface::core)
 talkface_test(head_rig_face_test platform/head_rig_face_test.cpp COST 12
