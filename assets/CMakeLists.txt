@@ -47,3 +47,9 @@ add_custom_command(
 add_custom_target(talkface_default_face ALL DEPENDS ${TALKFACE_DEFAULT_FACE_DIR}/face.json)
 install(DIRECTORY ${TALKFACE_DEFAULT_FACE_DIR}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/talkface/faces/default
         FILES_MATCHING PATTERN "*.json" PATTERN "*.png")
+
+# make-face's script (docs/make-face.md): the words a speaker reads to the camera, every viseme
+# class several times. A source file, copied beside the other data so the build tree and an
+# install find it the same way.
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/make-face-script.txt ${TALKFACE_ASSETS_DIR}/make-face-script.txt COPYONLY)
+install(FILES ${TALKFACE_ASSETS_DIR}/make-face-script.txt DESTINATION ${CMAKE_INSTALL_DATADIR}/talkface)
