@@ -78,3 +78,11 @@ if(TARGET talkface::platform_align)
   add_dependencies(align_bench talkface_lexicon talkface_lts_assets)
   talkface_warnings(align_bench)
 endif()
+
+# track_bench: make-face's tracking on a rendered video against render --points's true points
+# (docs/make-face.md, Tracking). Only where make-face's tracking is built.
+if(TARGET talkface::platform_track)
+  add_executable(track_bench track_bench.cpp)
+  target_link_libraries(track_bench PRIVATE talkface::platform_track talkface::platform_face)
+  talkface_warnings(track_bench)
+endif()

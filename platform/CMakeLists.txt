@@ -100,6 +100,46 @@ else()
   message(STATUS "talkface: no make-face: pkg-config finds no aubio (Debian package libaubio-dev)")
 endif()
 
+# make-face's tracking: the 17 points by pyramidal Lucas-Kanade through OpenCV's video module
+# (docs/make-face.md, Tracking), only where make-face is built. Debian's split packages
+# (libopencv-video-dev and the core and imgproc ones it pulls) carry no opencv4.pc, which only
+# the whole libopencv-dev (some 150 packages) brings: pkg-config first, else by name.
+if(TARGET talkface::platform_align)
+  pkg_check_modules(TALKFACE_OPENCV QUIET IMPORTED_TARGET opencv4)
+  if(TALKFACE_OPENCV_FOUND)
+    set(_opencv_libs PkgConfig::TALKFACE_OPENCV)
+    set(_opencv_version ${TALKFACE_OPENCV_VERSION})
+  else()
+    find_path(TALKFACE_OPENCV_INCLUDE_DIR opencv2/video/tracking.hpp PATH_SUFFIXES opencv4
+              DOC "OpenCV's headers (Debian package libopencv-video-dev)")
+    set(_opencv_libs)
+    foreach(_lib opencv_video opencv_imgproc opencv_core)
+      find_library(TALKFACE_LIB_${_lib} ${_lib} DOC "OpenCV library (Debian package libopencv-video-dev)")
+      list(APPEND _opencv_libs ${TALKFACE_LIB_${_lib}})
+    endforeach()
+    set(_opencv_version "found by name")
+    if(NOT TALKFACE_OPENCV_INCLUDE_DIR OR NOT TALKFACE_LIB_opencv_video OR NOT TALKFACE_LIB_opencv_imgproc
+       OR NOT TALKFACE_LIB_opencv_core)
+      set(_opencv_libs)
+    endif()
+  endif()
+  if(_opencv_libs)
+    add_library(talkface_platform_track STATIC track/point_tracker.cpp)
+    add_library(talkface::platform_track ALIAS talkface_platform_track)
+    target_include_directories(talkface_platform_track PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+    if(TALKFACE_OPENCV_INCLUDE_DIR)
+      target_include_directories(talkface_platform_track SYSTEM PRIVATE ${TALKFACE_OPENCV_INCLUDE_DIR})
+    endif()
+    target_link_libraries(talkface_platform_track PUBLIC talkface::core PRIVATE ${_opencv_libs})
+    talkface_warnings(talkface_platform_track)
+    message(STATUS "talkface: make-face's tracking is built (OpenCV's video module, ${_opencv_version})")
+  elseif(_make_face STREQUAL "on")
+    message(FATAL_ERROR "TALKFACE_MAKE_FACE=on: no OpenCV video module (Debian package libopencv-video-dev)")
+  else()
+    message(STATUS "talkface: no make-face: no OpenCV video module (Debian package libopencv-video-dev)")
+  endif()
+endif()
+
 # Faces: face.json, key images (PNG via libpng, JPEG via libjpeg-turbo), LabelMe point files,
 # validation that lists every problem (docs/face-format.md).
 find_package(JPEG REQUIRED)

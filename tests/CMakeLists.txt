@@ -218,6 +218,10 @@ if(TARGET talkface::platform_align)
     LIBS talkface::platform_align talkface::app_speech)
   add_dependencies(flite_alignment_test talkface_lexicon talkface_lts_assets)
 endif()
+# make-face's tracking (platform/track): a textured image moved by known sub-pixel motions.
+if(TARGET talkface::platform_track)
+  talkface_test(point_tracker_test track/point_tracker_test.cpp LIBS talkface::platform_track)
+endif()
 talkface_test(caption_test platform/caption_test.cpp LIBS talkface::platform_caption)
 # KMS display: mode requests and choice, the flip clock (pure); open's errors with no display.
 talkface_test(kms_mode_test platform/kms_mode_test.cpp platform/flip_clock_test.cpp LIBS talkface::platform_kms)

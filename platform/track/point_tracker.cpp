@@ -1,0 +1,253 @@
+#include "track/point_tracker.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+#include <utility>
+
+#include <opencv2/core.hpp>
+#include <opencv2/video/tracking.hpp>
+
+namespace talkface::platform::track {
+namespace {
+
+constexpr std::size_t kPoints = core::kFeaturePointCount;
+using CvPoints = std::vector<cv::Point2f>;
+
+std::string size_text(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
+
+// OpenCV puts a pixel's centre at integer coordinates; face.json at +0.5.
+CvPoints to_cv(const core::FeaturePoints& p) {
+  CvPoints out(kPoints);
+  for (std::size_t i = 0; i < kPoints; ++i) out[i] = {p[i].x - 0.5f, p[i].y - 0.5f};
+  return out;
+}
+core::Vec2 from_cv(cv::Point2f p) { return {p.x + 0.5f, p.y + 0.5f}; }
+
+double distance(cv::Point2f a, cv::Point2f b) {
+  return std::hypot(double(a.x - b.x), double(a.y - b.y));
+}
+
+/// Checks the settings once, so that a bad one is the first step's error, not OpenCV's assert.
+std::string check_options(const TrackOptions& o) {
+  if (o.window < 3 || o.window % 2 == 0)
+    return "track: window " + std::to_string(o.window) + " must be odd and at least 3";
+  if (o.levels < 0 || o.levels > 8)
+    return "track: levels " + std::to_string(o.levels) + " must be 0..8";
+  if (!(o.max_fb_error_px > 0) || !(o.max_refine_fb_error_px > 0) || !(o.max_refine_shift_px > 0))
+    return "track: the error bounds must be positive";
+  if (o.max_iterations < 1 || !(o.epsilon > 0))
+    return "track: max_iterations must be at least 1 and epsilon positive";
+  if (o.neighbours < 1 || o.neighbours > int(kPoints) - 1)
+    return "track: neighbours " + std::to_string(o.neighbours) + " must be 1..16";
+  return {};
+}
+
+}  // namespace
+
+GrayFrame to_gray(const core::ImageRgba8& image) {
+  GrayFrame g;
+  g.width = image.width;
+  g.height = image.height;
+  const std::size_t n =
+      std::size_t(std::max(0, image.width)) * std::size_t(std::max(0, image.height));
+  g.pixels.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint8_t* p = image.pixels.data() + 4 * i;
+    // BT.601 weights in 16.16 fixed point (19595 + 38470 + 7471 = 65536), rounded.
+    g.pixels[i] = std::uint8_t((19595u * p[0] + 38470u * p[1] + 7471u * p[2] + 32768u) >> 16);
+  }
+  return g;
+}
+
+struct PointTracker::State {
+  TrackOptions options;
+  std::string setup_error;
+  int width = 0, height = 0;
+  cv::Size window;
+  cv::TermCriteria criteria;
+  std::vector<cv::Mat> labelled_pyramid, prev_pyramid;
+  CvPoints labels;  ///< the labelled frame's points, OpenCV coordinates
+  CvPoints current;
+  core::FeaturePoints points{};
+  /// For each point, its nearest other points in the labelled frame, nearest first.
+  std::array<std::array<std::uint8_t, kPoints - 1>, kPoints> nearest{};
+
+  std::vector<cv::Mat> pyramid(const GrayFrame& f) const {
+    // A copy: the caller's buffer may change after the step returns.
+    const cv::Mat image =
+        cv::Mat(f.height, f.width, CV_8UC1, const_cast<std::uint8_t*>(f.pixels.data())).clone();
+    std::vector<cv::Mat> out;
+    cv::buildOpticalFlowPyramid(image, out, window, options.levels);
+    return out;
+  }
+
+  /// LK from `from` to `to` of the points `start`, starting at `guess` (moved in place).
+  void lk(const std::vector<cv::Mat>& from, const std::vector<cv::Mat>& to, const CvPoints& start,
+          CvPoints& guess, std::vector<std::uint8_t>& status) const {
+    std::vector<float> err;
+    lk(from, to, start, guess, status, err);
+  }
+  /// The same, with each point's mean absolute difference between the two windows (grey levels).
+  void lk(const std::vector<cv::Mat>& from, const std::vector<cv::Mat>& to, const CvPoints& start,
+          CvPoints& guess, std::vector<std::uint8_t>& status, std::vector<float>& err) const {
+    cv::calcOpticalFlowPyrLK(from, to, start, guess, status, err, window, options.levels, criteria,
+                             cv::OPTFLOW_USE_INITIAL_FLOW);
+  }
+
+  /// Where `p` goes if it moves as the points `use` moved from `before` to `after`: their
+  /// least-squares similarity (rotation, scale, shift), a shift when they are one or all in one
+  /// place, `p` itself when there are none.
+  static cv::Point2f move_like(cv::Point2f p0, const CvPoints& before, const CvPoints& after,
+                               const std::array<std::size_t, kPoints>& use, std::size_t n) {
+    if (n == 0) return p0;
+    cv::Point2d pc{0, 0}, qc{0, 0};
+    for (std::size_t k = 0; k < n; ++k) {
+      pc += cv::Point2d(before[use[k]]);
+      qc += cv::Point2d(after[use[k]]);
+    }
+    pc *= 1.0 / double(n);
+    qc *= 1.0 / double(n);
+    double spread = 0, dot = 0, cross = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const cv::Point2d p = cv::Point2d(before[use[k]]) - pc, q = cv::Point2d(after[use[k]]) - qc;
+      spread += p.dot(p);
+      dot += p.dot(q);
+      cross += p.x * q.y - p.y * q.x;
+    }
+    const cv::Point2d p = cv::Point2d(p0) - pc;
+    if (spread < 1e-6) return cv::Point2f(qc + p);
+    const double a = dot / spread, b = cross / spread;
+    return cv::Point2f(qc + cv::Point2d(a * p.x - b * p.y, b * p.x + a * p.y));
+  }
+
+  /// Point i moved as its nearest good neighbours (options.neighbours of them) moved.
+  cv::Point2f from_neighbours(std::size_t i, const CvPoints& before, const CvPoints& after,
+                              const std::array<bool, kPoints>& good) const {
+    std::array<std::size_t, kPoints> use{};
+    std::size_t n = 0;
+    for (std::uint8_t j : nearest[i]) {
+      if (n == std::size_t(options.neighbours)) break;
+      if (good[j]) use[n++] = j;
+    }
+    return move_like(before[i], before, after, use, n);
+  }
+};
+
+PointTracker::PointTracker(const GrayFrame& labelled, const core::FeaturePoints& labels,
+                           TrackOptions options)
+    : state_(std::make_unique<State>()) {
+  State& s = *state_;
+  s.options = options;
+  s.points = labels;
+  s.labels = to_cv(labels);
+  s.current = s.labels;
+  s.setup_error = check_options(options);
+  if (s.setup_error.empty() && (labelled.width <= 0 || labelled.height <= 0))
+    s.setup_error =
+        "track: the labelled frame is empty (" + size_text(labelled.width, labelled.height) + ")";
+  if (s.setup_error.empty() &&
+      labelled.pixels.size() != std::size_t(labelled.width) * std::size_t(labelled.height))
+    s.setup_error = "track: the labelled frame has " + std::to_string(labelled.pixels.size()) +
+                    " bytes, not " + size_text(labelled.width, labelled.height);
+  for (std::size_t i = 0; i < kPoints; ++i) {
+    std::size_t k = 0;
+    for (std::size_t j = 0; j < kPoints; ++j)
+      if (j != i) s.nearest[i][k++] = std::uint8_t(j);
+    std::stable_sort(s.nearest[i].begin(), s.nearest[i].end(), [&](std::uint8_t a, std::uint8_t b) {
+      return distance(s.labels[a], s.labels[i]) < distance(s.labels[b], s.labels[i]);
+    });
+  }
+  if (!s.setup_error.empty()) return;
+  s.width = labelled.width;
+  s.height = labelled.height;
+  s.window = cv::Size(options.window, options.window);
+  s.criteria = cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS,
+                                options.max_iterations, options.epsilon);
+  s.labelled_pyramid = s.pyramid(labelled);
+  s.prev_pyramid = s.labelled_pyramid;
+}
+
+PointTracker::~PointTracker() = default;
+PointTracker::PointTracker(PointTracker&&) noexcept = default;
+PointTracker& PointTracker::operator=(PointTracker&&) noexcept = default;
+
+const core::FeaturePoints& PointTracker::points() const { return state_->points; }
+
+core::Result<TrackStep> PointTracker::step(const GrayFrame& next) {
+  State& s = *state_;
+  if (!s.setup_error.empty()) return core::Error{s.setup_error};
+  if (next.width != s.width || next.height != s.height)
+    return core::Error{"track: the frame is " + size_text(next.width, next.height) +
+                       ", the labelled frame " + size_text(s.width, s.height)};
+  if (next.pixels.size() != std::size_t(next.width) * std::size_t(next.height))
+    return core::Error{"track: the frame has " + std::to_string(next.pixels.size()) +
+                       " bytes, not " + size_text(next.width, next.height)};
+  const std::vector<cv::Mat> next_pyramid = s.pyramid(next);
+  const TrackOptions& o = s.options;
+
+  // Forwards from the last frame, then back: a point whose way back misses its start has
+  // followed something that is not there in both frames (an occluder, a changing lip).
+  CvPoints forward = s.current, back = s.current;
+  std::vector<std::uint8_t> fwd_ok, back_ok;
+  s.lk(s.prev_pyramid, next_pyramid, s.current, forward, fwd_ok);
+  s.lk(next_pyramid, s.prev_pyramid, forward, back, back_ok);
+  std::array<bool, kPoints> good{};
+  for (std::size_t i = 0; i < kPoints; ++i)
+    good[i] = fwd_ok[i] && back_ok[i] && distance(back[i], s.current[i]) <= o.max_fb_error_px;
+
+  TrackStep out;
+  CvPoints placed = forward;
+  if (o.refine_to_labelled) {
+    // From the labelled frame straight to this one, starting where the frame-to-frame track
+    // put each point: no error is carried over from earlier frames where this holds.
+    CvPoints refined = forward, refined_back = s.labels;
+    std::vector<std::uint8_t> ref_ok, ref_back_ok;
+    s.lk(s.labelled_pyramid, next_pyramid, s.labels, refined, ref_ok);
+    s.lk(next_pyramid, s.labelled_pyramid, refined, refined_back, ref_back_ok);
+    for (std::size_t i = 0; i < kPoints; ++i) {
+      if (!good[i] || !ref_ok[i] || !ref_back_ok[i]) continue;
+      if (distance(refined_back[i], s.labels[i]) > o.max_refine_fb_error_px) continue;
+      if (distance(refined[i], forward[i]) > o.max_refine_shift_px) continue;
+      placed[i] = refined[i];
+      out.refined |= 1u << i;
+    }
+  }
+  for (std::size_t i = 0; i < kPoints; ++i) {
+    if (good[i]) continue;
+    placed[i] = s.from_neighbours(i, s.current, placed, good);
+    out.reestimated |= 1u << i;
+  }
+  if (o.refine_to_labelled && out.refined != 0 && o.max_anchor_difference > 0) {
+    // The points not refined are looked for where the labelled frame has them, moved as the
+    // refined points moved from there: a lip lost while the mouth was open is found again
+    // when it closes, looking as it did when labelled.
+    std::array<std::size_t, kPoints> anchors{};
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < kPoints; ++i)
+      if ((out.refined >> i) & 1u) anchors[n++] = i;
+    CvPoints found(kPoints), found_back = s.labels;
+    for (std::size_t i = 0; i < kPoints; ++i)
+      found[i] = State::move_like(s.labels[i], s.labels, placed, anchors, n);
+    std::vector<std::uint8_t> found_ok, found_back_ok;
+    std::vector<float> difference, back_difference;
+    s.lk(s.labelled_pyramid, next_pyramid, s.labels, found, found_ok, difference);
+    s.lk(next_pyramid, s.labelled_pyramid, found, found_back, found_back_ok, back_difference);
+    for (std::size_t i = 0; i < kPoints; ++i) {
+      if ((out.refined >> i) & 1u || !found_ok[i] || !found_back_ok[i]) continue;
+      if (distance(found_back[i], s.labels[i]) > o.max_refine_fb_error_px) continue;
+      if (double(difference[i]) > o.max_anchor_difference) continue;
+      placed[i] = found[i];
+      out.refined |= 1u << i;
+      out.reestimated &= ~(1u << i);
+    }
+  }
+  for (std::size_t i = 0; i < kPoints; ++i) out.points[i] = from_cv(placed[i]);
+  s.current = std::move(placed);
+  s.points = out.points;
+  s.prev_pyramid = next_pyramid;
+  return out;
+}
+
+}  // namespace talkface::platform::track

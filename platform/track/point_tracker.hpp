@@ -1,0 +1,101 @@
+#pragma once
+/// \file point_tracker.hpp
+/// make-face's tracking (docs/make-face.md, Tracking): the 17 feature points of one labelled
+/// frame followed through a video, frame by frame, by pyramidal Lucas-Kanade optical flow
+/// (OpenCV's video module, kept inside point_tracker.cpp: no OpenCV type crosses this header).
+///
+/// Each step tracks the points from the previous frame to the next, checks every point by
+/// tracking it back (the forward-backward check of Kalal, Mikolajczyk and Matas), then, where
+/// the next frame still looks like the labelled one around a point, refines it by LK from the
+/// labelled frame itself, so that the error of a long run does not grow with its length
+/// (frame-to-frame tracking alone drifts like a random walk). A point that fails the check, or
+/// that LK loses, is re-estimated from the motion of its nearest good neighbours since its last
+/// good position, and flagged.
+///
+/// Coordinates are image pixels as face.json's: x right, y down, 0 at the top-left corner of the
+/// top-left pixel, so a pixel's centre is at +0.5.
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "talkface/core/image.hpp"
+#include "talkface/core/result.hpp"
+#include "talkface/core/warp/face_model.hpp"
+
+namespace talkface::platform::track {
+
+/// An 8-bit luma image, row-major, top row first, no padding (width * height bytes). A Y4M
+/// file's Y plane is one as it is.
+struct GrayFrame {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> pixels;
+};
+
+/// BT.601 luma of an RGBA image (0.299 R + 0.587 G + 0.114 B, full range, alpha ignored).
+GrayFrame to_gray(const core::ImageRgba8& image);
+
+/// The tracker's settings. The defaults are the measured choices of docs/make-face.md.
+struct TrackOptions {
+  int window = 21;  ///< LK window, pixels square (odd)
+  int levels = 3;   ///< pyramid levels above the full image (OpenCV's maxLevel)
+  /// A point whose track back to the previous frame lands further than this from where it
+  /// started has failed the forward-backward check.
+  double max_fb_error_px = 1.0;
+  /// Refine every point by LK from the labelled frame, the frame-to-frame estimate as the start.
+  bool refine_to_labelled = true;
+  /// A refinement is taken only if it tracks back to the labelled point within this distance
+  /// (its own forward-backward check) ...
+  double max_refine_fb_error_px = 0.5;
+  /// ... and moves the frame-to-frame estimate by no more than this (beyond it the labelled
+  /// frame's patch has matched something else: a lip that changed its shape).
+  double max_refine_shift_px = 2.0;
+  /// A point not refined is looked for afresh where the labelled frame has it (moved as the
+  /// refined points moved), and taken there if it tracks back within max_refine_fb_error_px and
+  /// the two windows differ by at most this mean absolute difference, grey levels (0: never).
+  double max_anchor_difference = 6.0;
+  int max_iterations = 40;  ///< LK iterations per pyramid level
+  double epsilon = 0.001;   ///< LK stops when an iteration moves the point less, pixels
+  /// A lost point is moved by the motion of this many of its nearest good neighbours (nearest
+  /// in the labelled frame): an affine fit with 3 or more, a translation with fewer.
+  int neighbours = 4;
+};
+
+/// Where the points are in one frame.
+struct TrackStep {
+  core::FeaturePoints points{};
+  /// Bit i (FeaturePoint i) set: point i failed the forward-backward check, or LK lost it, and
+  /// was re-estimated from its neighbours' motion and its last good position.
+  std::uint32_t reestimated = 0;
+  /// Bit i set: point i was refined against the labelled frame, or found again there after it
+  /// was lost (then its reestimated bit is clear); see TrackOptions.
+  std::uint32_t refined = 0;
+};
+
+/// Follows the points frame by frame from a labelled frame, in one direction (forwards, or
+/// backwards through frames fed in reverse order). Owns copies of the frames it needs (the
+/// labelled one and the last); not thread-safe, one tracker per direction. Every step costs
+/// three to five LK solves of the 17 points and one image pyramid.
+class PointTracker {
+ public:
+  PointTracker(const GrayFrame& labelled, const core::FeaturePoints& labels,
+               TrackOptions options = {});
+  ~PointTracker();
+  PointTracker(PointTracker&&) noexcept;
+  PointTracker& operator=(PointTracker&&) noexcept;
+
+  /// The points in `next`, the frame after the last one given (the labelled frame first).
+  /// Errors: a frame whose size differs from the labelled frame's (both sizes named), a frame
+  /// whose pixels do not fill width x height, an empty labelled frame.
+  core::Result<TrackStep> step(const GrayFrame& next);
+
+  /// The points in the last frame given (the labels before the first step).
+  const core::FeaturePoints& points() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace talkface::platform::track

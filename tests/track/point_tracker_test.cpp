@@ -1,0 +1,233 @@
+// The point tracker on a textured synthetic image moved by known sub-pixel motions: followed
+// within 0.2 px, an occluded point flagged and placed from its neighbours, a frame of another
+// size refused, and forwards then backwards back where it started. Small frames (192x160) so
+// that the ASan and qemu runs stay quick.
+#include "track/point_tracker.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+using namespace talkface;
+using platform::track::GrayFrame;
+using platform::track::PointTracker;
+using platform::track::TrackStep;
+
+namespace {
+
+constexpr int kW = 192, kH = 160;
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kCx = kW / 2.0, kCy = kH / 2.0;
+
+// A band-limited texture: a sum of plane waves of 6-20 px in all directions, so that a frame
+// sampled at moved pixel centres is exactly the moved image (no resampling error) and every
+// window has gradients in both directions.
+struct Texture {
+  struct Wave {
+    double kx, ky, phase, amp;
+  };
+  std::vector<Wave> waves;
+  Texture() {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(0, 1);
+    for (int i = 0; i < 16; ++i) {
+      const double ang = kPi * (i + u(rng)) / 16, wavelength = 6 + 14 * u(rng);
+      waves.push_back({std::cos(ang) * 2 * kPi / wavelength, std::sin(ang) * 2 * kPi / wavelength,
+                       2 * kPi * u(rng), 0.5 + 0.5 * u(rng)});
+    }
+  }
+  double at(double x, double y) const {
+    double s = 0, norm = 0;
+    for (const Wave& w : waves) {
+      s += w.amp * std::sin(w.kx * x + w.ky * y + w.phase);
+      norm += w.amp;
+    }
+    return 128 + 100 * s / std::sqrt(norm * 4);
+  }
+};
+
+// The motion of frame k: a rotation about the image centre and a shift.
+struct Motion {
+  double angle_deg = 0, dx = 0, dy = 0;
+  core::Vec2 apply(core::Vec2 p) const {
+    const double a = angle_deg * kPi / 180, c = std::cos(a), s = std::sin(a);
+    const double x = p.x - kCx, y = p.y - kCy;
+    return {float(c * x - s * y + kCx + dx), float(s * x + c * y + kCy + dy)};
+  }
+};
+
+struct Patch {
+  int x0 = 0, y0 = 0, size = 0;  // a flat grey square painted over the frame (an occluder)
+};
+
+GrayFrame render(const Texture& t, const Motion& m, const Patch& patch = {}) {
+  GrayFrame f{kW, kH, std::vector<std::uint8_t>(std::size_t(kW) * kH)};
+  const double a = -m.angle_deg * kPi / 180, c = std::cos(a), s = std::sin(a);
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      // The texture point this pixel centre shows: the motion undone.
+      const double px = x + 0.5 - kCx - m.dx, py = y + 0.5 - kCy - m.dy;
+      double v = t.at(c * px - s * py + kCx, s * px + c * py + kCy);
+      if (x >= patch.x0 && x < patch.x0 + patch.size && y >= patch.y0 && y < patch.y0 + patch.size)
+        v = 120;
+      f.pixels[std::size_t(y) * kW + std::size_t(x)] =
+          std::uint8_t(std::lround(std::clamp(v, 0.0, 255.0)));
+    }
+  return f;
+}
+
+// 17 points spread over the middle of the frame, 28-36 px apart, away from the border.
+core::FeaturePoints labels() {
+  core::FeaturePoints p{};
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const int col = int(i % 5), row = int(i / 5);
+    p[i] = {float(36 + 30 * col + 3 * (row % 2)), float(34 + 30 * row + 2 * (col % 2))};
+  }
+  return p;
+}
+
+core::FeaturePoints moved(const core::FeaturePoints& p, const Motion& m) {
+  core::FeaturePoints out{};
+  for (std::size_t i = 0; i < p.size(); ++i) out[i] = m.apply(p[i]);
+  return out;
+}
+
+double error(core::Vec2 a, core::Vec2 b) {
+  return std::hypot(double(a.x - b.x), double(a.y - b.y));
+}
+
+// Rotations stay within the head motion's 2 degrees (docs/motion.md): beyond about 2.2 degrees
+// the refinement against the unrotated labelled frame (translation-only LK) starts to pull the
+// points by 0.2 px and more.
+struct MotionCase {
+  const char* name;
+  int frames;
+  Motion per_frame;  // frame k moves by k times this
+};
+
+class PointTrackerMotion : public ::testing::TestWithParam<MotionCase> {};
+
+TEST_P(PointTrackerMotion, FollowsWithinAFifthOfAPixel) {
+  const MotionCase& c = GetParam();
+  const Texture tex;
+  const core::FeaturePoints start = labels();
+  PointTracker tracker(render(tex, {}), start);
+  double worst = 0;
+  for (int k = 1; k <= c.frames; ++k) {
+    const Motion m{c.per_frame.angle_deg * k, c.per_frame.dx * k, c.per_frame.dy * k};
+    auto step = tracker.step(render(tex, m));
+    ASSERT_TRUE(step.ok()) << step.error().message;
+    EXPECT_EQ(step.value().reestimated, 0u) << "frame " << k;
+    const core::FeaturePoints truth = moved(start, m);
+    for (std::size_t i = 0; i < truth.size(); ++i) {
+      const double e = error(step.value().points[i], truth[i]);
+      worst = std::max(worst, e);
+      EXPECT_LT(e, 0.2) << "frame " << k << " point " << i;
+    }
+  }
+  RecordProperty("worst_px", std::to_string(worst));
+}
+
+INSTANTIATE_TEST_SUITE_P(Motions, PointTrackerMotion,
+                         ::testing::Values(MotionCase{"shift", 40, {0, 0.37, -0.23}},
+                                           MotionCase{"rotation", 40, {0.05, 0, 0}},
+                                           MotionCase{
+                                               "rotation_and_shift", 60, {-0.033, -0.21, 0.13}}),
+                         [](const auto& p) { return std::string(p.param.name); });
+
+TEST(PointTracker, OccludedPointIsFlaggedAndPlacedFromItsNeighbours) {
+  const Texture tex;
+  const core::FeaturePoints start = labels();
+  const std::size_t hidden = 7;  // an inner point: neighbours on every side
+  PointTracker tracker(render(tex, {}), start);
+  const Motion per{0.06, 0.3, 0.2};
+  // A still grey square over where the point is in frames 10-20, clear of its neighbours'
+  // windows.
+  const core::Vec2 at = moved(start, {per.angle_deg * 15, per.dx * 15, per.dy * 15})[hidden];
+  const Patch patch{int(at.x) - 14, int(at.y) - 14, 28};
+  for (int k = 1; k <= 30; ++k) {
+    const Motion m{per.angle_deg * k, per.dx * k, per.dy * k};
+    const bool occluded = k >= 10 && k <= 20;
+    auto step = tracker.step(render(tex, m, occluded ? patch : Patch{}));
+    ASSERT_TRUE(step.ok()) << step.error().message;
+    const core::FeaturePoints truth = moved(start, m);
+    const TrackStep& s = step.value();
+    if (occluded) {
+      EXPECT_EQ(s.reestimated, 1u << hidden) << "frame " << k;
+      EXPECT_LT(error(s.points[hidden], truth[hidden]), 1.0) << "frame " << k;
+    } else {
+      EXPECT_LT(error(s.points[hidden], truth[hidden]), k < 10 ? 0.2 : 1.0) << "frame " << k;
+    }
+    for (std::size_t i = 0; i < truth.size(); ++i) {
+      if (i == hidden) continue;
+      EXPECT_LT(error(s.points[i], truth[i]), 0.2) << "frame " << k << " point " << i;
+    }
+  }
+  // Uncovered again, it is followed (and anchored to the labelled frame) as before.
+  EXPECT_LT(error(tracker.points()[hidden],
+                  moved(start, {per.angle_deg * 30, per.dx * 30, per.dy * 30})[hidden]),
+            0.2);
+}
+
+TEST(PointTracker, FrameOfAnotherSizeIsAnErrorNamingBoth) {
+  const Texture tex;
+  PointTracker tracker(render(tex, {}), labels());
+  GrayFrame small{100, 80, std::vector<std::uint8_t>(100 * 80, 0)};
+  auto step = tracker.step(small);
+  ASSERT_FALSE(step.ok());
+  EXPECT_NE(step.error().message.find("100x80"), std::string::npos) << step.error().message;
+  EXPECT_NE(step.error().message.find("192x160"), std::string::npos) << step.error().message;
+  GrayFrame short_pixels{kW, kH, std::vector<std::uint8_t>(10, 0)};
+  auto bad = tracker.step(short_pixels);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("10 bytes"), std::string::npos) << bad.error().message;
+}
+
+TEST(PointTracker, EmptyLabelledFrameAndBadOptionsAreErrors) {
+  const Texture tex;
+  PointTracker empty(GrayFrame{}, labels());
+  auto step = empty.step(render(tex, {}));
+  ASSERT_FALSE(step.ok());
+  EXPECT_NE(step.error().message.find("labelled frame is empty"), std::string::npos)
+      << step.error().message;
+  platform::track::TrackOptions even;
+  even.window = 20;
+  PointTracker bad(render(tex, {}), labels(), even);
+  auto refused = bad.step(render(tex, {}));
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find("window 20"), std::string::npos)
+      << refused.error().message;
+}
+
+TEST(PointTracker, ForwardsThenBackwardsReturnsToTheStart) {
+  // As make-face runs it: one tracker forwards from the labelled frame, then a second one
+  // labelled with the first one's last points, fed the frames in reverse.
+  const Texture tex;
+  const core::FeaturePoints start = labels();
+  std::vector<GrayFrame> frames;
+  for (int k = 0; k <= 45; ++k) frames.push_back(render(tex, {0.05 * k, 0.29 * k, -0.17 * k}));
+  PointTracker forward(frames.front(), start);
+  for (std::size_t k = 1; k < frames.size(); ++k) ASSERT_TRUE(forward.step(frames[k]).ok());
+  PointTracker backward(frames.back(), forward.points());
+  for (std::size_t k = frames.size() - 1; k-- > 0;) ASSERT_TRUE(backward.step(frames[k]).ok());
+  for (std::size_t i = 0; i < start.size(); ++i)
+    EXPECT_LT(error(backward.points()[i], start[i]), 0.2) << "point " << i;
+}
+
+TEST(PointTracker, ToGrayIsBt601Luma) {
+  core::ImageRgba8 img(3, 1);
+  const std::uint8_t px[] = {255, 0, 0, 255, 0, 255, 0, 0, 10, 20, 30, 255};
+  std::copy(std::begin(px), std::end(px), img.pixels.begin());
+  const GrayFrame g = platform::track::to_gray(img);
+  ASSERT_EQ(g.pixels.size(), 3u);
+  EXPECT_EQ(g.pixels[0], 76);   // 0.299 * 255
+  EXPECT_EQ(g.pixels[1], 150);  // 0.587 * 255
+  EXPECT_EQ(g.pixels[2], 18);   // 2.99 + 11.74 + 3.42
+}
+
+}  // namespace
