@@ -140,6 +140,30 @@ if(TARGET talkface::platform_align)
   endif()
 endif()
 
+# make-face's decoding of the recording (docs/make-face.md, Decoding): FFmpeg's demuxers and
+# decoders, the pictures to RGBA through libswscale, the sound to the aligner's rate through
+# libswresample. Only where make-face is built; its own check, since the encoder's may be off.
+# GLOBAL: the tests write their own files (variable frame rate, a display matrix) with them.
+if(TARGET talkface::platform_align)
+  set(_decode_modules libavformat libavcodec libswresample libswscale libavutil)
+  if(_make_face STREQUAL "on")
+    pkg_check_modules(TALKFACE_DECODE_FFMPEG REQUIRED IMPORTED_TARGET GLOBAL ${_decode_modules})
+  else()
+    pkg_check_modules(TALKFACE_DECODE_FFMPEG IMPORTED_TARGET GLOBAL ${_decode_modules})
+  endif()
+  if(TALKFACE_DECODE_FFMPEG_FOUND)
+    add_library(talkface_platform_decode STATIC decode/frame_rotation.cpp decode/media_decoder.cpp)
+    add_library(talkface::platform_decode ALIAS talkface_platform_decode)
+    target_include_directories(talkface_platform_decode PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(talkface_platform_decode PUBLIC talkface::core
+      PRIVATE PkgConfig::TALKFACE_DECODE_FFMPEG)
+    talkface_warnings(talkface_platform_decode)
+    message(STATUS "talkface: make-face's decoding is built (libavformat ${TALKFACE_DECODE_FFMPEG_libavformat_VERSION})")
+  else()
+    message(STATUS "talkface: no make-face: FFmpeg's libraries not found (Debian packages libavformat-dev libavcodec-dev libswresample-dev libswscale-dev libavutil-dev)")
+  endif()
+endif()
+
 # Faces: face.json, key images (PNG via libpng, JPEG via libjpeg-turbo), LabelMe point files,
 # validation that lists every problem (docs/face-format.md).
 find_package(JPEG REQUIRED)

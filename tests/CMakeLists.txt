@@ -218,6 +218,13 @@ if(TARGET talkface::platform_align)
     LIBS talkface::platform_align talkface::app_speech)
   add_dependencies(flite_alignment_test talkface_lexicon talkface_lts_assets)
 endif()
+# make-face's decoding (platform/decode): MediaEncoder's MP4 and MKV with sound read back, and
+# the test's own variable-frame-rate and rotated files; every error's message.
+if(TARGET talkface::platform_decode AND TARGET talkface::platform_encode)
+  talkface_test(media_decoder_test decode/media_decoder_test.cpp decode/h264_writer.cpp COST 5
+    LIBS talkface::platform_decode talkface::platform_encode talkface::platform_speech
+    PkgConfig::TALKFACE_DECODE_FFMPEG)
+endif()
 # make-face's tracking (platform/track): a textured image moved by known sub-pixel motions.
 if(TARGET talkface::platform_track)
   talkface_test(point_tracker_test track/point_tracker_test.cpp LIBS talkface::platform_track)
