@@ -3,16 +3,22 @@
 // paper's pairwise blend, over a table of sentences read with the real lexicon.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
 #include "default_render_face.hpp"
+#include "head_extremes.hpp"
 #include "talkface/core/text/lexicon.hpp"
 #include "talkface/core/text/phonemizer.hpp"
 #include "talkface/core/text/text_normalizer.hpp"
 #include "talkface/core/text/track.hpp"
+#include "talkface/core/warp/cpu_renderer.hpp"
 #include "talkface/core/warp/frame_sampler.hpp"
+#include "talkface/core/warp/head_rig.hpp"
 
 namespace talkface {
 namespace {
@@ -56,23 +62,11 @@ struct Lips {
 
 class Frames {
  public:
-  Frames() : sampler_(face().bank), geometry_(face().bank.node_count()) {
-    for (int v = 0; v < core::kVisemeCount; ++v)
-      key_of_[std::size_t(v)] = platform::render::key_of(face().face, core::Viseme(v));
-  }
-
-  core::BlendState state(const core::VisemeBlend& b) const {
-    core::BlendState s;
-    s.count = b.count;
-    for (int i = 0; i < b.count; ++i)
-      s.keys[i] = {std::uint16_t(key_of_[std::size_t(b.keys[i].viseme)]),
-                   std::uint16_t(std::lround(b.keys[i].weight * float(core::kQ15One)))};
-    return s;
-  }
+  Frames() : sampler_(face().bank), geometry_(face().bank.node_count()) {}
 
   /// Samples the sampler's frame for `b`; false when it refuses it.
   bool sample(const core::VisemeBlend& b) {
-    if (!sampler_.describe(state(b), desc_)) return false;
+    if (!sampler_.describe(test::blend_state(face().face, b), desc_)) return false;
     sampler_.positions(desc_, geometry_);
     return true;
   }
@@ -101,25 +95,89 @@ class Frames {
 
   /// Triangles of the mesh that are inverted (area <= 0) in any pass of the last frame.
   int inverted() const {
-    const auto& mesh = face().mesh;
     int n = 0;
-    for (int p = 0; p < desc_.pass_count; ++p) {
-      const auto& pos = geometry_.positions[std::size_t(p)];
-      for (const auto& t : mesh.triangles) {
-        auto x = [&](int i) { return std::int64_t(pos[std::size_t(2 * t[std::size_t(i)])]); };
-        auto y = [&](int i) { return std::int64_t(pos[std::size_t(2 * t[std::size_t(i)] + 1)]); };
-        const std::int64_t a2 = (x(1) - x(0)) * (y(2) - y(0)) - (y(1) - y(0)) * (x(2) - x(0));
-        n += a2 <= 0;
-      }
-    }
+    for (int p = 0; p < desc_.pass_count; ++p)
+      for (const auto& t : face().mesh.triangles) n += area2(geometry_.positions[p], t) <= 0;
     return n;
   }
 
+  /// The last frame under the head transform `t`, each pass's nodes moved by their head weights
+  /// two ways: in float, as the vertex shader moves them (the geometry, which the pairs' check
+  /// HeadRig.NothingFoldsAtTheExtremesInAnyTransition also uses), and as the CPU reference
+  /// moves them (apply_head, rounded to 1/16 px).
+  struct HeadCheck {
+    int folded = 0;               ///< triangles with area <= 0 in the geometry, over the passes
+    double worst_ratio = 1;       ///< smallest area there / the area at the pass key's rest
+    double worst_px2 = 1e9;       ///< smallest signed area there, px^2
+    int border_moved = 0;         ///< border nodes (locked) the head moved, over the passes
+    int rounding_flips = 0;       ///< triangles upright in the geometry, not in the CPU's positions
+    double largest_flip_px2 = 0;  ///< the largest |area| of those, px^2
+    int coverage_defects = 0;     ///< pixel centres the CPU's moved passes cover other than once
+  };
+  HeadCheck under_head(const core::HeadTransform& t) {
+    const auto& mesh = face().mesh;
+    constexpr double kQ4Area = 2.0 * core::kQ4One * core::kQ4One;  // area2 units per px^2
+    HeadCheck h;
+    const std::size_t n_nodes = mesh.nodes.size();
+    moved_.resize(2 * n_nodes);
+    geometry_px_.resize(n_nodes);
+    for (int p = 0; p < desc_.pass_count; ++p) {
+      const auto& pos = geometry_.positions[p];
+      core::apply_head(t, mesh.head_weights, pos, moved_);
+      for (std::size_t n = 0; n < n_nodes; ++n)
+        geometry_px_[n] = core::head_move(
+            t, mesh.head_weights[n],
+            {float(pos[2 * n]) / core::kQ4One, float(pos[2 * n + 1]) / core::kQ4One});
+      const auto rest = face().bank.rest(desc_.passes[p].key);
+      bool flipped = false;
+      for (const auto& tri : mesh.triangles) {
+        const core::Vec2 a = geometry_px_[tri[0]], b = geometry_px_[tri[1]],
+                         c = geometry_px_[tri[2]];
+        const double g = double(b.x - a.x) * double(c.y - a.y) -
+                         double(b.y - a.y) * double(c.x - a.x);  // twice the area, px^2
+        h.folded += g <= 0;
+        h.worst_ratio = std::min(h.worst_ratio, g * kQ4Area / 2 / double(area2(rest, tri)));
+        h.worst_px2 = std::min(h.worst_px2, g / 2);
+        const std::int64_t r = area2(moved_, tri);
+        if (g > 0 && r <= 0) {
+          ++h.rounding_flips;
+          h.largest_flip_px2 = std::max(h.largest_flip_px2, -double(r) / kQ4Area);
+          flipped = true;
+        }
+      }
+      for (std::size_t n = 0; n < n_nodes; ++n)
+        h.border_moved += mesh.locks[n] != core::kLockNone &&
+                          (moved_[2 * n] != pos[2 * n] || moved_[2 * n + 1] != pos[2 * n + 1] ||
+                           geometry_px_[n].x * core::kQ4One != float(pos[2 * n]) ||
+                           geometry_px_[n].y * core::kQ4One != float(pos[2 * n + 1]));
+      if (flipped) {  // what a flip costs the picture: pixel centres covered twice or not at all
+        const int w = face().face.width(), ht = face().face.height();
+        coverage_.assign(std::size_t(w) * std::size_t(ht), 0);
+        core::rasterize_coverage(mesh, moved_, w, ht, coverage_);
+        h.coverage_defects += int(std::count_if(coverage_.begin(), coverage_.end(),
+                                                [](std::uint8_t c) { return c != 1; }));
+      }
+    }
+    return h;
+  }
+
+  const core::FrameDescription& description() const { return desc_; }
+
  private:
+  // Twice the signed area of triangle t at Q12.4 positions pos (Q4^2 units; > 0 upright).
+  static std::int64_t area2(std::span<const std::int16_t> pos,
+                            const std::array<std::uint16_t, 3>& t) {
+    auto x = [&](int i) { return std::int64_t(pos[std::size_t(2 * t[std::size_t(i)])]); };
+    auto y = [&](int i) { return std::int64_t(pos[std::size_t(2 * t[std::size_t(i)] + 1)]); };
+    return (x(1) - x(0)) * (y(2) - y(0)) - (y(1) - y(0)) * (x(2) - x(0));
+  }
+
   core::FrameSampler sampler_;
   core::FrameGeometry geometry_;
   core::FrameDescription desc_;
-  std::array<int, core::kVisemeCount> key_of_{};
+  std::vector<std::int16_t> moved_;
+  std::vector<core::Vec2> geometry_px_;
+  std::vector<std::uint8_t> coverage_;
 };
 
 float key_gap(core::Viseme v) {
@@ -302,6 +360,76 @@ TEST(CoarticulationFaceTest, NoFoldOversInTheBlends) {
     }
   }
   EXPECT_GT(four_key_frames, 0);  // the corpus does exercise 4-key blends
+}
+
+// The same blends of 3 and 4 keys under the head transform's extremes (head_extremes.hpp: roll
+// +-2 deg, shift 1.5 % of the face height in 8 directions, scale +-1 %, every combination: 81
+// transforms, the still one among them): in every pass of every such frame, the nodes moved
+// by the head as the vertex shader moves them, no triangle inverts, and no border node moves.
+// (The pairs are HeadRig.NothingFoldsAtTheExtremesInAnyTransition's, exact over c.) The
+// smallest area ratio, a triangle's area in the pass over its area at the pass key's rest,
+// says how near a fold comes. The CPU reference rounds the moved nodes to 1/16 px, which tips
+// over some slivers of the closed mouth that the blend itself leaves at a fraction of a px^2:
+// counted, held to under a px^2 each, and what they cost measured in pixel centres covered
+// other than once (docs/motion.md). At 30 fps; TALKFACE_TEST_REDUCED (qemu): every 4th of them.
+TEST(CoarticulationFaceTest, NoFoldOversInTheBlendsUnderTheHeadExtremes) {
+  ASSERT_TRUE(face().mesh.has_head_rig());
+  const std::vector<test::HeadExtreme> extremes = test::head_extremes(face().mesh);
+  ASSERT_EQ(extremes.size(), 81u);
+  const int step = std::getenv("TALKFACE_TEST_REDUCED") != nullptr ? 4 : 1;
+  constexpr double kFps = 30;  // every other frame of the check above: 81 transforms each
+  Frames frames;
+  int frames_checked = 0, three = 0, four = 0, folded = 0, border_moved = 0, flips = 0,
+      flipped_checks = 0, defects = 0;
+  double worst = 1, worst_px2 = 1e9, worst_still = 1, largest_flip = 0;
+  std::string worst_at;
+  for (const char* s : kSentences) {
+    const core::Track track = track_of(s);
+    for (int i = 0; i <= int(std::ceil(track.duration() * kFps)); i += step) {
+      ASSERT_TRUE(frames.sample(track.sample(i / kFps, Coarticulation::On))) << s << " " << i;
+      const core::FrameDescription& d = frames.description();
+      if (d.pass_count < 3) continue;
+      ++frames_checked;
+      (d.pass_count == 3 ? three : four) += 1;
+      for (const test::HeadExtreme& e : extremes) {
+        const Frames::HeadCheck h = frames.under_head(e.transform);
+        EXPECT_EQ(h.folded, 0) << s << " frame " << i << " roll " << e.pose.roll << " shift ("
+                               << e.pose.dx << ", " << e.pose.dy << ") scale " << e.pose.scale;
+        folded += h.folded;
+        border_moved += h.border_moved;
+        flips += h.rounding_flips;
+        flipped_checks += h.rounding_flips > 0;
+        largest_flip = std::max(largest_flip, h.largest_flip_px2);
+        defects += h.coverage_defects;
+        if (e.pose.still()) worst_still = std::min(worst_still, h.worst_ratio);
+        worst_px2 = std::min(worst_px2, h.worst_px2);
+        if (h.worst_ratio < worst) {
+          worst = h.worst_ratio;
+          char at[200];
+          std::snprintf(at, sizeof at,
+                        "\"%s\" at %.3f s, roll %+.0f deg, shift (%+.1f, %+.1f) px, scale %+.0f %%",
+                        s, i / kFps, double(e.pose.roll * 180 / float(M_PI)), double(e.pose.dx),
+                        double(e.pose.dy), double(e.pose.scale * 100));
+          worst_at = at;
+        }
+      }
+    }
+  }
+  EXPECT_GT(three, 0);
+  EXPECT_GT(four, 0);  // the corpus does exercise 4-key blends
+  EXPECT_EQ(folded, 0);
+  EXPECT_EQ(border_moved, 0);
+  EXPECT_GT(worst, 0.0);
+  EXPECT_LT(largest_flip, 1.0) << "a rounding flip of the CPU reference larger than a sliver";
+  std::printf(
+      "[ figures  ] %d frames of 3-4 keys (%d of 3, %d of 4) x %zu head transforms: %d "
+      "fold-overs, %d border nodes moved; smallest area ratio %.4f (still head %.4f) at %s; "
+      "smallest area %.3f px^2\n"
+      "[ figures  ] CPU reference (1/16 px): %d slivers tipped over by rounding in %d of %d "
+      "frame x transform checks, each under %.2f px^2; %d pixel centres covered other than once\n",
+      frames_checked, three, four, extremes.size(), folded, border_moved, worst, worst_still,
+      worst_at.c_str(), worst_px2, flips, flipped_checks, frames_checked * int(extremes.size()),
+      largest_flip, defects);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // the face prepared once per binary (mesh, bank) and the lexicon of the build tree.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -11,7 +12,9 @@
 #include "face/face_loader.hpp"
 #include "face_test_util.hpp"
 #include "render/frame_source.hpp"
+#include "talkface/core/text/coarticulation.hpp"
 #include "talkface/core/text/lexicon.hpp"
+#include "talkface/core/warp/frame_sampler.hpp"
 
 namespace talkface::test {
 
@@ -26,6 +29,18 @@ inline const platform::render::RenderFace& default_render_face() {
     return std::move(prepared).value();
   }();
   return f;
+}
+
+// The sampler's blend of a track's weighted visemes on `face` (keys found by name, weights to
+// Q15), with no blink: what render draws.
+inline core::BlendState blend_state(const core::FaceModel& face, const core::VisemeBlend& b) {
+  core::BlendState s;
+  s.count = b.count;
+  for (int i = 0; i < b.count; ++i)
+    s.keys[std::size_t(i)] = {
+        std::uint16_t(platform::render::key_of(face, b.keys[std::size_t(i)].viseme)),
+        std::uint16_t(std::lround(b.keys[std::size_t(i)].weight * float(core::kQ15One)))};
+  return s;
 }
 
 inline const core::Lexicon& build_lexicon() {

@@ -11,6 +11,7 @@
 #include <cstring>
 
 #include "default_render_face.hpp"
+#include "head_extremes.hpp"
 #include "talkface/core/text/head_motion.hpp"
 #include "talkface/core/text/phonemizer.hpp"
 #include "talkface/core/text/text_normalizer.hpp"
@@ -107,15 +108,7 @@ TEST(HeadRig, NothingFoldsAtTheExtremesInAnyTransition) {
   const auto& f = face();
   const core::FaceMesh& m = f.mesh;
   const int k = int(f.face.keys.size()), n = m.node_count();
-  std::vector<core::HeadTransform> extremes;
-  const float shift = core::kHeadMaxShiftFraction * m.head_height;
-  for (const float roll : {-2 * kDeg, 0.0f, 2 * kDeg})
-    for (const float scale : {-0.01f, 0.0f, 0.01f})
-      for (int dir = -1; dir < 8; ++dir) {
-        const float a = float(dir) * float(M_PI) / 4;
-        const float dx = dir < 0 ? 0 : shift * std::cos(a), dy = dir < 0 ? 0 : shift * std::sin(a);
-        extremes.push_back(core::head_transform({roll, dx, dy, scale}, m.head_pivot));
-      }
+  const std::vector<test::HeadExtreme> extremes = test::head_extremes(m);
   int folds = 0, checks = 0;
   float min_ratio = 1;
   std::vector<core::Vec2> d(static_cast<std::size_t>(n)), rest2(d.size()), d2(d.size());
@@ -127,7 +120,8 @@ TEST(HeadRig, NothingFoldsAtTheExtremesInAnyTransition) {
       for (int i = 0; i < n; ++i)
         d[std::size_t(i)] = {core::from_q4(q[std::size_t(2 * i)]),
                              core::from_q4(q[std::size_t(2 * i + 1)])};
-      for (const core::HeadTransform& t : extremes) {
+      for (const test::HeadExtreme& e : extremes) {
+        const core::HeadTransform& t = e.transform;
         for (std::size_t i = 0; i < std::size_t(n); ++i) {
           const float w = m.head_weights[i];
           rest2[i] = core::head_move(t, w, rest[i]);
@@ -202,7 +196,8 @@ TEST(HeadRig, MotionOneStaysWithinItsBoundsOnTheMeshNodes) {
 }
 
 // With motion 0 the pose is exactly still, the transform the identity, and the CPU frames are
-// byte for byte those drawn without the head transform; a c = 0 frame is its key.
+// byte for byte those drawn without the head transform; a c = 0 frame is its key. (Both
+// renderers, against the face with its head rig taken off: motion_zero_gl_test.)
 TEST(HeadRig, MotionZeroDrawsTheFramesWithoutTheHead) {
   const auto& f = face();
   core::HeadMotion still({0.0f, 3, f.mesh.head_height});
