@@ -173,6 +173,10 @@ talkface_test(gl_vs_cpu_gl_test platform/gl_vs_cpu_gl_test.cpp LIBS talkface::pl
 add_dependencies(gl_vs_cpu_gl_test talkface_default_face)
 talkface_test(one_pass_gl_test platform/one_pass_gl_test.cpp COST 25 LIBS talkface::platform_render talkface::platform_face)
 add_dependencies(one_pass_gl_test talkface_default_face)
+# Motion 0 draws the frames drawn without the head transform, on both renderers (docs/motion.md).
+talkface_test(motion_zero_gl_test platform/motion_zero_gl_test.cpp COST 15
+  LIBS talkface::platform_render talkface::platform_face)
+add_dependencies(motion_zero_gl_test talkface_default_face talkface_lexicon)
 talkface_test(app_config_test app/app_config_test.cpp LIBS talkface::app_logic)
 talkface_test(kiosk_state_test app/kiosk_state_test.cpp LIBS talkface::app_logic)
 talkface_test(kiosk_state_utterances_test app/kiosk_state_utterances_test.cpp LIBS talkface::app_logic)
