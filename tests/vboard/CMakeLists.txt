@@ -20,5 +20,9 @@ if(CMAKE_CROSSCOMPILING AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM6
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run.sh aarch64 ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/aarch64)
   set_tests_properties(vboard_aarch64 PROPERTIES LABELS vboard TIMEOUT 2400 RUN_SERIAL TRUE)
 endif()
+# The lip-sync check's timeline (sync_timeline.py) on recordings made by hand: seconds, no board,
+# so in the ordinary run.
+add_test(NAME vboard_sync_timeline COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_sync_timeline.py)
+set_tests_properties(vboard_sync_timeline PROPERTIES TIMEOUT 120)
 # The packaged unit on a Debian root with systemd as PID 1 (x86-64 builds only): systemd/.
 add_subdirectory(systemd)

@@ -8,14 +8,15 @@ talkface played into snd-aloop's card; loop-rec recorded its other end (loop.raw
 16 kHz, and loop-times.txt: CLOCK_MONOTONIC ns and the position in loop.raw of the sample being
 captured then). frames.tsv has, per frame, its predicted flip (t_s), the track time it was drawn
 for (track_s) and the last completed flip (last_flip_s). sync-ref.wav is the sync text's voice as
-`talkface track --audio` makes it: its samples are found in the recording, which fixes where the
-utterance's sample 0 lies; the sound heard at a frame's predicted flip is then its position in
-the utterance, and the frame's offset is track_s minus that (positive: the mouth is ahead).
-Offset and jitter are printed; the median offset must be within +-40 ms, and so must two frames
-in three. Not every frame: the sync text counts ("one two three ..."), and a window cut by an
-underrun (many under TCG) can match a like-sounding word a few hundred ms away with a good score,
-which says nothing about the kiosk's clock; the worst frame is printed. How late the real flips
-came against the prediction is printed (information: large under TCG).
+`talkface track --audio` makes it. sync_timeline.py finds the utterance in the recording: its
+samples in order, cut by underruns (exact zeros, or stale replays of the card's ring buffer),
+which hold its position; waveform anchors fix where its sample 0 lies. The sound heard at a
+frame's predicted flip is then the utterance position at that recording sample, and the
+frame's offset is track_s minus it (positive: the mouth is ahead). Every speaking frame of the
+sync text is judged: those drawn while it sounded must each be within +-20 ms (the issue's
+goal), those before its first sample must show the lips waiting (at most 20 ms into the track);
+the anchors must agree within 2 ms (one timeline). How late the real flips came against the prediction is printed (information: large
+under TCG; a viewer sees it on top of the offset).
 
 Device loss (init.sh unbinds snd_aloop.0 mid-speech and binds it again): talkface said once that
 the card went away and once that it is back; the lips went on on the frame clock (track_s grew
@@ -23,6 +24,7 @@ with t_s) and the kiosk kept speaking; the recording holds sound again after the
 (the next utterance played on it). Standard library only.
 """
 import bisect
+import re
 import statistics
 import sys
 import wave
@@ -30,9 +32,12 @@ from array import array
 from pathlib import Path
 
 from checklist import Checklist
+from sync_timeline import GOOD, Timeline
 
 RATE = 16000
-LIMIT_S = 0.040
+GOAL_S = 0.020  # the issue's goal: the mouth within +-20 ms of the sound it makes
+SPREAD_MS = 2.0
+MIN_FRAMES = 2
 
 
 def marks_of(res):
@@ -82,40 +87,6 @@ class Recording:
 
 
 
-def envelope(x, start, end, step=32):
-    """Mean absolute value of x[start:end] in windows of `step` samples (2 ms at 16 kHz)."""
-    return [sum(abs(v) for v in x[i:i + step]) / step for i in range(max(0, start), min(len(x), end) - step + 1, step)]
-
-
-def ncc(a, b):
-    num = sum(p * q for p, q in zip(a, b))
-    den = (sum(p * p for p in a) * sum(q * q for q in b)) ** 0.5
-    return num / den if den else 0.0
-
-
-def heard_position(rec, k, ref, ref_env, guess, step=32, window_s=0.25, search_s=0.5):
-    """Where in ref the sound ending at recording sample k is: the last `window_s` of the
-    recording matched against ref's envelope around `guess` (s), then sample by sample.
-    (position in s, match quality 0..1), or None when the recording is (nearly) silent there.
-    Local, so a gap in the recording (the card ran dry and caught up) does not shift it."""
-    n = int(window_s * RATE) // step * step
-    win = envelope(rec.samples, k - n, k, step)
-    # A window mostly of silence (the sound's onset, or a gap where the card ran dry) matches
-    # anywhere: it is left out rather than guessed.
-    if len(win) < n // step or sum(v > 100 for v in win) < 0.8 * len(win):
-        return None
-    lo = max(0, int((guess - search_s) * RATE) // step - len(win))
-    hi = min(len(ref_env) - len(win), int((guess + search_s) * RATE) // step)
-    if hi <= lo:
-        return None
-    best = max(range(lo, hi), key=lambda j: ncc(win, ref_env[j:j + len(win)]))
-    # Refine to the sample on the waveform itself, +-step around the envelope's match.
-    wav = rec.samples[k - n:k]
-    start = best * step
-    fine = max(range(max(0, start - step), min(len(ref) - n, start + step) + 1),
-               key=lambda j: sum(wav[i] * ref[j + i] for i in range(0, n, 4)))
-    return (fine + n) / RATE, ncc(win, ref_env[best:best + len(win)])
-
 
 def pct(xs, p):
     xs = sorted(xs)
@@ -138,37 +109,60 @@ def main():
         ref = array("h")
         ref.frombytes(w.readframes(w.getnframes()))
         check(w.getframerate() == RATE and w.getnchannels() == 1, f"the voice is {RATE} Hz mono ({w.getframerate()} Hz)")
-    ref_env = envelope(ref, 0, len(ref))
     dur = len(ref) / RATE
+    buffers = re.findall(r"buffer (\d+) frames", log)
+    check(bool(buffers), "talkface logged its buffer (the length of a stale replay)")
+    timeline = Timeline(rec.samples, int(rec.at(marks["type sync"])), int(rec.at(marks["idle-after-sync"])), ref,
+                        int(buffers[0]) if buffers else 800)
+    gaps = timeline.gaps
+    print(f"vboard: the sync text in the recording: {timeline.genuine / RATE:.3f} s of its sound (the voice's: "
+          f"{dur:.3f} s), {len(timeline.anchors)} anchors, {len(gaps)} gaps: "
+          f"{sum(b - a for a, b, k in gaps if k == 'zeros') / RATE * 1000:.0f} ms of zeros, "
+          f"{sum(b - a for a, b, k in gaps if k == 'replay') / RATE * 1000:.0f} ms of stale replay")
+    check(len(timeline.anchors) >= 20, f"the sync text's sound found in the recording ({len(timeline.anchors)} anchors "
+          f"of 20 ms matched at >= {GOOD})")
+    # Every anchor gives the same constant when no sound was lost or played twice unseen; the
+    # spread bounds the timeline's own error.
+    spread_ms = timeline.spread() / RATE * 1000
+    check(spread_ms <= SPREAD_MS, f"one timeline for the whole utterance (the anchors agree within "
+          f"{spread_ms:.2f} ms; {SPREAD_MS} allowed)")
     seg = [f for f in frames if marks["type sync"] <= f[1] <= marks["idle-after-sync"] and f[2] == "speaking"
            and f[3] == text and f[4] is not None]
-    offsets, silent, poor = [], 0, 0
+    during, before, after = [], [], []
     for _, t, _, _, track, _ in seg:
-        if not 0.3 <= track <= dur:  # the first 0.3 s: not enough sound before it to match
-            continue
-        found = heard_position(rec, int(rec.at(t)), ref, ref_env, track)
+        found = timeline.position(int(rec.at(t)))
         if found is None:
-            silent += 1
-        elif found[1] < 0.9:
-            poor += 1
+            continue
+        heard = found[0] / RATE
+        if heard <= 0:
+            before.append(track)  # the sound not begun: the lips must wait at 0
+        elif heard >= dur:
+            after.append(track - dur)
         else:
-            offsets.append(track - found[0])
-    print(f"vboard: sync offsets (ms, mouth ahead of the sound is +; {silent} frames at silence, {poor} matched "
-          f"poorly, left out): " + " ".join(f"{o * 1000:+.1f}" for o in offsets))
-    # Under TCG about a frame a second: the 4.7 s text gives 4-8 speaking frames, 2-3 past its
-    # first 0.3 s with sound to match.
-    check(len(offsets) >= 2, f"{len(offsets)} frames of the sync text matched against its sound (of {len(seg)} speaking)")
+            during.append((track - heard, track, found))
+    offsets = [o for o, _, _ in during]
+    print(f"vboard: sync offsets during the sound (ms, mouth ahead of the sound is +; every speaking frame of the "
+          f"text, on the timeline): " + " ".join(f"{o * 1000:+.1f}" for o in offsets))
+    for o, track, (_, score, apart) in during:
+        print(f"vboard:   track {track:.3f} s: offset {o * 1000:+.1f} ms (anchor {apart / RATE * 1000:.0f} ms of sound "
+              f"away, correlation {score:.3f})")
+    if before:
+        print(f"vboard: {len(before)} frames before the sound began, track times " + " ".join(f"{b:.3f}" for b in before))
+        check(max(before) <= GOAL_S, f"before the sound began the lips waited ({max(before) * 1000:.1f} ms of track at most)")
+    if after:
+        print(f"vboard: {len(after)} frames after the sound ended, track minus its end (ms) "
+              + " ".join(f"{a * 1000:+.1f}" for a in after))
+    # Under TCG about a frame a second: the 4.7 s text gives 2-9 frames while it sounds.
+    check(len(offsets) >= MIN_FRAMES, f"{len(offsets)} frames drawn while the sync text sounded "
+          f"(of {len(seg)} speaking; {MIN_FRAMES} asked)")
     if offsets:
         mean = statistics.fmean(offsets)
         jitter = statistics.pstdev(offsets)
         worst = max(offsets, key=abs)
         print(f"vboard: lip sync: offset {mean * 1000:+.1f} ms mean, jitter {jitter * 1000:.1f} ms (sd), "
               f"worst {worst * 1000:+.1f} ms over {len(offsets)} frames")
-        median = statistics.median(offsets)
-        within = sum(abs(o) <= LIMIT_S for o in offsets)
-        check(abs(median) <= LIMIT_S, f"the median offset within +-{LIMIT_S * 1000:.0f} ms of the sound ({median * 1000:+.1f} ms)")
-        check(3 * within >= 2 * len(offsets),
-              f"two frames in three within +-{LIMIT_S * 1000:.0f} ms ({within} of {len(offsets)}; worst {worst * 1000:+.1f} ms)")
+        check(abs(worst) <= GOAL_S, f"every frame within +-{GOAL_S * 1000:.0f} ms of the sound "
+              f"(the issue's goal; worst {worst * 1000:+.1f} ms)")
 
     # --- flips: how late the real flip came against the prediction (frame i's flip is frame
     # i+1's last_flip_s; consecutive frames only).
