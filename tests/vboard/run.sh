@@ -40,12 +40,16 @@ case $arch in
     debarch=amd64 triple=x86_64-linux-gnu kmake=x86 qemu=qemu-system-x86_64
     qemu_args=(-M q35 -cpu "${VBOARD_CPU:-Nehalem}" -accel tcg,thread=multi)
     console=ttyS0 cc=gcc qpkg=qemu-system-x86
+    # The kernel's check that the IO-APIC timer ticks waits a fixed number of loops, which a
+    # loaded host's TCG can outrun: "IO-APIC + timer doesn't work!", a panic at 0.056 s (seen at
+    # a load average of 9). The timer works; the check is skipped.
+    kargs=no_timer_check
     disk=(-drive "if=virtio,format=raw,file=$work/results.img") display=(-vga none)
     ;;
   aarch64)
     debarch=arm64 triple=aarch64-linux-gnu kmake=arm64 qemu=qemu-system-aarch64
     qemu_args=(-M virt -cpu "${VBOARD_CPU:-cortex-a57}" -accel tcg,thread=multi)
-    console=ttyAMA0 cc=aarch64-linux-gnu-gcc qpkg=qemu-system-arm
+    console=ttyAMA0 cc=aarch64-linux-gnu-gcc qpkg=qemu-system-arm kargs=
     # virtio over PCI, as on x86_64 (init.sh loads virtio_pci; the virt machine's PCIe host
     # bridge driver is built into Debian's arm64 kernel). The virt machine has no display.
     disk=(-drive "if=none,id=results,format=raw,file=$work/results.img" -device virtio-blk-pci,drive=results) display=()
@@ -117,7 +121,7 @@ boot() {
   rm -rf "$res" "$work/results.img"
   mkdir -p "$res"
   truncate -s 768M "$work/results.img"
-  local append="console=$console panic=-1 loglevel=4 VBOARD_MODE=${VBOARD_MODE:-640x480} VBOARD_WPM=${VBOARD_WPM:-120}"
+  local append="console=$console $kargs panic=-1 loglevel=4 VBOARD_MODE=${VBOARD_MODE:-640x480} VBOARD_WPM=${VBOARD_WPM:-120}"
   append+=" VBOARD_DUMP_EVERY=${VBOARD_DUMP_EVERY:-1} VBOARD_KEY_MS=${VBOARD_KEY_MS:-600}"
   append+=" VBOARD_EXIT_S=${VBOARD_EXIT_S:-30} VBOARD_WATCHDOG_S=${VBOARD_WATCHDOG_S:-20} VBOARD_KMS_API=$api"
   append+=" VBOARD_SOUND=$sound"
