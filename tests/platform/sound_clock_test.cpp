@@ -102,6 +102,82 @@ TEST(SoundClockTest, TenMinutesOfUtterancesDoNotDrift) {
   EXPECT_LE(d.sound_last_minute_ms, 0.125);
 }
 
+// An underrun as AlsaOutput meets it: the writer is starved for `starve_ns` (the guest's audio
+// thread not scheduled, as under TCG), the card plays what it holds and runs dry; the writer's
+// next write fails, snd_pcm_recover prepares the device (nothing queued: delay 0), the failed
+// block is written again and the card starts from the sample after the last it played. The
+// clock at every flip against what the card has played.
+struct Underrun {
+  double clock_max_ms = 0;      // |heard_frames - what the card played|, largest
+  double unclamped_max_ms = 0;  // the same for a reading moved on without the clamp to `written`
+  double dry_ms = 0;            // how long the card was dry
+};
+
+Underrun underrun(std::int64_t starve_from_ns, std::int64_t starve_ns) {
+  const std::int64_t frames = 4 * kRate, period_ns = kPeriod * 1'000'000'000LL / kRate;
+  std::int64_t written = 0, played_before = 0, run_start = 0;  // the card's current run
+  bool running = false;
+  auto played = [&](std::int64_t t) {  // the card's count: it stops when it runs dry
+    if (!running) return played_before;
+    return std::min<std::int64_t>(written,
+                                  played_before + (t - run_start) * kRate / 1'000'000'000LL);
+  };
+  DeviceReading r;
+  Underrun u;
+  std::int64_t wake = 0, flip = 0;
+  while (played(flip) < frames) {
+    for (; wake <= flip - kFlipNs; wake += period_ns) {  // the writer's wake-ups before the frame
+      if (wake >= starve_from_ns && wake < starve_from_ns + starve_ns) continue;
+      if (running && played(wake) >= written) {  // dry: the write fails with EPIPE, recovered
+        u.dry_ms +=
+            double(wake - (run_start + (written - played_before) * 1'000'000'000LL / kRate)) / 1e6;
+        played_before = written;
+        running = false;
+      }
+      // Blocking writes of a period fill the buffer; a reading after each.
+      for (std::int64_t block = std::min(kPeriod, frames - written);
+           block > 0 && written - played(wake) + block <= kBuffer;
+           block = std::min(kPeriod, frames - written)) {
+        const std::int64_t heard = played(wake);
+        written += block;
+        if (!running) {  // the start threshold is one period: the card starts on this write
+          played_before = heard;
+          run_start = wake;
+          running = true;
+        }
+        r = DeviceReading{written, written - played(wake), wake, true};
+      }
+    }
+    if (r.written > 0) {
+      const auto ms = [&](std::int64_t frames_heard) {
+        return std::abs(double(frames_heard - played(flip))) * 1000.0 / kRate;
+      };
+      u.clock_max_ms = std::max(u.clock_max_ms, ms(heard_frames(r, kRate, flip)));
+      const std::int64_t unclamped =
+          r.written - r.delay + (flip - r.at_ns) * kRate / 1'000'000'000LL;
+      u.unclamped_max_ms = std::max(u.unclamped_max_ms, ms(unclamped));
+    }
+    flip += kFlipNs;
+  }
+  return u;
+}
+
+TEST(SoundClockTest, AnUnderrunHoldsTheLipsWithTheSound) {
+  // Starved for 0.3 s, 0.7 s and 1.5 s mid-utterance: the card holds (silent, or replaying its
+  // stale buffer) and the clock holds with it, at the last sample written; when writing
+  // resumes both go on from there. Never more than a frame of sound apart, before or after.
+  for (const std::int64_t starve_ms : {300, 700, 1500}) {
+    SCOPED_TRACE(starve_ms);
+    const Underrun u = underrun(1'000'000'000, starve_ms * 1'000'000);
+    // The card ran dry for the starvation less what it held (at most the 50 ms buffer).
+    EXPECT_GE(u.dry_ms, double(starve_ms) - 50.0 - 12.5);
+    EXPECT_LE(u.clock_max_ms, 0.125);
+    // The check that the test sees a slip at all: a clock moved on through the gap would put the
+    // lips ahead of the held sound by about the gap.
+    EXPECT_GT(u.unclamped_max_ms, double(starve_ms) - 100.0);
+  }
+}
+
 struct HeardCase {
   const char* what;
   DeviceReading r;
