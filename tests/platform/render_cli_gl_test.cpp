@@ -1,7 +1,8 @@
 // `talkface render` end to end on headless EGL: a whole sentence to Y4M, parsed back. The frame
 // count is ceil(duration * fps) of the track, the header and every frame parse, the mouth
 // moves between frames while speaking and is still at the end, the output is byte-identical
-// when rendered twice (both renderers), and bad arguments give their exit codes.
+// when rendered twice (both renderers) and at --motion 0 whatever the seed, and bad arguments
+// give their exit codes.
 
 #include <gtest/gtest.h>
 
@@ -169,6 +170,36 @@ TEST_P(RenderDeterminism, SameInputGivesIdenticalBytes) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Renderers, RenderDeterminism, ::testing::Values(RendererCase{"gles2"}, RendererCase{"cpu"}),
+                         [](const auto& p) { return std::string(p.param.renderer); });
+
+// --motion 0 through the CLI: the seed, which makes every idle drift and gesture of the head,
+// does not reach the frames (there is no switch that turns the head transform off: motion 0 is
+// it; motion_zero_gl_test compares its frames with a face that has no head rig). With motion
+// the seed does change them (checked on one renderer), so the comparison can fail.
+class RenderMotionZero : public ::testing::TestWithParam<RendererCase> {};
+
+TEST_P(RenderMotionZero, TheSeedDoesNotReachTheFrames) {
+  const std::string r = GetParam().renderer;
+  auto render = [&](const std::string& motion, int seed) {
+    const fs::path out = scratch() / ("m" + motion + "_s" + std::to_string(seed) + "_" + r + ".y4m");
+    EXPECT_EQ(run("render --data-dir '" + assets() + "' --face '" + face_dir() +
+                  "' --text \"Hello there.\" --speech none --size 160x90 --fps 12 --renderer " + r +
+                  " --motion " + motion + " --seed " + std::to_string(seed) + " --out '" + out.string() + "'"),
+              0)
+        << motion << " " << seed;
+    return slurp(out);
+  };
+  const std::string still_1 = render("0", 1), still_99 = render("0", 99);
+  ASSERT_GT(still_1.size(), 1000u);
+  EXPECT_TRUE(still_1 == still_99) << "--motion 0 differs between seeds";
+  if (r != "cpu") return;  // the seed reaches the head pose before either renderer
+  const std::string lively_1 = render("1", 1), lively_99 = render("1", 99);
+  ASSERT_EQ(lively_1.size(), still_1.size());
+  EXPECT_FALSE(lively_1 == lively_99) << "--motion 1 does not depend on the seed";
+  EXPECT_FALSE(lively_1 == still_1);
+}
+
+INSTANTIATE_TEST_SUITE_P(Renderers, RenderMotionZero, ::testing::Values(RendererCase{"gles2"}, RendererCase{"cpu"}),
                          [](const auto& p) { return std::string(p.param.renderer); });
 
 struct BadCase {
