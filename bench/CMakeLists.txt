@@ -86,3 +86,11 @@ if(TARGET talkface::platform_track)
   target_link_libraries(track_bench PRIVATE talkface::platform_track talkface::platform_face)
   talkface_warnings(track_bench)
 endif()
+
+# decode_bench: make-face's decoding of a one-minute 1280x720 30 fps H.264 recording, which it
+# writes with MediaEncoder (docs/make-face.md, Decoding). Where decoding and the encoder are built.
+if(TARGET talkface::platform_decode AND TARGET talkface::platform_encode)
+  add_executable(decode_bench decode_bench.cpp)
+  target_link_libraries(decode_bench PRIVATE talkface::platform_decode talkface::platform_encode)
+  talkface_warnings(decode_bench)
+endif()

@@ -238,8 +238,10 @@ struct MediaDecoder::State {
     const int key[5] = {f->width, f->height, f->format, cs, full};
     if (!sws || std::memcmp(key, sws_key, sizeof key) != 0) {
       sws_freeContext(sws);
-      // Full chroma interpolation and accurate rounding: the PSNR of a decoded frame against
-      // what was encoded gains some 2 dB on coloured edges, at a cost small next to decoding.
+      // Accurate rounding with full chroma interpolation: media_decoder_test's worst frame comes
+      // back at 37.6 dB against what was written instead of 35.9 dB (36.4 with the rounding
+      // alone), for 6.7 ms of CPU a 720p frame instead of 4.1 (decode_bench): the keys
+      // make-face picks are held to 35 dB against the truth (issue 18's round trip).
       sws = sws_getContext(f->width, f->height, AVPixelFormat(f->format), f->width, f->height,
                            AV_PIX_FMT_RGBA, SWS_BILINEAR | SWS_ACCURATE_RND | SWS_FULL_CHR_H_INT,
                            nullptr, nullptr, nullptr);

@@ -118,6 +118,7 @@ TEST_P(EncodedFile, EveryFrameAtItsTimeWithItsPixels) {
     EXPECT_EQ(frames[std::size_t(i)].image.at(5, 5)[3], 255);
   }
   EXPECT_GE(worst, 35.0);
+  std::printf("%s: the worst frame's PSNR against what was written: %.2f dB\n", GetParam(), worst);
   // Rewound, the same frames again.
   ASSERT_TRUE(d.value()->rewind().ok());
   const auto again = all_frames(*d.value());
