@@ -5,6 +5,7 @@ find_package(nlohmann_json REQUIRED)
 add_executable(talkface
   cmd_check_face.cpp
   cmd_control_client.cpp
+  cmd_make_face.cpp
   cmd_phonemes.cpp
   cmd_render.cpp
   cmd_run.cpp
@@ -53,6 +54,12 @@ add_dependencies(talkface talkface_default_face)
 if(TARGET talkface::platform_encode)
   target_link_libraries(talkface PRIVATE talkface::platform_encode)
   set_property(SOURCE video_output.cpp APPEND PROPERTY COMPILE_DEFINITIONS TALKFACE_HAS_ENCODER=1)
+endif()
+# make-face: where its parts are built (TALKFACE_MAKE_FACE; without them it says what to install).
+if(TARGET talkface::platform_makeface)
+  target_sources(talkface PRIVATE make_face_alignment.cpp make_face_job.cpp)
+  target_link_libraries(talkface PRIVATE talkface::platform_makeface)
+  set_property(SOURCE cmd_make_face.cpp APPEND PROPERTY COMPILE_DEFINITIONS TALKFACE_HAS_MAKE_FACE=1)
 endif()
 
 # The kiosk's pure logic (config, state machine) as a library of its own, so that tests link it

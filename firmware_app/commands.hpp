@@ -11,6 +11,8 @@ int cmd_track(int argc, char** argv);
 int cmd_render(int argc, char** argv);
 /// check-face DIR [--contact-sheet FILE.png] [--points] (cmd_check_face.cpp).
 int cmd_check_face(int argc, char** argv);
+/// make-face VIDEO --label POINTS.json --out DIR [...] (cmd_make_face.cpp): a face from a video.
+int cmd_make_face(int argc, char** argv);
 /// run [--display kms|headless] [...] (cmd_run.cpp): the kiosk.
 int cmd_run(int argc, char** argv);
 /// say | stop | events [--control PATH] (cmd_control_client.cpp): the control socket's client.

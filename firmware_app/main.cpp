@@ -25,6 +25,7 @@ const Command kCommands[] = {
     {"render", talkface::app::cmd_render, "render a face saying a text to a Y4M video (headless)"},
     {"run", talkface::app::cmd_run, "run the kiosk: full screen on KMS, or headless with a script"},
     {"check-face", talkface::app::cmd_check_face, "check a face folder and draw its contact sheet"},
+    {"make-face", talkface::app::cmd_make_face, "make a face folder from a video of a speaker reading a script"},
     {"say", talkface::app::cmd_say, "say a text through a running kiosk's control socket"},
     {"stop", talkface::app::cmd_stop, "stop what a running kiosk is saying"},
     {"events", talkface::app::cmd_events, "print a running kiosk's events as JSON lines"},

@@ -302,3 +302,21 @@ target_include_directories(talkface_platform_speech SYSTEM PRIVATE ${TALKFACE_FL
 target_link_libraries(talkface_platform_speech PUBLIC talkface::core PRIVATE talkface::platform_io
   ${TALKFACE_FLITE_LIBRARIES})
 talkface_warnings(talkface_platform_speech)
+
+# make-face's own part (docs/make-face.md): the label file, the key images (cropped and scaled
+# by OpenCV's imgproc, brightness matched, the eye region's change) and the face folder written
+# whole. Only where every part of make-face is built: alignment, decoding, tracking.
+if(TARGET talkface::platform_align AND TARGET talkface::platform_decode AND TARGET talkface::platform_track)
+  add_library(talkface_platform_makeface STATIC
+    makeface/face_folder.cpp makeface/key_image.cpp makeface/label_points.cpp)
+  add_library(talkface::platform_makeface ALIAS talkface_platform_makeface)
+  target_include_directories(talkface_platform_makeface PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  if(TALKFACE_OPENCV_INCLUDE_DIR)
+    target_include_directories(talkface_platform_makeface SYSTEM PRIVATE ${TALKFACE_OPENCV_INCLUDE_DIR})
+  endif()
+  target_link_libraries(talkface_platform_makeface
+    PUBLIC talkface::core talkface::platform_align talkface::platform_decode talkface::platform_track
+    PRIVATE talkface::platform_face talkface::platform_video talkface::platform_io
+      nlohmann_json::nlohmann_json ${_opencv_libs})
+  talkface_warnings(talkface_platform_makeface)
+endif()

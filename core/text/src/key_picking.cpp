@@ -50,6 +50,7 @@ std::vector<VisemeInstance> viseme_instances(const TimedUtterance& timed,
       v.target = 0.5 * (v.start + v.end);
     } else {
       v.viseme = viseme_of(s.phoneme);
+      v.word = s.word;
       v.target = v.start + target_fraction(s.phoneme) * (v.end - v.start);
       // The first segment of the word that is its stressed vowel (Flite says the phonemes it
       // was given, so the word's stressed vowel is among them).

@@ -25,6 +25,7 @@ struct VisemeInstance {
   double end = 0;         ///< seconds in the recording
   double target = 0;      ///< where the face reaches the class's key (as Track places it)
   bool stressed = false;  ///< the primary-stressed vowel of its word
+  int word = -1;          ///< index into the utterance's words, -1 for a pause
 };
 
 /// The instances of a timed utterance (Flite's reading of the script) with every segment's
