@@ -49,7 +49,8 @@ struct Input {
   AVPacket* pkt = nullptr;
   AVFrame* frame = nullptr;
   int stream = -1;
-  bool sent_eof = false;  ///< the decoder was told the stream ended
+  bool sent_eof = false;     ///< the decoder was told the stream ended
+  double last_packet_s = 0;  ///< the last packet's time read, for a demuxer's error
 
   Input() = default;
   Input(const Input&) = delete;
@@ -128,9 +129,13 @@ int decode_next(Input& in, double& at_s) {
       avcodec_send_packet(in.dec, nullptr);
       continue;
     }
-    if (r < 0) return r;
+    if (r < 0) {
+      at_s = in.last_packet_s;  // the damage is after the last packet read whole
+      return r;
+    }
     if (in.pkt->stream_index == in.stream) {
       const std::int64_t ts = in.pkt->pts != AV_NOPTS_VALUE ? in.pkt->pts : in.pkt->dts;
+      if (ts != AV_NOPTS_VALUE) in.last_packet_s = in.time_of(ts);
       const int sent = avcodec_send_packet(in.dec, in.pkt);
       if (sent < 0 && sent != AVERROR(EAGAIN)) {
         at_s = ts == AV_NOPTS_VALUE ? 0.0 : in.time_of(ts);
@@ -184,7 +189,6 @@ struct MediaDecoder::State {
   std::unique_ptr<Input> in;
   std::int64_t origin_pts = 0;  ///< the first frame's pts, in the video stream's time base
   double origin_s = 0;          ///< the same in seconds of the container's clock
-  int index = 0;                ///< frames taken since the start or the last seek
   double last_time = -1;        ///< the last frame's time, for frames without a pts
   double scan_end = -1;         ///< where the last frame ends, when the last seek read to the end
   std::deque<DecodedFrame> pending;  ///< decoded ahead: the first frame at open, a seek's result
@@ -202,7 +206,6 @@ struct MediaDecoder::State {
       return fail(reason);
     in = std::move(fresh);
     pending.clear();
-    index = 0;
     last_time = -1;
     return {};
   }
@@ -213,7 +216,8 @@ struct MediaDecoder::State {
     const int r = decode_next(*in, at);
     if (r >= 0) return r;
     if (r == AVERROR_INVALIDDATA || r == AVERROR(EIO) || r == AVERROR_BUG)
-      return fail("corrupt video stream at " + seconds(at - origin_s) + " (" + av_error(r) + ")");
+      return fail("corrupt video stream at " + seconds(std::max(0.0, at - origin_s)) + " (" +
+                  av_error(r) + ")");
     return fail("cannot read the video stream: " + av_error(r));
   }
 
@@ -272,7 +276,6 @@ struct MediaDecoder::State {
     if (!pending.empty()) {
       DecodedFrame f = std::move(pending.front());
       pending.pop_front();
-      ++index;
       return std::optional<DecodedFrame>(std::move(f));
     }
     auto r = raw_next();
@@ -280,7 +283,6 @@ struct MediaDecoder::State {
     if (r.value() == 0) return std::optional<DecodedFrame>();
     auto f = convert(in->frame, time_of_frame());
     if (!f) return f.error();
-    ++index;
     return std::optional<DecodedFrame>(std::move(f).value());
   }
 
@@ -295,7 +297,6 @@ struct MediaDecoder::State {
       avcodec_flush_buffers(in->dec);
       in->sent_eof = false;
       pending.clear();
-      index = 0;
       last_time = -1;
       return scan_to(t, true);
     }
@@ -444,10 +445,10 @@ core::Result<platform::SpeechAudio> MediaDecoder::read_audio(int rate) {
     double at = 0;
     const int r = decode_next(in, at);
     if (r < 0) {
-      reason =
-          r == AVERROR_INVALIDDATA || r == AVERROR(EIO)
-              ? "corrupt sound stream at " + seconds(at - s_->origin_s) + " (" + av_error(r) + ")"
-              : "cannot read the sound stream: " + av_error(r);
+      reason = r == AVERROR_INVALIDDATA || r == AVERROR(EIO)
+                   ? "corrupt sound stream at " + seconds(std::max(0.0, at - s_->origin_s)) + " (" +
+                         av_error(r) + ")"
+                   : "cannot read the sound stream: " + av_error(r);
       break;
     }
     if (r == 0) break;

@@ -3,6 +3,8 @@
 
 #include "decode/h264_writer.hpp"
 
+#include <algorithm>
+#include <cstring>
 #include <memory>
 
 extern "C" {
@@ -82,6 +84,19 @@ std::string write_h264(const std::string& path, const H264File& file,
     if (!m) return "cannot add the display matrix";
     av_display_rotation_set(m, file.display_rotation_cw);
   }
+  AVStream* ast = nullptr;
+  if (file.audio_rate > 0) {
+    ast = avformat_new_stream(wr.oc, nullptr);
+    ast->time_base = AVRational{1, file.audio_rate};
+    AVCodecParameters* par = ast->codecpar;
+    par->codec_type = AVMEDIA_TYPE_AUDIO;
+    par->codec_id = AV_CODEC_ID_PCM_S16LE;
+    par->format = AV_SAMPLE_FMT_S16;
+    par->sample_rate = file.audio_rate;
+    av_channel_layout_default(&par->ch_layout, 2);
+    par->bits_per_coded_sample = 16;
+    par->block_align = 4;
+  }
   wr.frame->format = AV_PIX_FMT_YUV420P;
   wr.frame->width = w;
   wr.frame->height = h;
@@ -90,6 +105,17 @@ std::string write_h264(const std::string& path, const H264File& file,
                           SWS_BILINEAR | SWS_ACCURATE_RND, nullptr, nullptr, nullptr);
   if (avio_open(&wr.oc->pb, path.c_str(), AVIO_FLAG_WRITE) < 0) return "cannot create " + path;
   if (avformat_write_header(wr.oc, nullptr) < 0) return "cannot write the header";
+  // The sound first, in packets of 1024 sample pairs: the muxer interleaves them by time.
+  for (std::size_t at = 0; ast && at < file.stereo.size() / 2; at += 1024) {
+    const std::size_t n = std::min<std::size_t>(1024, file.stereo.size() / 2 - at);
+    if (av_new_packet(wr.pkt, int(n * 4)) < 0) return "cannot allocate a packet";
+    std::memcpy(wr.pkt->data, file.stereo.data() + 2 * at, n * 4);
+    wr.pkt->pts = wr.pkt->dts = std::int64_t(at);
+    wr.pkt->duration = std::int64_t(n);
+    wr.pkt->stream_index = ast->index;
+    av_packet_rescale_ts(wr.pkt, AVRational{1, file.audio_rate}, ast->time_base);
+    if (av_interleaved_write_frame(wr.oc, wr.pkt) < 0) return "cannot write the sound";
+  }
   for (std::size_t i = 0; i < frames.size(); ++i) {
     if (av_frame_make_writable(wr.frame) < 0) return "frame not writable";
     const std::uint8_t* src[4] = {frames[i].pixels.data(), nullptr, nullptr, nullptr};

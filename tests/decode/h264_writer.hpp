@@ -18,6 +18,10 @@ struct H264File {
   /// The display matrix, av_display_rotation_set's angle: the degrees clockwise a player turns
   /// the pictures (ffmpeg's command line, checked by hand); 0 for none.
   double display_rotation_cw = 0;
+  /// A stereo PCM sound track (16-bit, left and right interleaved) at `audio_rate`, from 0 s;
+  /// none when the rate is 0.
+  int audio_rate = 0;
+  std::vector<std::int16_t> stereo;
 };
 
 /// Writes `frames` (all one even size) to `path` at `file.pts_ms`; an error message or "".

@@ -158,6 +158,40 @@ TEST_P(EncodedFile, SoundResampledToMonoOnTheFramesClock) {
   EXPECT_LT(early, kToneAmp * 0.02);
 }
 
+// Stereo downmixed: a tone on the left and silence on the right comes out at half its level
+// (libswresample's matrix for stereo to mono, 1/2 each), resampled 44.1 kHz -> 16 kHz.
+TEST(Sound, StereoIsDownmixedAndResampled) {
+  const fs::path out = scratch() / "stereo.mkv";
+  talkface::test::H264File file;
+  file.format = "matroska";
+  file.pts_ms = {0, 500};
+  file.audio_rate = 44100;
+  for (int i = 0; i < 44100; ++i) {
+    file.stereo.push_back(
+        std::int16_t(std::lround(kToneAmp * std::sin(2 * M_PI * kToneHz * i / 44100.0))));
+    file.stereo.push_back(0);
+  }
+  ASSERT_EQ(talkface::test::write_h264(out.string(), file,
+                                       {test_picture(64, 48, 0), test_picture(64, 48, 1)}),
+            "");
+  auto d = decode::MediaDecoder::open(out.string());
+  ASSERT_TRUE(d.ok()) << d.error().message;
+  EXPECT_EQ(d.value()->info().audio_codec, "pcm_s16le");
+  EXPECT_EQ(d.value()->info().audio_rate, 44100);
+  auto a = d.value()->read_audio(16000);
+  ASSERT_TRUE(a.ok()) << a.error().message;
+  const auto& s = a.value().samples;
+  EXPECT_NEAR(double(s.size()), 16000, 16);
+  double se = 0;
+  int crossings = 0;
+  for (std::size_t i = 1600; i < 14400; ++i) {
+    se += double(s[i]) * s[i];
+    if ((s[i - 1] < 0) != (s[i] < 0)) ++crossings;
+  }
+  EXPECT_NEAR(std::sqrt(se / 12800), kToneAmp / 2 / std::sqrt(2.0), kToneAmp * 0.02);
+  EXPECT_NEAR(crossings / 2.0 / 0.8, kToneHz, 2.0);
+}
+
 INSTANTIATE_TEST_SUITE_P(Mp4AndMkv, EncodedFile, ::testing::Values("mp4", "mkv"));
 
 TEST(FrameAt, BeforeAtBetweenAndAfterFrames) {
