@@ -81,6 +81,18 @@ std::string open_input(const std::string& path, AVMediaType type, Input& in) {
     return "not a media file FFmpeg's libraries read (" + av_error(r) + ")";
   in.stream = av_find_best_stream(in.fmt, type, -1, -1, nullptr, 0);
   if (in.stream < 0) return type == AVMEDIA_TYPE_VIDEO ? "no video stream" : "no sound track";
+  // A song's cover art is a video stream of one picture: not a recording of a speaker.
+  if (in.st()->disposition & AV_DISPOSITION_ATTACHED_PIC) {
+    in.stream = -1;
+    for (unsigned i = 0; i < in.fmt->nb_streams; ++i) {
+      const AVStream* s = in.fmt->streams[i];
+      if (s->codecpar->codec_type == type && !(s->disposition & AV_DISPOSITION_ATTACHED_PIC)) {
+        in.stream = int(i);
+        break;
+      }
+    }
+    if (in.stream < 0) return "no video stream (only an attached picture, as cover art)";
+  }
   // Only this stream's packets are wanted: the demuxer skips the others' data where it can.
   for (unsigned i = 0; i < in.fmt->nb_streams; ++i)
     if (int(i) != in.stream) in.fmt->streams[i]->discard = AVDISCARD_ALL;
