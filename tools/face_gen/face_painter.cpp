@@ -98,6 +98,28 @@ class Painter {
   float cos_ = 1, sin_ = 0;
 };
 
+/// Fine skin texture, pores and blotches, as a factor near 1: value noise at two scales on a
+/// deterministic lattice. Without it the shaded skin is too smooth for an optical-flow tracker
+/// (make-face's round trip, docs/make-face.md, Tracking). `q` is face-local; below the mouth the
+/// texture rides on the jaw, so that it moves with the chin as the mouth opens.
+float lattice(int x, int y) {
+  std::uint32_t h = std::uint32_t(x) * 0x8da6b343u ^ std::uint32_t(y) * 0xd8163841u;
+  h = (h ^ (h >> 13)) * 0x5bd1e995u;
+  return float((h ^ (h >> 15)) & 0xffffu) / 65535.f;
+}
+float value_noise(P2 q) {
+  const float fx = std::floor(q.x), fy = std::floor(q.y);
+  const int x = int(fx), y = int(fy);
+  const float tx = smoothstep(0, 1, q.x - fx), ty = smoothstep(0, 1, q.y - fy);
+  const float a = lattice(x, y) + (lattice(x + 1, y) - lattice(x, y)) * tx;
+  const float b = lattice(x, y + 1) + (lattice(x + 1, y + 1) - lattice(x, y + 1)) * tx;
+  return a + (b - a) * ty;
+}
+float skin_texture(P2 q, float jaw) {
+  q.y -= jaw * clamp01((q.y - 330.f) / 98.f);
+  return 1.f + 0.08f * (value_noise(q * (1 / 2.5f)) - 0.5f) + 0.03f * (value_noise(q * (1 / 7.f)) - 0.5f);
+}
+
 /// The head outline: cranium and jaw blended; the jaw drops with the mouth.
 float sd_head(P2 q, float jaw) {
   const float cranium = sd_ellipse(q, kCranium, kCraniumR);
@@ -163,7 +185,7 @@ void paint_neck(Painter& pt, float jaw) {
              const float shadow = 1.f - smoothstep(0, 30, below);
              const float side = smoothstep(25, 50, std::abs(q.x - kCx));
              Rgb c = mix(kSkin * 0.9f, kSkinShadow, 0.55f * shadow + 0.3f * side);
-             return c;
+             return c * skin_texture(q + P2{0, 200}, 0);
            });
 }
 
@@ -225,7 +247,7 @@ void paint_head(Painter& pt, float jaw) {
              const float nx = g.x * nxy, ny = g.y * nxy;
              const float diffuse = std::max(0.f, -0.45f * nx - 0.35f * ny + 0.82f * nz);
              const float light = 0.62f + 0.42f * diffuse;
-             return mix(kSkinShadow, kSkin, clamp01(light)) * (0.92f + 0.1f * light);
+             return mix(kSkinShadow, kSkin, clamp01(light)) * (0.92f + 0.1f * light) * skin_texture(q, jaw);
            });
 }
 
@@ -462,13 +484,19 @@ void paint_mouth(Painter& pt, const MouthShape& m) {
     return sd_band(p.x, p.y, w, [&](float u) { return mc.upper_outer(u); }, upper_inner);
   };
   auto lines = [&](float u) { return 1.f - (0.03f + 0.05f * m.round) * (0.5f + 0.5f * std::sin(u * 1.7f)); };
+  // The lips' own grain, in coordinates that follow the lip (across its width, and from its
+  // outer to its inner edge), so that it stretches with the lip from key to key.
+  auto lip_grain = [&](float u, float t, float seed) {
+    return 1.f + 0.12f * (value_noise({u / w * 24.f + seed, t * 5.f}) - 0.5f);
+  };
   pt.local(box, [&](P2 q) { return Painter::soft(lower_lip_sd(q), 0.7f); },
            [&](P2 q) {
              const P2 p = mu(q);
              const float mid = 0.5f * (mc.lower_inner(p.x) + mc.lower_outer(p.x));
              const float hl = Painter::soft(sd_ellipse(p, {-3, mid - 1.f}, {w * 0.38f, m.lower_thick * 0.22f}), 3);
              const float edge_dark = smoothstep(-2.5f, 0, lower_lip_sd(q));
-             Rgb c = mix(kLipLower, hex(0xe4a09a), 0.5f * hl) * lines(p.x);
+             const float across = clamp01((p.y - mc.lower_inner(p.x)) / std::max(1.f, mc.lower_outer(p.x) - mc.lower_inner(p.x)));
+             Rgb c = mix(kLipLower, hex(0xe4a09a), 0.5f * hl) * lines(p.x) * lip_grain(p.x, across, 100.f);
              return mix(c, kLipLower * 0.8f, 0.3f * edge_dark * smoothstep(mid, mc.lower_outer(p.x), p.y));
            });
   if (m.tuck) {
@@ -483,7 +511,8 @@ void paint_mouth(Painter& pt, const MouthShape& m) {
              const P2 p = mu(q);
              const float t = clamp01((p.y - mc.upper_outer(p.x)) / std::max(1.f, mc.upper_inner(p.x) - mc.upper_outer(p.x)));
              const float bow_light = 0.12f * Painter::soft(std::abs(p.y - mc.upper_outer(p.x)) - 0.8f, 1.f);
-             return (mix(kLipUpper * 1.08f, kLipUpper * 0.78f, t) + hex(0xffffff) * bow_light) * lines(p.x);
+             return (mix(kLipUpper * 1.08f, kLipUpper * 0.78f, t) + hex(0xffffff) * bow_light) * lines(p.x) *
+                    lip_grain(p.x, t, 0.f);
            });
   if (m.tongue_tip) {
     // TH/DH: the tip of the tongue between the teeth.
