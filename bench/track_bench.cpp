@@ -7,7 +7,7 @@
 //   talkface render "TEXT" --out x.y4m --points truth.tsv --size 912x512 --speech flite
 //       --voice rms --wpm 140 --coarticulation off --motion 0  (one line)
 //   track_bench x.y4m truth.tsv [--face DIR] [--no-refine] [--window N] [--levels N] [--fb PX]
-//       [--refine-shift PX] [--refine-fb PX]
+//       [--refine-shift PX] [--refine-fb PX] [--anchor GREY] [--dump FILE.tsv]
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -100,6 +100,7 @@ int main(int argc, char** argv) {
     die("usage: track_bench VIDEO.y4m TRUTH.tsv [--face DIR] [--no-refine] [--window N] ...");
   std::string face_dir = platform::face::default_face_dir();
   platform::track::TrackOptions options;
+  std::string dump_path;  // --dump FILE.tsv: the tracked points of every frame, as truth's columns
   for (int i = 3; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {
@@ -108,6 +109,8 @@ int main(int argc, char** argv) {
     };
     if (a == "--face")
       face_dir = value();
+    else if (a == "--dump")
+      dump_path = value();
     else if (a == "--no-refine")
       options.refine_to_labelled = false;
     else if (a == "--window")
@@ -118,6 +121,8 @@ int main(int argc, char** argv) {
       options.max_fb_error_px = std::atof(value().c_str());
     else if (a == "--refine-shift")
       options.max_refine_shift_px = std::atof(value().c_str());
+    else if (a == "--anchor")
+      options.max_anchor_difference = std::atof(value().c_str());
     else if (a == "--refine-fb")
       options.max_refine_fb_error_px = std::atof(value().c_str());
     else
@@ -140,7 +145,21 @@ int main(int argc, char** argv) {
   constexpr int kClasses = 3;
   const char* class_names[kClasses] = {"lips", "boundary", "nose"};
   auto class_of = [](std::size_t i) { return i < 8 ? 0 : i < 16 ? 1 : 2; };
-  std::array<std::vector<double>, kClasses> errors;
+  std::array<std::vector<double>, kClasses> errors, key_errors;
+  // A frame that shows one key alone (a viseme's target, with no head motion) has exactly that
+  // key's points: those are the frames make-face picks.
+  auto shows_one_key = [&](const core::FeaturePoints& t) -> const char* {
+    for (const core::FaceKey& key : face.value().keys) {
+      double d = 0;
+      for (std::size_t i = 0; i < t.size(); ++i)
+        d = std::max(d, double(std::hypot(key.points[i].x - t[i].x, key.points[i].y - t[i].y)));
+      if (d < 0.01) return key.name.c_str();
+    }
+    return nullptr;
+  };
+  std::FILE* dump = dump_path.empty() ? nullptr : std::fopen(dump_path.c_str(), "w");
+  if (!dump_path.empty() && !dump) die(dump_path + ": cannot write");
+  std::size_t key_frames = 0;
   std::array<double, core::kFeaturePointCount> worst{};
   std::array<int, core::kFeaturePointCount> reestimated{}, refined{};
   double frame0 = 0;
@@ -155,10 +174,21 @@ int main(int argc, char** argv) {
     auto step = tracker.step(frame);
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!step.ok()) die(step.error().message);
+    const char* key_name = shows_one_key(truth[frames]);
+    const bool key_frame = key_name != nullptr;
+    if (dump) {
+      std::fprintf(dump, "%zu\t%s\t%u\t%u", frames, key_frame ? key_name : "-",
+                   step.value().reestimated, step.value().refined);
+      for (const core::Vec2& p : step.value().points)
+        std::fprintf(dump, "\t%.3f\t%.3f", double(p.x), double(p.y));
+      std::fprintf(dump, "\n");
+    }
+    key_frames += key_frame;
     for (std::size_t i = 0; i < labels.size(); ++i) {
       const core::Vec2 p = step.value().points[i], t = truth[frames][i];
       const double e = std::hypot(double(p.x - t.x), double(p.y - t.y));
       errors[std::size_t(class_of(i))].push_back(e);
+      if (key_frame) key_errors[std::size_t(class_of(i))].push_back(e);
       worst[i] = std::max(worst[i], e);
       if (frames * 10 >= truth.size() * 9) worst_last_tenth = std::max(worst_last_tenth, e);
       reestimated[i] += (step.value().reestimated >> i) & 1u;
@@ -166,6 +196,7 @@ int main(int argc, char** argv) {
     }
     ++frames;
   }
+  if (dump) std::fclose(dump);
   std::printf("%zu frames; CM labels vs frame 0's true points: worst %.3f px\n", frames, frame0);
   std::printf("tracking: %.2f ms a frame (window %d, levels %d, fb %.2f px, refine %s)\n",
               1000 * seconds / double(frames - 1), options.window, options.levels,
@@ -180,6 +211,12 @@ int main(int argc, char** argv) {
   }
   std::printf("%-9s %8.3f %8.3f %8.3f\n", "all", quantile(all, 0.5), quantile(all, 0.9),
               quantile(all, 1.0));
+  std::printf("the %zu frames that show one key alone:\n", key_frames);
+  for (int c = 0; c < kClasses; ++c) {
+    const auto& e = key_errors[std::size_t(c)];
+    std::printf("%-9s %8.3f %8.3f %8.3f\n", class_names[c], quantile(e, 0.5), quantile(e, 0.9),
+                quantile(e, 1.0));
+  }
   std::printf("worst in the last tenth of the frames: %.3f px\n", worst_last_tenth);
   std::printf("%-18s %8s %12s %9s\n", "point", "worst", "reestimated", "refined");
   for (std::size_t i = 0; i < labels.size(); ++i)

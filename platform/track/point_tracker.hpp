@@ -76,7 +76,7 @@ struct TrackStep {
 /// Follows the points frame by frame from a labelled frame, in one direction (forwards, or
 /// backwards through frames fed in reverse order). Owns copies of the frames it needs (the
 /// labelled one and the last); not thread-safe, one tracker per direction. Every step costs
-/// three to five LK solves of the 17 points and one image pyramid.
+/// six LK solves of the 17 points and one image pyramid.
 class PointTracker {
  public:
   PointTracker(const GrayFrame& labelled, const core::FeaturePoints& labels,
