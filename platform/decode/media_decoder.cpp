@@ -11,6 +11,7 @@
 #include <cstring>
 #include <deque>
 #include <filesystem>
+#include <fstream>
 #include <system_error>
 #include <vector>
 
@@ -74,7 +75,16 @@ std::string open_input(const std::string& path, AVMediaType type, Input& in) {
   if (std::filesystem::is_directory(status)) return "cannot read: it is a directory";
   if (const int r = avformat_open_input(&in.fmt, path.c_str(), nullptr, nullptr); r < 0) {
     if (r == AVERROR(EACCES)) return "cannot read: permission denied";
-    if (r == AVERROR_INVALIDDATA) return "not a media file FFmpeg's libraries read";
+    if (r == AVERROR_INVALIDDATA) {
+      // An MP4 or MOV whose writer stopped before its index (the moov box, written last
+      // unless moved to the front) starts like one and is unreadable without it.
+      char head[8] = {};
+      std::ifstream(path, std::ios::binary).read(head, sizeof head);
+      if (std::memcmp(head + 4, "ftyp", 4) == 0)
+        return "an MP4/MOV file without its index (no moov box): cut short before its writer "
+               "finished it?";
+      return "not a media file FFmpeg's libraries read";
+    }
     return "cannot open: " + av_error(r);
   }
   if (const int r = avformat_find_stream_info(in.fmt, nullptr); r < 0)
@@ -171,9 +181,11 @@ int rotation_of(const AVStream* st) {
   return int(((quarter % 4) + 4) % 4) * 90;
 }
 
-/// Seconds from the first frame to the end of the video stream.
-double duration_of(const Input& in, double origin_s) {
+/// Seconds from the first frame to the end of the video stream. `own`: the stream's own length
+/// was stated, not only the container's (which may be the sound track's).
+double duration_of(const Input& in, double origin_s, bool& own) {
   const AVStream* st = in.st();
+  own = true;
   if (st->duration != AV_NOPTS_VALUE && st->duration > 0) {
     const std::int64_t start = st->start_time != AV_NOPTS_VALUE ? st->start_time : 0;
     return in.time_of(start + st->duration) - origin_s;
@@ -186,6 +198,7 @@ double duration_of(const Input& in, double origin_s) {
     if (std::sscanf(e->value, "%d:%d:%lf", &h, &m, &s) == 3)
       return h * 3600.0 + m * 60.0 + s - origin_s;
   }
+  own = false;
   if (in.fmt->duration != AV_NOPTS_VALUE) {
     const std::int64_t start = in.fmt->start_time != AV_NOPTS_VALUE ? in.fmt->start_time : 0;
     return double(start + in.fmt->duration) / AV_TIME_BASE - origin_s;
@@ -203,6 +216,8 @@ struct MediaDecoder::State {
   double origin_s = 0;          ///< the same in seconds of the container's clock
   double last_time = -1;        ///< the last frame's time, for frames without a pts
   double scan_end = -1;         ///< where the last frame ends, when the last seek read to the end
+  double last_end = 0;          ///< where the last frame read ends
+  bool stated_length = false;   ///< info.duration_s is the video stream's own, not the file's
   std::deque<DecodedFrame> pending;  ///< decoded ahead: the first frame at open, a seek's result
   SwsContext* sws = nullptr;
   int sws_key[5] = {};      ///< width, height, format, colour space, range the context was made for
@@ -242,6 +257,7 @@ struct MediaDecoder::State {
     else
       t = last_time < 0 ? 0.0 : last_time + 1.0 / (info.frame_rate > 0 ? info.frame_rate : 25.0);
     last_time = t;
+    last_end = t + frame_duration(in->frame);
     return t;
   }
 
@@ -292,7 +308,15 @@ struct MediaDecoder::State {
     }
     auto r = raw_next();
     if (!r) return r.error();
-    if (r.value() == 0) return std::optional<DecodedFrame>();
+    if (r.value() == 0) {
+      // A file cut short (a copy stopped, a phone's battery) ends without a damaged packet;
+      // checked against the video stream's own stated length only (a file's may be its sound
+      // track's), with half a second of slack.
+      if (stated_length && info.duration_s - last_end > 0.5)
+        return fail("the video stream ends at " + seconds(last_end) + ", before the " +
+                    seconds(info.duration_s) + " the file states: cut short or damaged");
+      return std::optional<DecodedFrame>();
+    }
     auto f = convert(in->frame, time_of_frame());
     if (!f) return f.error();
     return std::optional<DecodedFrame>(std::move(f).value());
@@ -408,7 +432,7 @@ core::Result<std::unique_ptr<MediaDecoder>> MediaDecoder::open(const std::string
   const std::int64_t ts = s->in->frame->best_effort_timestamp;
   s->origin_pts = ts != AV_NOPTS_VALUE ? ts : 0;
   s->origin_s = s->in->time_of(s->origin_pts);
-  info.duration_s = duration_of(*s->in, s->origin_s);
+  info.duration_s = duration_of(*s->in, s->origin_s, s->stated_length);
   auto f = s->convert(s->in->frame, s->time_of_frame());
   if (!f) return f.error();
   info.width = f.value().image.width;

@@ -11,9 +11,10 @@
 /// the sound is the time of the frame that shows it. Matroska, for one, starts the pictures
 /// after the AAC encoder's priming.
 ///
-/// Rotation. A phone records upright or sideways and says which in a display matrix (MP4's
-/// track matrix; FFmpeg's `rotate` tag is the same thing); frames come out turned by it, as
-/// players show them. Angles are rounded to a quarter turn; a mirrored matrix is shown unmirrored.
+/// Rotation. A phone records upright or sideways and says which in a display matrix (MP4's and
+/// MOV's track matrix, which libavformat gives as the stream's display-matrix side data); frames
+/// come out turned by it, as players show them. Angles are rounded to a quarter turn; a mirrored
+/// matrix is shown unmirrored.
 ///
 /// Errors name the file and the reason: missing, unreadable, not a media file, no video stream,
 /// a codec without a decoder, a corrupt stream mid-file (with the time of the damage). This

@@ -376,6 +376,44 @@ TEST(DecodeErrors, CorruptStreamMidFileNamesTheTime) {
   std::printf("damaged file: %d good frames, then: %s\n", good, error.c_str());
 }
 
+std::string cut_in_half(const std::string& from, const std::string& name) {
+  const std::string bytes = slurp(from);
+  const std::string to = (scratch() / name).string();
+  std::ofstream(to, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  return to;
+}
+
+TEST(DecodeErrors, FileCutShort) {
+  // Index first (MediaEncoder's faststart): the pictures stop half-way, which is an error.
+  for (const std::string& whole : {mp4(), mkv()}) {
+    const std::string half = cut_in_half(whole, "half" + fs::path(whole).extension().string());
+    auto d = decode::MediaDecoder::open(half);
+    ASSERT_TRUE(d.ok()) << d.error().message;
+    std::string error;
+    for (;;) {
+      auto f = d.value()->next_frame();
+      if (!f.ok()) {
+        error = f.error().message;
+        break;
+      }
+      if (!f.value()) break;
+    }
+    EXPECT_HAS(error, half + ": ");
+    EXPECT_HAS(error, "cut short or damaged");
+  }
+  // Index last (the test's writer, as most cameras): nothing to read without it.
+  talkface::test::H264File file;
+  file.pts_ms = kVfrMs;
+  std::vector<ImageRgba8> pictures;
+  for (std::size_t i = 0; i < kVfrMs.size(); ++i) pictures.push_back(test_picture(64, 48, int(i)));
+  const std::string whole = (scratch() / "index_last.mp4").string();
+  ASSERT_EQ(talkface::test::write_h264(whole, file, pictures), "");
+  const std::string half = cut_in_half(whole, "index_lost.mp4");
+  EXPECT_EQ(open_error(half), half +
+                                  ": an MP4/MOV file without its index (no moov box): cut short "
+                                  "before its writer finished it?");
+}
+
 TEST(DecodeErrors, RateOutOfRangeAndPastTheEnd) {
   auto d = decode::MediaDecoder::open(mp4());
   ASSERT_TRUE(d.ok()) << d.error().message;
