@@ -17,6 +17,7 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "decode/frame_rotation.hpp"
@@ -80,6 +81,15 @@ std::vector<decode::DecodedFrame> all_frames(decode::MediaDecoder& d) {
     EXPECT_TRUE(f.ok()) << f.error().message;
     if (!f.ok() || !f.value()) return out;
     out.push_back(std::move(*f.value()));
+  }
+}
+
+// Frames read until the end or an error, and the error ("" at a clean end).
+std::pair<int, std::string> read_to_the_end(decode::MediaDecoder& d) {
+  for (int good = 0;; ++good) {
+    auto f = d.next_frame();
+    if (!f.ok()) return {good, f.error().message};
+    if (!f.value()) return {good, ""};
   }
 }
 
@@ -353,17 +363,7 @@ TEST(DecodeErrors, CorruptStreamMidFileNamesTheTime) {
   { std::ofstream(bad, std::ios::binary) << bytes; }
   auto d = decode::MediaDecoder::open(bad);
   ASSERT_TRUE(d.ok()) << d.error().message;
-  std::string error;
-  int good = 0;
-  for (;;) {
-    auto f = d.value()->next_frame();
-    if (!f.ok()) {
-      error = f.error().message;
-      break;
-    }
-    if (!f.value()) break;
-    ++good;
-  }
+  const auto [good, error] = read_to_the_end(*d.value());
   // The damage starts some 40 % into the file, so at a time within the video, after a few
   // good frames.
   EXPECT_HAS(error, bad + ": corrupt video stream at ");
@@ -389,15 +389,7 @@ TEST(DecodeErrors, FileCutShort) {
     const std::string half = cut_in_half(whole, "half" + fs::path(whole).extension().string());
     auto d = decode::MediaDecoder::open(half);
     ASSERT_TRUE(d.ok()) << d.error().message;
-    std::string error;
-    for (;;) {
-      auto f = d.value()->next_frame();
-      if (!f.ok()) {
-        error = f.error().message;
-        break;
-      }
-      if (!f.value()) break;
-    }
+    const std::string error = read_to_the_end(*d.value()).second;
     EXPECT_HAS(error, half + ": ");
     EXPECT_HAS(error, "cut short or damaged");
   }
