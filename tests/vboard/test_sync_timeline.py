@@ -40,9 +40,10 @@ class TimelineTest(unittest.TestCase):
     def setUp(self):
         self.ref = voice(3.0)
 
-    def record(self, cuts, lose=None):
+    def record(self, cuts, lose=None, lag=BUF):
         """The recording: 0.3 s of zeros, then ref with, at each utterance position p of `cuts`,
-        a stale replay of `replay` samples and `zeros` zeros: [(p, replay, zeros)]. `lose`:
+        a stale replay of `replay` samples (copies of those recorded `lag` before) and `zeros`
+        zeros: [(p, replay, zeros)]. `lose`:
         (p, n) drops n utterance samples at p unseen. Returns (recording, {rec index: utterance
         position} at checkpoints, where replays and zeros hold the position)."""
         rec = array("h", bytes(2 * int(0.3 * RATE)))
@@ -59,7 +60,7 @@ class TimelineTest(unittest.TestCase):
                 p += 1
             for _ in range(replay):
                 truth.setdefault(len(rec), p)
-                rec.append(rec[len(rec) - BUF])
+                rec.append(rec[len(rec) - lag])
             for _ in range(zeros):
                 truth.setdefault(len(rec), p)
                 rec.append(0)
@@ -69,8 +70,8 @@ class TimelineTest(unittest.TestCase):
     def test_positions_through_zeros_and_stale_replays(self):
         cuts = [(4000, 200, 200), (12345, 3200, 4000), (20011, 800, 0), (31000, 0, 1600)]
         rec, truth = self.record(cuts)
-        tl = Timeline(rec, 0, len(rec), self.ref, BUF)
-        self.assertEqual(tl.spread(), 0)
+        tl = Timeline(rec, 0, len(rec), self.ref)
+        self.assertEqual(len(tl.on_timeline()), len(tl.anchors))
         self.assertGreater(len(tl.anchors), 40)
         kinds = sorted((b - a, kind) for a, b, kind in tl.gaps)
         self.assertEqual(kinds, sorted([(200, "replay"), (200, "zeros"), (3200, "replay"), (4000, "zeros"),
@@ -78,20 +79,30 @@ class TimelineTest(unittest.TestCase):
         for k, p in truth.items():
             self.assertEqual(tl.position(k)[0], p, f"recording sample {k}")
 
+    def test_stale_sound_from_further_back(self):
+        # A loaded guest replays ring slots not written for a while: copies from 0.3 s back.
+        rec, truth = self.record([(9000, 400, 300), (30000, 1200, 0)], lag=int(0.3 * RATE))
+        tl = Timeline(rec, 0, len(rec), self.ref)
+        self.assertEqual(sorted(b - a for a, b, kind in tl.gaps if kind == "replay"), [400, 1200])
+        for k, p in truth.items():
+            self.assertEqual(tl.position(k)[0], p, f"recording sample {k}")
+
     def test_before_the_sound_is_before_sample_zero(self):
         rec, _ = self.record([])
-        tl = Timeline(rec, 0, len(rec), self.ref, BUF)
+        tl = Timeline(rec, 0, len(rec), self.ref)
         self.assertLessEqual(tl.position(100)[0], 0)
         self.assertEqual(tl.position(len(rec) - 10)[0], len(self.ref))
 
-    def test_sound_lost_unseen_shows_as_a_spread(self):
+    def test_sound_lost_unseen_splits_the_anchors(self):
         rec, _ = self.record([(9000, 400, 400)], lose=(20000, 640))
-        tl = Timeline(rec, 0, len(rec), self.ref, BUF)
-        self.assertEqual(tl.spread(), 640)
+        tl = Timeline(rec, 0, len(rec), self.ref)
+        constants = sorted({a[1] for a in tl.anchors})
+        self.assertEqual(constants[-1] - constants[0], 640)  # an anchor across the cut may fall between
+        self.assertLess(len(tl.on_timeline()), 0.9 * len(tl.anchors))
 
     def test_no_anchor_in_silence(self):
         rec = array("h", bytes(2 * RATE))
-        tl = Timeline(rec, 0, len(rec), self.ref, BUF)
+        tl = Timeline(rec, 0, len(rec), self.ref)
         self.assertEqual(tl.anchors, [])
         self.assertIsNone(tl.position(100))
 
