@@ -49,6 +49,7 @@ struct RenderArgs {
   std::string out;
   std::string size = "1280x720";
   int fps = 30;
+  int crf = 18;  // H.264 quality of .mp4/.mkv (media_encoder.hpp)
   std::string face_dir;
   std::string contact_sheet;
   std::string png_dir;
@@ -116,6 +117,10 @@ int cmd_render(int argc, char** argv) {
   app.add_option("--size", a.size, "Output size WxH")->capture_default_str();
   app.add_option("--fps", a.fps, "Frames per second")
       ->check(CLI::Range(1, 240))
+      ->capture_default_str();
+  app.add_option("--crf", a.crf,
+                 "H.264 quality of .mp4/.mkv: 0 lossless to 51 smallest (18: visually lossless)")
+      ->check(CLI::Range(0, 51))
       ->capture_default_str();
   app.add_option("--face", a.face_dir, "Face folder (default: the generated default face)");
   app.add_option("--contact-sheet", a.contact_sheet,
@@ -212,7 +217,7 @@ int cmd_render(int argc, char** argv) {
                so.height, a.fps, track.duration(), frames, a.out.c_str());
 
   auto video =
-      open_video_output(container.value(), a.out, so.width, so.height, a.fps, spoken->audio);
+      open_video_output(container.value(), a.out, so.width, so.height, a.fps, spoken->audio, a.crf);
   if (!video) {
     std::fprintf(stderr, "talkface render: %s\n", video.error().message.c_str());
     return kExitOutput;

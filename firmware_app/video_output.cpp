@@ -50,7 +50,7 @@ bool encoder_built() {
 
 core::Result<std::unique_ptr<VideoOutput>> open_video_output(
     platform::video::VideoContainer container, const std::string& path, int width, int height,
-    int fps, const platform::SpeechAudio& voice) {
+    int fps, const platform::SpeechAudio& voice, int crf) {
   if (container == platform::video::VideoContainer::Y4m) {
     auto w = platform::video::Y4mWriter::open(path, width, height, fps);
     if (!w) return w.error();
@@ -62,6 +62,7 @@ core::Result<std::unique_ptr<VideoOutput>> open_video_output(
   o.width = width;
   o.height = height;
   o.fps = fps;
+  o.crf = crf;
   o.audio_rate = voice.samples.empty() ? 0 : voice.sample_rate;
   auto e = platform::encode::MediaEncoder::open(path, o);
   if (!e) return e.error();
@@ -71,6 +72,7 @@ core::Result<std::unique_ptr<VideoOutput>> open_video_output(
   return std::unique_ptr<VideoOutput>(new EncodedOutput(std::move(e.value())));
 #else
   (void)voice;
+  (void)crf;
   return core::Error{path + ": this build has no encoder for " +
                      std::string(platform::video::container_name(container))};
 #endif

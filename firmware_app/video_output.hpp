@@ -29,9 +29,9 @@ class VideoOutput {
 
 /// Opens `path` as `container`, `width` x `height` at `fps`; an encoded container carries
 /// `voice` (none when it has no samples). The container must be one this build can write
-/// (choose_container).
+/// (choose_container). `crf` is libx264's constant rate factor (encoded containers only).
 core::Result<std::unique_ptr<VideoOutput>> open_video_output(
     platform::video::VideoContainer container, const std::string& path, int width, int height,
-    int fps, const platform::SpeechAudio& voice);
+    int fps, const platform::SpeechAudio& voice, int crf = 18);
 
 }  // namespace talkface::app
