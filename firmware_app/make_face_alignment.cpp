@@ -1,6 +1,7 @@
 #include "make_face_alignment.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <optional>
 #include <variant>
 
@@ -19,6 +20,12 @@ double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::string seconds_text(double s) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.1f", s);
+  return b;
 }
 
 bool same_phones(const core::TimedUtterance& a, const core::TimedUtterance& b) {
@@ -41,6 +48,18 @@ std::variant<ScriptAlignment, AlignmentFailure> align_script(const std::string& 
   auto rec = al::compute_mfcc(sound.samples, sound.sample_rate, video);
   if (!rec.ok()) return AlignmentFailure{kExitData, rec.error().message};
 
+  // The recording backwards: the same sounds, the same loudness and the same voice, in an order
+  // no script is read in. A voice's cost against it is what aligning to a recording of other
+  // words costs; a reading of the script costs clearly less (its ratio, below).
+  al::MfccFeatures reversed = rec.value();
+  {
+    const std::size_t n = reversed.frames(), c = reversed.coefficients;
+    for (std::size_t k = 0; k < n / 2; ++k)
+      std::swap_ranges(reversed.values.begin() + std::ptrdiff_t(k * c),
+                       reversed.values.begin() + std::ptrdiff_t((k + 1) * c),
+                       reversed.values.begin() + std::ptrdiff_t((n - 1 - k) * c));
+  }
+
   ScriptAlignment out;
   // Per segment, each voice's mapped start and end.
   std::vector<std::vector<double>> starts, ends;
@@ -60,9 +79,9 @@ std::variant<ScriptAlignment, AlignmentFailure> align_script(const std::string& 
       const double speech_s = timed.segments.back().end - timed.segments.front().start;
       if (sound.duration() < 0.5 * speech_s)
         return AlignmentFailure{kExitData,
-                                video + ": " + std::to_string(sound.duration()) +
+                                video + ": " + seconds_text(sound.duration()) +
                                     " s of sound is too short for the script (Flite reads it in " +
-                                    std::to_string(speech_s) + " s)"};
+                                    seconds_text(speech_s) + " s)"};
       starts.assign(timed.segments.size(), {});
       ends.assign(timed.segments.size(), {});
     } else if (!same_phones(out.reading.timed, timed)) {
@@ -81,15 +100,25 @@ std::variant<ScriptAlignment, AlignmentFailure> align_script(const std::string& 
     }
     out.voices.push_back(voice);
     out.costs.push_back(path.value().mean_cost);
+    auto null_path = al::banded_dtw(synth.value(), reversed);
+    if (!null_path.ok())
+      return AlignmentFailure{kExitData, video + ": " + null_path.error().message};
+    out.ratios.push_back(path.value().mean_cost / std::max(1e-9, null_path.value().mean_cost));
     if (out.voices.size() == 1) out.reading = std::move(*spoken);
   }
   out.cost = median(out.costs);
-  if (out.cost > kMaxAlignmentCost)
-    return AlignmentFailure{
-        kExitData, video + ": the recording does not match " + script_name + " (alignment cost " +
-                       std::to_string(out.cost) + "; a reading of the script costs under " +
-                       std::to_string(kMaxAlignmentCost) +
-                       "): check that the speaker read this script, whole and in order"};
+  out.ratio = median(out.ratios);
+  if (out.ratio > kMaxCostRatio) {
+    char why[200];
+    std::snprintf(why, sizeof why,
+                  " (alignment cost %.3f, %.2f of what the recording played backwards costs; a "
+                  "reading of the script costs under %.2f of it)",
+                  out.cost, out.ratio, kMaxCostRatio);
+    return AlignmentFailure{kExitData, video + ": the recording does not match " + script_name +
+                                           why +
+                                           ": check that the speaker read this script, whole "
+                                           "and in order"};
+  }
 
   // The medians, kept in order (each voice's map never decreases, and neither does a median
   // of non-decreasing sequences).

@@ -23,11 +23,19 @@ struct ScriptAlignment {
   std::vector<std::string> voices;    ///< the voices aligned
   std::vector<double> costs;          ///< each voice's DTW mean cost, in [0, 2]
   double cost = 0;                    ///< the median of costs
+  /// Per voice, its cost over its cost against the recording played backwards; then their
+  /// median. About 1 when the recording is not a reading of the script.
+  std::vector<double> ratios;
+  double ratio = 0;
 };
 
-/// The alignment's mean frame cost above which the recording is not a reading of the script.
-/// Measured (docs/make-face.md): readings of the script 0.21-0.26; another script 0.36 and up.
-inline constexpr double kMaxAlignmentCost = 0.32;
+/// The cost ratio above which the recording is not a reading of the script. An absolute cost
+/// would depend on the voice, the microphone and the room; the ratio to the same recording
+/// played backwards does not. Measured (docs/make-face.md): a reading of the script by another
+/// voice (rms, the round trip) 0.57, the median of the three voices; another script 0.97; the
+/// script's first half against a reading of all of it 0.93. A person against Flite's voices may
+/// well score higher than a Flite voice does: to be measured on real recordings.
+inline constexpr double kMaxCostRatio = 0.85;
 
 struct AlignmentFailure {
   int exit_code = 0;

@@ -35,6 +35,16 @@ namespace pt = platform::track;
 // The keys' size: the default face's (docs/face-format.md), so a made face plays in the same
 // place on the screen and costs the same to draw.
 constexpr int kKeyWidth = 912, kKeyHeight = 512;
+// And its grid: a 16:9 key takes 5x4 face cells (about the paper's cell on a square face) and
+// the paper's 14x13 mouth grid; the paper's 3x4 over 912 px folds the default face's meshes.
+core::GridSettings key_grid() {
+  core::GridSettings g;
+  g.face_cols = 5;
+  g.face_rows = 4;
+  g.mouth_cols = 14;
+  g.mouth_rows = 13;
+  return g;
+}
 
 struct Progress {
   bool tty = isatty(STDERR_FILENO) != 0;
@@ -46,6 +56,13 @@ struct Progress {
     if (tty) std::fputc('\n', stderr);
   }
 };
+
+// Seconds as people read them: "51.97".
+std::string secs(double s) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f", s);
+  return b;
+}
 
 int fail(int code, const std::string& message) {
   std::fprintf(stderr, "make-face: %s\n", message.c_str());
@@ -117,9 +134,8 @@ int run_make_face(const MakeFaceRequest& rq) {
     crop = c.value();
   }
   if (rq.label_time < 0 || rq.label_time > info.duration_s)
-    return fail(kExitUsage, "--label-time " + std::to_string(rq.label_time) +
-                                " is outside the video (0 to " + std::to_string(info.duration_s) +
-                                " s)");
+    return fail(kExitUsage, "--label-time " + secs(rq.label_time) + " is outside the video (0 to " +
+                                secs(info.duration_s) + " s)");
 
   // 1. Alignment: Flite's readings of the script matched to the recording's sound.
   progress.step("reading the sound and aligning the script");
@@ -135,7 +151,7 @@ int run_make_face(const MakeFaceRequest& rq) {
               alignment.in_recording.segments.size(), sound.value().duration());
   for (std::size_t v = 0; v < alignment.voices.size(); ++v)
     std::printf(" %s %.3f", alignment.voices[v].c_str(), alignment.costs[v]);
-  std::printf("\n");
+  std::printf(" (%.2f of the recording backwards)\n", alignment.ratio);
   const auto instances =
       core::viseme_instances(alignment.in_recording, spoken->utterance, [](double t) { return t; });
 
@@ -178,8 +194,7 @@ int run_make_face(const MakeFaceRequest& rq) {
     }
     auto s = forward->step(g);
     if (!s.ok())
-      return fail(kExitData,
-                  rq.video + ": frame at " + std::to_string(t) + " s: " + s.error().message);
+      return fail(kExitData, rq.video + ": frame at " + secs(t) + " s: " + s.error().message);
     frames.push_back({t, s.value().points, s.value().reestimated,
                       mf::eye_change(g, s.value().points, *labelled, labels.value())});
   }
@@ -263,14 +278,15 @@ int run_make_face(const MakeFaceRequest& rq) {
     return slash == std::string::npos ? n : n.substr(slash + 1);
   }();
   face.name = stem;
+  face.grid = key_grid();
   face.description = "made by talkface make-face from " + rq.video;
-  std::string report = "talkface make-face\nvideo: " + rq.video + " (" +
-                       std::to_string(info.width) + "x" + std::to_string(info.height) + ", " +
-                       std::to_string(info.duration_s) + " s)\nscript: " + script_name +
-                       "\nalignment cost: " + std::to_string(cost) +
-                       "\ncrop: " + std::to_string(box.x) + "," + std::to_string(box.y) + "," +
-                       std::to_string(box.width) + "," + std::to_string(box.height) +
-                       "\n\nkey\ttime_s\tframe\tword\tstressed\tinstances\tgain\treestimated\n";
+  std::string report =
+      "talkface make-face\nvideo: " + rq.video + " (" + std::to_string(info.width) + "x" +
+      std::to_string(info.height) + ", " + secs(info.duration_s) + " s)\nscript: " + script_name +
+      "\nalignment cost: " + secs(cost) + " (" + secs(alignment.ratio) +
+      " of the recording backwards)" + "\ncrop: " + std::to_string(box.x) + "," +
+      std::to_string(box.y) + "," + std::to_string(box.width) + "," + std::to_string(box.height) +
+      "\n\nkey\ttime_s\tframe\tword\tstressed\tinstances\tgain\treestimated\n";
   std::printf("keys (%dx%d, crop %d,%d,%d,%d):\n", kKeyWidth, kKeyHeight, box.x, box.y, box.width,
               box.height);
   for (std::size_t w = 0; w < wanted.size(); ++w) {

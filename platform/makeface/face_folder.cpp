@@ -79,6 +79,11 @@ core::Status write_face_folder(const std::string& dir, const NewFace& face) {
   manifest["schema_version"] = 1;
   manifest["name"] = face.name;
   if (!face.description.empty()) manifest["description"] = face.description;
+  manifest["grid"] = {{"face_cols", face.grid.face_cols},
+                      {"face_rows", face.grid.face_rows},
+                      {"mouth_cols", face.grid.mouth_cols},
+                      {"mouth_rows", face.grid.mouth_rows},
+                      {"mouth_margin", face.grid.mouth_margin}};
   nlohmann::ordered_json keys = nlohmann::ordered_json::object();
   for (const NewKey& k : face.keys) {
     const std::string image = k.name + ".png";

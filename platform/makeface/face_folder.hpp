@@ -26,6 +26,7 @@ struct NewFace {
   std::string name;          ///< face.json's "name"
   std::string description;   ///< face.json's "description" (where it was made from)
   std::vector<NewKey> keys;  ///< all of one size
+  core::GridSettings grid;   ///< face.json's "grid" (its meshes' cells, docs/face-format.md)
   std::string report;        ///< written as make-face.txt
 };
 

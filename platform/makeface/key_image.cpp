@@ -149,33 +149,81 @@ CropBox eye_region(const core::FeaturePoints& p, int frame_w, int frame_h) {
   return {x0, y0, x1 - x0, y1 - y0};
 }
 
-double eye_change(const track::GrayFrame& frame, const core::FeaturePoints& points,
-                  const track::GrayFrame& labelled, const core::FeaturePoints& labels) {
-  const CropBox r = eye_region(points, frame.width, frame.height);
-  // The head's shift from the labelled frame, from the points that move with the skull.
+namespace {
+
+// The similarity (scale, rotation, shift) that takes the labelled frame's skull points to this
+// frame's, by least squares: a + b·x − c·y, d + c·x + b·y (Umeyama without the scale's
+// constraint, four points).
+struct Similarity {
+  double b = 1, c = 0, tx = 0, ty = 0;
+};
+
+Similarity skull_motion(const core::FeaturePoints& labels, const core::FeaturePoints& points) {
   const FP rigid[] = {FP::Forehead, FP::TempleLeft, FP::TempleRight, FP::NoseTip};
-  double dx = 0, dy = 0;
+  double lx = 0, ly = 0, px = 0, py = 0;
   for (FP f : rigid) {
-    dx += at(points, f).x - at(labels, f).x;
-    dy += at(points, f).y - at(labels, f).y;
+    lx += at(labels, f).x, ly += at(labels, f).y;
+    px += at(points, f).x, py += at(points, f).y;
   }
-  const int sx = int(std::lround(dx / 4)), sy = int(std::lround(dy / 4));
+  lx /= 4, ly /= 4, px /= 4, py /= 4;
+  double sxx = 0, sxy = 0, norm = 0;
+  for (FP f : rigid) {
+    const double ax = at(labels, f).x - lx, ay = at(labels, f).y - ly;
+    const double bx = at(points, f).x - px, by = at(points, f).y - py;
+    sxx += ax * bx + ay * by;
+    sxy += ax * by - ay * bx;
+    norm += ax * ax + ay * ay;
+  }
+  Similarity s;
+  if (norm > 0) s.b = sxx / norm, s.c = sxy / norm;
+  s.tx = px - (s.b * lx - s.c * ly);
+  s.ty = py - (s.c * lx + s.b * ly);
+  return s;
+}
+
+// The mean absolute difference of region `r` of `frame` from the labelled frame at the same
+// place of the face: each pixel's place in the labelled frame by the inverse of `m`, sampled
+// bilinearly.
+double region_difference(const track::GrayFrame& frame, const CropBox& r,
+                         const track::GrayFrame& labelled, const Similarity& m) {
+  const double det = m.b * m.b + m.c * m.c;
+  if (det <= 0) return 0;
   double sum = 0;
   std::size_t n = 0;
-  for (int y = r.y; y < r.y + r.height; ++y) {
-    const int ly = y - sy;
-    if (ly < 0 || ly >= labelled.height) continue;
+  for (int y = r.y; y < r.y + r.height; ++y)
     for (int x = r.x; x < r.x + r.width; ++x) {
-      const int lx = x - sx;
-      if (lx < 0 || lx >= labelled.width) continue;
-      const int a = frame.pixels[std::size_t(y) * std::size_t(frame.width) + std::size_t(x)];
-      const int b =
-          labelled.pixels[std::size_t(ly) * std::size_t(labelled.width) + std::size_t(lx)];
-      sum += std::abs(a - b);
+      // Pixel centres at +0.5 in both images.
+      const double dx = x + 0.5 - m.tx, dy = y + 0.5 - m.ty;
+      const double u = (m.b * dx + m.c * dy) / det - 0.5, v = (-m.c * dx + m.b * dy) / det - 0.5;
+      const int u0 = int(std::floor(u)), v0 = int(std::floor(v));
+      if (u0 < 0 || v0 < 0 || u0 + 1 >= labelled.width || v0 + 1 >= labelled.height) continue;
+      const double fu = u - u0, fv = v - v0;
+      const auto L = [&](int xx, int yy) {
+        return double(
+            labelled.pixels[std::size_t(yy) * std::size_t(labelled.width) + std::size_t(xx)]);
+      };
+      const double l = (1 - fv) * ((1 - fu) * L(u0, v0) + fu * L(u0 + 1, v0)) +
+                       fv * ((1 - fu) * L(u0, v0 + 1) + fu * L(u0 + 1, v0 + 1));
+      sum += std::abs(frame.pixels[std::size_t(y) * std::size_t(frame.width) + std::size_t(x)] - l);
       ++n;
     }
-  }
   return n ? sum / double(n) : 0.0;
+}
+
+}  // namespace
+
+double eye_change(const track::GrayFrame& frame, const core::FeaturePoints& points,
+                  const track::GrayFrame& labelled, const core::FeaturePoints& labels) {
+  const CropBox eyes = eye_region(points, frame.width, frame.height);
+  // The cheeks and the nose below the eyes, as wide: what is left of the head's motion after
+  // the registration (and the light's change) over a region a blink leaves alone.
+  const int below = std::min(eyes.y + eyes.height, frame.height - 1);
+  const CropBox cheeks{
+      eyes.x, below, eyes.width,
+      std::clamp(int(std::lround(at(points, FP::NoseTip).y)) - below, 1, frame.height - below)};
+  const Similarity m = skull_motion(labels, points);
+  return std::max(0.0, region_difference(frame, eyes, labelled, m) -
+                           region_difference(frame, cheeks, labelled, m));
 }
 
 }  // namespace talkface::platform::makeface

@@ -56,7 +56,11 @@ CropBox eye_region(const core::FeaturePoints& points, int frame_w, int frame_h);
 
 /// The mean absolute difference, grey levels, between the eye region of `frame` (placed by its
 /// points) and the same region of `labelled` (placed by the labels): the eyes' change from the
-/// labelled frame, with the head's motion taken out. Large while the eyes are closed.
+/// labelled frame, with the head's motion taken out: the labelled frame is compared where the
+/// skull's points (forehead, temples, nose tip) put it, by the similarity that moves them, and
+/// the same difference over the cheeks below the eyes, which a blink leaves alone, is taken
+/// away (what the registration leaves, and the light). Large while the eyes are closed, near 0
+/// otherwise.
 double eye_change(const track::GrayFrame& frame, const core::FeaturePoints& points,
                   const track::GrayFrame& labelled, const core::FeaturePoints& labels);
 

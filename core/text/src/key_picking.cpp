@@ -145,32 +145,46 @@ std::optional<std::size_t> find_blink(std::span<const double> eye_change,
                                       const BlinkOptions& options) {
   const std::size_t n = std::min(eye_change.size(), frame_times.size());
   if (n < 3) return std::nullopt;
-  std::vector<double> sorted(eye_change.begin(), eye_change.begin() + std::ptrdiff_t(n));
+  // The change above its running median over a second: a blink is a short rise, while the
+  // head's slow turns and the light's drift (the region compared with the labelled frame's)
+  // move the baseline slowly.
+  std::vector<double> rise(n), window;
+  for (std::size_t i = 0, lo = 0, hi = 0; i < n; ++i) {
+    while (frame_times[lo] < frame_times[i] - options.baseline_s) ++lo;
+    while (hi + 1 < n && frame_times[hi + 1] <= frame_times[i] + options.baseline_s) ++hi;
+    window.assign(eye_change.begin() + std::ptrdiff_t(lo),
+                  eye_change.begin() + std::ptrdiff_t(hi + 1));
+    std::nth_element(window.begin(), window.begin() + std::ptrdiff_t(window.size() / 2),
+                     window.end());
+    rise[i] = eye_change[i] - window[window.size() / 2];
+  }
+  std::vector<double> sorted(rise);
   std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(n / 2), sorted.end());
   const double median = sorted[n / 2];
   for (double& d : sorted) d = std::abs(d - median);
   std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(n / 2), sorted.end());
   const double mad = sorted[n / 2];
   const double threshold = median + std::max(options.mad_factor * mad, options.min_rise);
+  const std::span<const double> signal(rise);
 
   // Runs above the threshold; a run's length is from the frame before it rose to the frame
   // after it fell (the closure lies somewhere between), bounded by the blink's duration.
   std::optional<std::size_t> best;
   for (std::size_t i = 0; i < n;) {
-    if (eye_change[i] <= threshold) {
+    if (signal[i] <= threshold) {
       ++i;
       continue;
     }
     std::size_t end = i, peak = i;
-    while (end < n && eye_change[end] > threshold) {
-      if (eye_change[end] > eye_change[peak]) peak = end;
+    while (end < n && signal[end] > threshold) {
+      if (signal[end] > signal[peak]) peak = end;
       ++end;
     }
     const double before = frame_times[i > 0 ? i - 1 : i];
     const double after = frame_times[end < n ? end : n - 1];
     const double inside = frame_times[end - 1] - frame_times[i];
     const bool is_blink = after - before >= options.min_s && inside <= options.max_s;
-    if (is_blink && (!best || eye_change[peak] > eye_change[*best])) best = peak;
+    if (is_blink && (!best || signal[peak] > signal[*best])) best = peak;
     i = end;
   }
   return best;

@@ -66,11 +66,14 @@ Result<std::vector<PickedKey>> pick_keys(std::span<const VisemeInstance> instanc
 struct BlinkOptions {
   double min_s = 0.04;  ///< a closure shorter than this is noise (one frame at 25 fps is 40 ms)
   double max_s = 0.6;   ///< longer than this is not a blink (eyes shut, the head turned)
-  /// A blink is where the eye region's change from the labelled frame rises above its median
+  /// A blink is where the eye region's change from the labelled frame rises above its baseline
   /// by this many median absolute deviations...
   double mad_factor = 8;
   /// ...and by at least this many grey levels: a still, evenly lit video has a MAD near 0.
   double min_rise = 6;
+  /// The baseline a rise is measured from: the change's running median over this many seconds
+  /// either side (longer than a blink, shorter than the head's slow turns).
+  double baseline_s = 0.5;
 };
 
 /// The frame of the clearest blink (its run's peak change), or none. `eye_change` is per frame:
