@@ -233,6 +233,19 @@ endif()
 if(TARGET talkface::platform_track)
   talkface_test(point_tracker_test track/point_tracker_test.cpp LIBS talkface::platform_track)
 endif()
+# talkface make-face end to end (docs/make-face.md): the round trip on the default face (still,
+# then with head motion at a low bit rate), the bad inputs, --still, exit 6 for a failing face.
+if(TARGET talkface::platform_makeface)
+  talkface_test(key_image_test makeface/key_image_test.cpp
+    LIBS talkface::platform_makeface talkface::platform_face)
+  add_dependencies(key_image_test talkface_default_face)
+endif()
+if(TARGET talkface::platform_makeface AND TARGET talkface::platform_encode)
+  talkface_test(make_face_cli_test makeface/make_face_cli_test.cpp COST 240
+    LIBS talkface::platform_face talkface::platform_video)
+  target_compile_definitions(make_face_cli_test PRIVATE TALKFACE_BIN="${TALKFACE_TEST_BIN}")
+  add_dependencies(make_face_cli_test talkface talkface_default_face)
+endif()
 talkface_test(caption_test platform/caption_test.cpp LIBS talkface::platform_caption)
 # KMS display: mode requests and choice, the flip clock (pure); open's errors with no display.
 talkface_test(kms_mode_test platform/kms_mode_test.cpp platform/flip_clock_test.cpp LIBS talkface::platform_kms)
