@@ -22,12 +22,6 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-std::string seconds_text(double s) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.1f", s);
-  return b;
-}
-
 bool same_phones(const core::TimedUtterance& a, const core::TimedUtterance& b) {
   if (a.segments.size() != b.segments.size()) return false;
   for (std::size_t i = 0; i < a.segments.size(); ++i)
@@ -39,6 +33,12 @@ bool same_phones(const core::TimedUtterance& a, const core::TimedUtterance& b) {
 }
 
 }  // namespace
+
+std::string seconds_text(double s) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f", s);
+  return b;
+}
 
 std::variant<ScriptAlignment, AlignmentFailure> align_script(const std::string& script,
                                                              const std::string& script_name,

@@ -42,6 +42,9 @@ struct AlignmentFailure {
   std::string message;
 };
 
+/// Seconds as people read them in make-face's messages and report: "51.97".
+std::string seconds_text(double s);
+
 /// Aligns `script` to `sound` (mono, 16 kHz). `video` and `script_name` name the inputs in
 /// errors: a script with no words, a recording too short for it, one that does not match it
 /// (its cost named), a sound too short for MFCCs.

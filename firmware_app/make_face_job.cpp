@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -57,13 +58,6 @@ struct Progress {
   }
 };
 
-// Seconds as people read them: "51.97".
-std::string secs(double s) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.2f", s);
-  return b;
-}
-
 int fail(int code, const std::string& message) {
   std::fprintf(stderr, "make-face: %s\n", message.c_str());
   return code;
@@ -88,8 +82,6 @@ double lip_speed(const std::vector<FrameTrack>& f, std::size_t i) {
   }
   return sum / 8 / double(b - a);
 }
-
-int popcount(std::uint32_t v) { return __builtin_popcount(v); }
 
 }  // namespace
 
@@ -134,8 +126,9 @@ int run_make_face(const MakeFaceRequest& rq) {
     crop = c.value();
   }
   if (rq.label_time < 0 || rq.label_time > info.duration_s)
-    return fail(kExitUsage, "--label-time " + secs(rq.label_time) + " is outside the video (0 to " +
-                                secs(info.duration_s) + " s)");
+    return fail(kExitUsage, "--label-time " + seconds_text(rq.label_time) +
+                                " is outside the video (0 to " + seconds_text(info.duration_s) +
+                                " s)");
 
   // 1. Alignment: Flite's readings of the script matched to the recording's sound.
   progress.step("reading the sound and aligning the script");
@@ -194,7 +187,8 @@ int run_make_face(const MakeFaceRequest& rq) {
     }
     auto s = forward->step(g);
     if (!s.ok())
-      return fail(kExitData, rq.video + ": frame at " + secs(t) + " s: " + s.error().message);
+      return fail(kExitData,
+                  rq.video + ": frame at " + seconds_text(t) + " s: " + s.error().message);
     frames.push_back({t, s.value().points, s.value().reestimated,
                       mf::eye_change(g, s.value().points, *labelled, labels.value())});
   }
@@ -215,7 +209,7 @@ int run_make_face(const MakeFaceRequest& rq) {
   int reestimated_frames = 0, reestimated_points = 0;
   for (const FrameTrack& f : frames) {
     reestimated_frames += f.reestimated != 0;
-    reestimated_points += popcount(f.reestimated);
+    reestimated_points += std::popcount(f.reestimated);
   }
   std::printf(
       "tracking: %zu frames from the one at %.3f s; %d frames had points re-estimated "
@@ -280,13 +274,14 @@ int run_make_face(const MakeFaceRequest& rq) {
   face.name = stem;
   face.grid = key_grid();
   face.description = "made by talkface make-face from " + rq.video;
-  std::string report =
-      "talkface make-face\nvideo: " + rq.video + " (" + std::to_string(info.width) + "x" +
-      std::to_string(info.height) + ", " + secs(info.duration_s) + " s)\nscript: " + script_name +
-      "\nalignment cost: " + secs(cost) + " (" + secs(alignment.ratio) +
-      " of the recording backwards)" + "\ncrop: " + std::to_string(box.x) + "," +
-      std::to_string(box.y) + "," + std::to_string(box.width) + "," + std::to_string(box.height) +
-      "\n\nkey\ttime_s\tframe\tword\tstressed\tinstances\tgain\treestimated\n";
+  std::string report = "talkface make-face\nvideo: " + rq.video + " (" +
+                       std::to_string(info.width) + "x" + std::to_string(info.height) + ", " +
+                       seconds_text(info.duration_s) + " s)\nscript: " + script_name +
+                       "\nalignment cost: " + seconds_text(cost) + " (" +
+                       seconds_text(alignment.ratio) + " of the recording backwards)" +
+                       "\ncrop: " + std::to_string(box.x) + "," + std::to_string(box.y) + "," +
+                       std::to_string(box.width) + "," + std::to_string(box.height) +
+                       "\n\nkey\ttime_s\tframe\tword\tstressed\tinstances\tgain\treestimated\n";
   std::printf("keys (%dx%d, crop %d,%d,%d,%d):\n", kKeyWidth, kKeyHeight, box.x, box.y, box.width,
               box.height);
   for (std::size_t w = 0; w < wanted.size(); ++w) {
@@ -310,11 +305,11 @@ int run_make_face(const MakeFaceRequest& rq) {
     char line[256];
     std::snprintf(line, sizeof line, "%s\t%.3f\t%zu\t%s\t%s\t%d\t%.3f\t%d\n",
                   wanted[w].name.c_str(), f.time, wanted[w].frame, word.c_str(),
-                  stressed ? "yes" : "no", count, gain, popcount(f.reestimated));
+                  stressed ? "yes" : "no", count, gain, std::popcount(f.reestimated));
     report += line;
     std::printf("  %-6s %8.3f s  frame %5zu  %-12s%s\n", wanted[w].name.c_str(), f.time,
                 wanted[w].frame, word.c_str(),
-                popcount(f.reestimated) ? "  (points re-estimated)" : "");
+                std::popcount(f.reestimated) ? "  (points re-estimated)" : "");
     face.keys.push_back({wanted[w].name, std::move(k.image), k.points});
   }
   if (!blink) {
