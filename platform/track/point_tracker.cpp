@@ -13,6 +13,7 @@ namespace talkface::platform::track {
 namespace {
 
 constexpr std::size_t kPoints = core::kFeaturePointCount;
+constexpr std::size_t kLipPoints = core::kLipPointCount;
 using CvPoints = std::vector<cv::Point2f>;
 
 std::string size_text(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
@@ -33,6 +34,9 @@ double distance(cv::Point2f a, cv::Point2f b) {
 std::string check_options(const TrackOptions& o) {
   if (o.window < 3 || o.window % 2 == 0)
     return "track: window " + std::to_string(o.window) + " must be odd and at least 3";
+  if (o.lip_window != 0 && (o.lip_window < 3 || o.lip_window % 2 == 0))
+    return "track: lip_window " + std::to_string(o.lip_window) +
+           " must be 0, or odd and at least 3";
   if (o.levels < 0 || o.levels > 8)
     return "track: levels " + std::to_string(o.levels) + " must be 0..8";
   if (!(o.max_fb_error_px > 0) || !(o.max_refine_fb_error_px > 0) || !(o.max_refine_shift_px > 0))
@@ -65,7 +69,7 @@ struct PointTracker::State {
   TrackOptions options;
   std::string setup_error;
   int width = 0, height = 0;
-  cv::Size window;
+  cv::Size window, lip_window;
   cv::TermCriteria criteria;
   std::vector<cv::Mat> labelled_pyramid, prev_pyramid;
   CvPoints labels;  ///< the labelled frame's points, OpenCV coordinates
@@ -79,7 +83,9 @@ struct PointTracker::State {
     const cv::Mat image =
         cv::Mat(f.height, f.width, CV_8UC1, const_cast<std::uint8_t*>(f.pixels.data())).clone();
     std::vector<cv::Mat> out;
-    cv::buildOpticalFlowPyramid(image, out, window, options.levels);
+    // The border must hold the larger window.
+    const int border = std::max(window.width, lip_window.width);
+    cv::buildOpticalFlowPyramid(image, out, cv::Size(border, border), options.levels);
     return out;
   }
 
@@ -92,8 +98,30 @@ struct PointTracker::State {
   /// The same, with each point's mean absolute difference between the two windows (grey levels).
   void lk(const std::vector<cv::Mat>& from, const std::vector<cv::Mat>& to, const CvPoints& start,
           CvPoints& guess, std::vector<std::uint8_t>& status, std::vector<float>& err) const {
-    cv::calcOpticalFlowPyrLK(from, to, start, guess, status, err, window, options.levels, criteria,
-                             cv::OPTFLOW_USE_INITIAL_FLOW);
+    if (lip_window == window) {
+      cv::calcOpticalFlowPyrLK(from, to, start, guess, status, err, window, options.levels,
+                               criteria, cv::OPTFLOW_USE_INITIAL_FLOW);
+      return;
+    }
+    // The lips with their own window, the rest with the face's.
+    status.assign(kPoints, 0);
+    err.assign(kPoints, 0.f);
+    for (const bool lips : {true, false}) {
+      const std::size_t begin = lips ? 0 : kLipPoints, end = lips ? kLipPoints : kPoints;
+      const auto first = std::ptrdiff_t(begin), last = std::ptrdiff_t(end);
+      const CvPoints from_points(start.begin() + first, start.begin() + last);
+      CvPoints to_points(guess.begin() + first, guess.begin() + last);
+      std::vector<std::uint8_t> part_status;
+      std::vector<float> part_err;
+      cv::calcOpticalFlowPyrLK(from, to, from_points, to_points, part_status, part_err,
+                               lips ? lip_window : window, options.levels, criteria,
+                               cv::OPTFLOW_USE_INITIAL_FLOW);
+      for (std::size_t i = begin; i < end; ++i) {
+        guess[i] = to_points[i - begin];
+        status[i] = part_status[i - begin];
+        err[i] = part_err[i - begin];
+      }
+    }
   }
 
   /// Where `p` goes if it moves as the points `use` moved from `before` to `after`: their
@@ -163,6 +191,8 @@ PointTracker::PointTracker(const GrayFrame& labelled, const core::FeaturePoints&
   s.width = labelled.width;
   s.height = labelled.height;
   s.window = cv::Size(options.window, options.window);
+  s.lip_window =
+      options.lip_window == 0 ? s.window : cv::Size(options.lip_window, options.lip_window);
   s.criteria = cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS,
                                 options.max_iterations, options.epsilon);
   s.labelled_pyramid = s.pyramid(labelled);

@@ -39,7 +39,11 @@ GrayFrame to_gray(const core::ImageRgba8& image);
 /// The tracker's settings. The defaults are the measured choices of docs/make-face.md.
 struct TrackOptions {
   int window = 21;  ///< LK window, pixels square (odd)
-  int levels = 3;   ///< pyramid levels above the full image (OpenCV's maxLevel)
+  /// The lips' LK window (odd; 0: `window`). Smaller than the face's: a window about an inner
+  /// lip's point at rest holds both lips, and a large one follows whichever lip has more of it
+  /// as the mouth opens (docs/make-face.md, Measured on the default face).
+  int lip_window = 15;
+  int levels = 3;  ///< pyramid levels above the full image (OpenCV's maxLevel)
   /// A point whose track back to the previous frame lands further than this from where it
   /// started has failed the forward-backward check.
   double max_fb_error_px = 1.0;

@@ -202,6 +202,13 @@ TEST(PointTracker, EmptyLabelledFrameAndBadOptionsAreErrors) {
   ASSERT_FALSE(refused.ok());
   EXPECT_NE(refused.error().message.find("window 20"), std::string::npos)
       << refused.error().message;
+  platform::track::TrackOptions even_lips;
+  even_lips.lip_window = 12;
+  PointTracker bad_lips(render(tex, {}), labels(), even_lips);
+  auto lips_refused = bad_lips.step(render(tex, {}));
+  ASSERT_FALSE(lips_refused.ok());
+  EXPECT_NE(lips_refused.error().message.find("lip_window 12"), std::string::npos)
+      << lips_refused.error().message;
 }
 
 TEST(PointTracker, ForwardsThenBackwardsReturnsToTheStart) {
