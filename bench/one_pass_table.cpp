@@ -6,7 +6,12 @@
 // over the frame's pairs) and the worst PSNR of each group printed, with the count of ordered
 // pairs within each bound.
 //
-//   one_pass_table [--step N]   (every N-th pair only, for a quick look)
+//   one_pass_table [--step N] [--spread-only] [--own-layouts]
+//     --step N: every N-th pair only, for a quick look; --spread-only: the spread figures, no
+//     frames; --own-layouts: each key's own layout (GridSettings::warp_layouts = false), to
+//     compare with the layouts that follow the warp.
+//   one_pass_table [--own-layouts] --frame A B C OUT.png
+//     the CPU reference frame of keys A -> B at c = C, as a PNG, to look at (double lip, chin).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -17,6 +22,7 @@
 #include <vector>
 
 #include "face/face_loader.hpp"
+#include "face/image_io.hpp"
 #include "gl/headless_context.hpp"
 #include "gl/offscreen_target.hpp"
 #include "render/frame_source.hpp"
@@ -60,21 +66,66 @@ int fail(const std::string& what) {
 
 int main(int argc, char** argv) {
   int step = 1;
-  for (int i = 1; i + 1 < argc; ++i)
-    if (std::strcmp(argv[i], "--step") == 0) step = std::max(1, std::atoi(argv[++i]));
+  bool spread_only = false, own_layouts = false;
+  const char *frame_a = nullptr, *frame_b = nullptr, *frame_png = nullptr;
+  float frame_c = 0;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--step") == 0 && i + 1 < argc)
+      step = std::max(1, std::atoi(argv[++i]));
+    else if (std::strcmp(argv[i], "--frame") == 0 && i + 4 < argc) {
+      frame_a = argv[++i];
+      frame_b = argv[++i];
+      frame_c = std::strtof(argv[++i], nullptr);
+      frame_png = argv[++i];
+    } else if (std::strcmp(argv[i], "--spread-only") == 0)
+      spread_only = true;
+    else if (std::strcmp(argv[i], "--own-layouts") == 0)
+      own_layouts = true;
+    else
+      return fail(std::string("unknown argument '") + argv[i] + "'");
+  }
 
   talkface::platform::face::FaceLoadOptions lo;
   lo.check_fold_overs = false;
-  auto face = talkface::platform::face::load_face(std::string(TALKFACE_BUILD_ASSETS_DIR) + "/faces/default", lo);
+  auto face = talkface::platform::face::load_face(
+      std::string(TALKFACE_BUILD_ASSETS_DIR) + "/faces/default", lo);
   if (!face) return fail(face.error().message);
+  if (own_layouts) face.value().grid.warp_layouts = false;
   auto prepared = render::prepare_face(std::move(face.value()));
   if (!prepared) return fail(prepared.error().message);
   const render::RenderFace& rf = prepared.value();
   const int w = rf.face.width(), h = rf.face.height(), k = int(rf.face.keys.size());
   const core::PassSpread spread = core::PassSpread::measure(rf.bank);
+  if (frame_png) {
+    const int a = rf.face.find_key(frame_a), b = rf.face.find_key(frame_b);
+    if (a < 0 || b < 0 || a == b || !(frame_c >= 0 && frame_c <= 1))
+      return fail("--frame: two different keys of the face and c in [0, 1]");
+    core::FrameDescription d;
+    core::FrameSampler sampler(rf.bank);
+    if (!sampler.describe(core::FrameState{std::uint16_t(a), std::uint16_t(b),
+                                           std::uint16_t(std::lround(frame_c * 32768.0f))},
+                          d))
+      return fail("--frame: the sampler took no frame");
+    auto cpu = render::make_cpu_source(rf, render::SourceOptions{});
+    if (!cpu) return fail(cpu.error().message);
+    core::ImageRgba8 img;
+    if (!cpu.value()->render(d, img).ok()) return fail("CPU frame");
+    if (auto st = talkface::platform::face::write_png(frame_png, img); !st)
+      return fail(st.error().message);
+    return 0;
+  }
 
-  std::printf("default face %dx%d, %d keys, %d ordered pairs; spread largest %.2f px\n", w, h, k,
-              k * (k - 1), spread.max_px());
+  std::printf(
+      "default face %dx%d, %d keys, %d ordered pairs; %s; spread largest %.2f px; %d folds\n", w, h,
+      k, k * (k - 1),
+      rf.mesh.layout_reference_key >= 0
+          ? ("layouts follow the warp from " +
+             rf.face.keys[std::size_t(rf.mesh.layout_reference_key)].name)
+                .c_str()
+          : ("each key's own layout" +
+             (rf.mesh.layout_note.empty() ? "" : " (" + rf.mesh.layout_note + ")"))
+                .c_str(),
+      spread.max_px(), rf.bank.folds());
   std::printf("ordered pairs within:");
   for (const double b : {0.5, 1.0, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 6.0, 8.0, 12.0})
     std::printf("  %.2f px: %d", b, spread.pairs_within(float(b)));
@@ -83,22 +134,33 @@ int main(int argc, char** argv) {
   // points) against the rest of the mesh (grid nodes that lie at the same place in every key's
   // layout while the warp moves them with the head).
   double feature_worst = 0, all_worst = 0;
-  int worst_node = -1;
+  int worst_node = -1, worst_a = 0, worst_b = 0;
   for (int a = 0; a < k; ++a)
     for (int b = a + 1; b < k; ++b) {
-      const auto ra = rf.bank.rest(a), rb = rf.bank.rest(b), ab = rf.bank.pair(a, b), ba = rf.bank.pair(b, a);
+      const auto ra = rf.bank.rest(a), rb = rf.bank.rest(b), ab = rf.bank.pair(a, b),
+                 ba = rf.bank.pair(b, a);
       for (int n = 0; n < rf.bank.node_count(); ++n) {
         const std::size_t i = std::size_t(2 * n);
         const double gx = ra[i] - rb[i], gy = ra[i + 1] - rb[i + 1];
-        const double d = std::max(std::hypot(gx - ba[i], gy - ba[i + 1]), std::hypot(gx + ab[i], gy + ab[i + 1])) / 16.0;
-        const bool feature = std::find(rf.mesh.feature_nodes.begin(), rf.mesh.feature_nodes.end(), n) != rf.mesh.feature_nodes.end();
+        const double d = std::max(std::hypot(gx - ba[i], gy - ba[i + 1]),
+                                  std::hypot(gx + ab[i], gy + ab[i + 1])) /
+                         16.0;
+        const bool feature = std::find(rf.mesh.feature_nodes.begin(), rf.mesh.feature_nodes.end(),
+                                       n) != rf.mesh.feature_nodes.end();
         if (feature) feature_worst = std::max(feature_worst, d);
-        if (d > all_worst) all_worst = d, worst_node = n;
+        if (d > all_worst) all_worst = d, worst_node = n, worst_a = a, worst_b = b;
       }
     }
-  std::printf("largest spread at the feature nodes %.2f px; over all nodes %.2f px (node %d, %s)\n\n",
-              feature_worst, all_worst, worst_node,
-              worst_node >= rf.mesh.mouth_node_begin && worst_node < rf.mesh.mouth_node_end ? "mouth grid" : "face grid or frame");
+  std::printf(
+      "largest spread at the feature nodes %.2f px; over all nodes %.2f px (node %d, %s, "
+      "%s-%s)\n\n",
+      feature_worst, all_worst, worst_node,
+      worst_node >= rf.mesh.mouth_node_begin && worst_node < rf.mesh.mouth_node_end
+          ? "mouth grid"
+          : "face grid or frame",
+      rf.face.keys[std::size_t(worst_a)].name.c_str(),
+      rf.face.keys[std::size_t(worst_b)].name.c_str());
+  if (spread_only) return 0;
 
   auto ctx = gl::HeadlessContext::create();
   if (!ctx) return fail(ctx.error().message);
@@ -124,7 +186,9 @@ int main(int argc, char** argv) {
       if (pair_index % step != 0) continue;
       for (const float c : {0.25f, 0.5f, 0.75f}) {
         core::FrameDescription d;
-        if (sampler.describe(core::FrameState{std::uint16_t(a), std::uint16_t(b), std::uint16_t(std::lround(c * 32768.0f))}, d))
+        if (sampler.describe(core::FrameState{std::uint16_t(a), std::uint16_t(b),
+                                              std::uint16_t(std::lround(c * 32768.0f))},
+                             d))
           frames.push_back(d);
       }
     }
@@ -142,8 +206,9 @@ int main(int argc, char** argv) {
       core::BlendState bs;
       bs.count = vb.count;
       for (int j = 0; j < vb.count; ++j)
-        bs.keys[std::size_t(j)] = {std::uint16_t(render::key_of(rf.face, vb.keys[std::size_t(j)].viseme)),
-                                   std::uint16_t(std::lround(vb.keys[std::size_t(j)].weight * 32768.0f))};
+        bs.keys[std::size_t(j)] = {
+            std::uint16_t(render::key_of(rf.face, vb.keys[std::size_t(j)].viseme)),
+            std::uint16_t(std::lround(vb.keys[std::size_t(j)].weight * 32768.0f))};
       core::FrameDescription d;
       if (sampler.describe(bs, d) && d.pass_count >= 3) frames.push_back(d);
     }
@@ -156,7 +221,8 @@ int main(int argc, char** argv) {
     float worst = 0;
     for (int i = 0; i < d.pass_count; ++i)
       for (int j = i + 1; j < d.pass_count; ++j)
-        worst = std::max(worst, spread.px(d.passes[std::size_t(i)].key, d.passes[std::size_t(j)].key));
+        worst =
+            std::max(worst, spread.px(d.passes[std::size_t(i)].key, d.passes[std::size_t(j)].key));
     one.value().draw(d, w, h);
     target.value().read_rgba(g1);
     exact.value().draw(d, w, h);
@@ -170,19 +236,24 @@ int main(int argc, char** argv) {
     gr.one_vs_cpu = std::min(gr.one_vs_cpu, psnr(g1, c));
     gr.exact_vs_cpu = std::min(gr.exact_vs_cpu, psnr(g2, c));
   }
-  if (one.value().one_pass_frames() != frames.size()) return fail("a frame was not drawn in one pass");
+  if (one.value().one_pass_frames() != frames.size())
+    return fail("a frame was not drawn in one pass");
 
-  std::printf("| frames | spread (px) | frames drawn | worst PSNR one pass vs per-key passes | worst one pass vs CPU reference | worst per-key passes vs CPU reference |\n");
+  std::printf(
+      "| frames | spread (px) | frames drawn | worst PSNR one pass vs per-key passes | worst one "
+      "pass vs CPU reference | worst per-key passes vs CPU reference |\n");
   std::printf("|---|---|---:|---:|---:|---:|\n");
   for (int kind = 0; kind < 2; ++kind)
     for (int gi = 0; gi < kGroups; ++gi) {
       const Group& gr = groups[kind][gi];
       if (gr.frames == 0) continue;
-      const std::string range = gi + 1 == kGroups ? ">= " + std::to_string(kEdges[gi]).substr(0, 4)
-                                                  : std::to_string(kEdges[gi]).substr(0, 4) + " - " +
-                                                        std::to_string(kEdges[gi + 1]).substr(0, 4);
-      std::printf("| %s | %s | %d | %.1f dB | %.1f dB | %.1f dB |\n", kind == 0 ? "2 keys" : "3-4 keys",
-                  range.c_str(), gr.frames, gr.one_vs_exact, gr.one_vs_cpu, gr.exact_vs_cpu);
+      const std::string range = gi + 1 == kGroups
+                                    ? ">= " + std::to_string(kEdges[gi]).substr(0, 4)
+                                    : std::to_string(kEdges[gi]).substr(0, 4) + " - " +
+                                          std::to_string(kEdges[gi + 1]).substr(0, 4);
+      std::printf("| %s | %s | %d | %.1f dB | %.1f dB | %.1f dB |\n",
+                  kind == 0 ? "2 keys" : "3-4 keys", range.c_str(), gr.frames, gr.one_vs_exact,
+                  gr.one_vs_cpu, gr.exact_vs_cpu);
     }
   return 0;
 }

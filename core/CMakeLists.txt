@@ -36,6 +36,7 @@ add_library(talkface_core STATIC
   warp/src/mouth_layout.cpp
   warp/src/pass_spread.cpp
   warp/src/rbf_warp.cpp
+  warp/src/warp_layouts.cpp
   warp/src/warp_settings.cpp
   warp/src/warp_metrics.cpp
 )

@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <span>
 
 #include "talkface/core/warp/cpu_renderer.hpp"
 #include "talkface/core/warp/fold_check.hpp"
 #include "talkface/core/warp/frame_sampler.hpp"
+#include "talkface/core/warp/pass_spread.hpp"
 #include "warp_fixture.hpp"
 
 namespace talkface::core {
@@ -68,9 +70,9 @@ TEST(FaceMeshTest, TilesTheImageForEveryGrid) {
 
 // With the paper's cell counts the layout is feature-aware: all 17 feature points are nodes of
 // every key's mesh (within the 1/32 px of the Q12.4 snap): the lip, jaw and chin points in the
-// mouth grid, the forehead, temples, cheeks and nose tip inserted into the face grid. Every
-// other node outside the mouth grid's interior (the face grid, the frame, the mouth grid's
-// ring) is the same in every key.
+// mouth grid, the forehead, temples, cheeks and nose tip inserted into the face grid. In each
+// key's own layout (GridSettings::warp_layouts off) every other node outside the mouth grid's
+// interior (the face grid, the frame, the mouth grid's ring) is the same in every key.
 TEST(FaceMeshTest, FeaturePointsAreNodesOfEveryKeysMesh) {
   const FaceModel& face = basic_face();
   const FaceMesh& m = test::basic_mesh();
@@ -86,14 +88,18 @@ TEST(FaceMeshTest, FeaturePointsAreNodesOfEveryKeysMesh) {
       EXPECT_LE(std::abs(p.x - q.x), 1.0f / 32) << face.keys[std::size_t(k)].name << " " << feature_point_label(f);
       EXPECT_LE(std::abs(p.y - q.y), 1.0f / 32) << face.keys[std::size_t(k)].name << " " << feature_point_label(f);
     }
+  GridSettings own_grid = face.grid;
+  own_grid.warp_layouts = false;
+  const FaceMesh own = build_face_mesh(face, own_grid).value();
+  EXPECT_EQ(own.layout_reference_key, -1);
   const int mc = face.grid.mouth_cols, mr = face.grid.mouth_rows;
-  for (int n = 0; n < m.node_count(); ++n) {
+  for (int n = 0; n < own.node_count(); ++n) {
     const int i = (n - m.mouth_node_begin) % (mc + 1), j = (n - m.mouth_node_begin) / (mc + 1);
     const bool mouth_inside = n >= m.mouth_node_begin && n < m.mouth_node_end && i > 0 && i < mc && j > 0 && j < mr;
     if (mouth_inside || is_feature[std::size_t(n)]) continue;
     for (int k = 0; k < static_cast<int>(face.keys.size()); ++k) {
-      EXPECT_EQ(m.rest(k)[std::size_t(n)].x, m.nodes[std::size_t(n)].x);
-      EXPECT_EQ(m.rest(k)[std::size_t(n)].y, m.nodes[std::size_t(n)].y);
+      EXPECT_EQ(own.rest(k)[std::size_t(n)].x, own.nodes[std::size_t(n)].x);
+      EXPECT_EQ(own.rest(k)[std::size_t(n)].y, own.nodes[std::size_t(n)].y);
     }
   }
   // The inserted nodes come after the two grids' nodes, one per point outside the mouth grid.
@@ -114,6 +120,66 @@ TEST(FaceMeshTest, FeaturePointsAreNodesOfEveryKeysMesh) {
   for (const int n : coarse.value().feature_nodes) carried += n >= 0;
   EXPECT_EQ(carried, 11);
   EXPECT_EQ(coarse.value().head_node_begin, coarse.value().mouth_node_end);
+}
+
+// By default the layouts follow the warp (face_mesh.hpp): the reference key CM keeps its own,
+// every other key's node is CM's moved by the transition CM -> k as the bank computes it
+// (pair_displacements, snapped to 1/16 px), except its own lip block and its feature points,
+// which sit on its own points; border nodes stay on the border; the topology is the same.
+// Then the two passes of a pair put the nodes nearer one place than with the keys' own layouts
+// (core::PassSpread; measured on this face's 12 ordered pairs: largest 33.19 -> 23.38 px, none
+// within 3.5 px either way: its keys move far more than the default face's).
+TEST(FaceMeshTest, KeyLayoutsFollowTheWarpFromTheReferenceKey) {
+  const FaceModel& face = basic_face();
+  const FaceMesh& m = test::basic_mesh();
+  GridSettings own_grid = face.grid;
+  own_grid.warp_layouts = false;
+  const FaceMesh own = build_face_mesh(face, own_grid).value();
+  const int ref = face.find_key("CM");
+  ASSERT_GE(ref, 0);
+  EXPECT_EQ(m.layout_reference_key, ref);
+  EXPECT_EQ(m.layout_note, "");
+  ASSERT_EQ(m.triangles, own.triangles);
+  std::vector<char> is_feature(std::size_t(m.node_count()), 0);
+  for (const int n : m.feature_nodes)
+    if (n >= 0) is_feature[std::size_t(n)] = 1;
+  auto snapped = [](float v) { return std::round(v * 16.0f) / 16.0f; };
+  for (int k = 0; k < static_cast<int>(face.keys.size()); ++k) {
+    const auto rest = m.rest(k), own_rest = own.rest(k), ref_rest = own.rest(ref);
+    if (k == ref) {
+      for (int n = 0; n < m.node_count(); ++n) EXPECT_EQ(rest[n].x, own_rest[n].x);
+      continue;
+    }
+    const std::vector<Vec2> d = pair_displacements(face, own, ref, k, WarpSettings{}).value();
+    int warped = 0, kept = 0;
+    for (int n = 0; n < m.node_count(); ++n) {
+      if (m.locks[std::size_t(n)] & kLockX) {
+        EXPECT_EQ(rest[n].x, m.nodes[std::size_t(n)].x);
+      }
+      if (m.locks[std::size_t(n)] & kLockY) {
+        EXPECT_EQ(rest[n].y, m.nodes[std::size_t(n)].y);
+      }
+      if (is_feature[std::size_t(n)]) continue;  // on the key's point: the test above
+      const bool follows = rest[n].x == snapped(ref_rest[n].x + d[std::size_t(n)].x) &&
+                           rest[n].y == snapped(ref_rest[n].y + d[std::size_t(n)].y);
+      const bool keeps = rest[n].x == own_rest[n].x && rest[n].y == own_rest[n].y;
+      EXPECT_TRUE(follows || keeps) << face.keys[std::size_t(k)].name << " node " << n;
+      warped += follows && !keeps;
+      kept += keeps && !follows;
+    }
+    EXPECT_GT(warped, m.node_count() / 2) << face.keys[std::size_t(k)].name;
+    EXPECT_LT(kept, m.mouth_node_end - m.mouth_node_begin) << face.keys[std::size_t(k)].name;
+  }
+  const DisplacementBank own_bank = DisplacementBank::build(face, own, WarpSettings{}).value();
+  const PassSpread before = PassSpread::measure(own_bank);
+  const PassSpread after = PassSpread::measure(test::basic_bank());
+  std::printf("ordered pairs within 3.5 px: own layouts %d, layouts that follow the warp %d (of %d); "
+              "largest spread %.2f -> %.2f px\n",
+              before.pairs_within(3.5f), after.pairs_within(3.5f),
+              int(face.keys.size() * (face.keys.size() - 1)), double(before.max_px()), double(after.max_px()));
+  EXPECT_LT(after.max_px(), before.max_px());
+  EXPECT_GE(after.pairs_within(3.5f), before.pairs_within(3.5f));
+  EXPECT_EQ(test::basic_bank().folds(), 0);
 }
 
 TEST(FaceMeshTest, RefusesBadGrids) {

@@ -8,6 +8,7 @@
 #include "face_point_nodes.hpp"
 #include "head_ring_nodes.hpp"
 #include "mouth_layout.hpp"
+#include "warp_layouts.hpp"
 
 namespace talkface::core {
 namespace {
@@ -341,6 +342,16 @@ void adopt_key_layouts(const FaceModel& face, const GridSettings& g, const Mouth
   if (g.face_point_nodes) detail::insert_feature_point_nodes(face, mesh);
 }
 
+// The mouth grid's lip block (corner columns x outer-lip rows, mouth_layout.hpp): the nodes that
+// keep each key's own layout when the others follow the warp (warp_layouts.hpp says why).
+std::vector<bool> lip_block(const FaceMesh& mesh, const MouthCells& m,
+                            const detail::MouthLayoutPlan& plan) {
+  std::vector<bool> own(mesh.nodes.size(), false);
+  for (int j = plan.row[1]; j <= plan.row[5]; ++j)
+    for (int i = plan.col[2]; i <= plan.col[6]; ++i) own[m.id(i, j)] = true;
+  return own;
+}
+
 }  // namespace
 
 Result<FaceMesh> build_face_mesh(const FaceModel& face, const GridSettings& g) {
@@ -362,13 +373,19 @@ Result<FaceMesh> build_face_mesh(const FaceModel& face, const GridSettings& g) {
   auto keys = key_layouts(face, mesh, m, plan ? &*plan : nullptr);
   add_mouth_cells(b, m, keys);
   zip_frame(b, frame, m);
-  if (valid_at_rest(mesh, keys)) adopt_key_layouts(face, g, m, *plan, std::move(keys), mesh);
+  if (valid_at_rest(mesh, keys))
+    adopt_key_layouts(face, g, m, *plan, std::move(keys), mesh);
+  else if (plan)
+    mesh.layout_note =
+        "a key's own mouth layout is inverted at rest: every key uses the regular grid";
   mesh.head_node_begin = mesh.node_count();
   if (const auto head = head_region(face)) {
     if (g.head_ring_nodes) detail::insert_head_ring_nodes(*head, g, mesh);
     set_head_weights(*head, mesh);
   }
   build_adjacency(mesh);
+  // Last: the warp moves every node there is, so all of them must be in place.
+  if (g.warp_layouts && plan) detail::follow_warp_layouts(face, mesh, lip_block(mesh, m, *plan));
   return mesh;
 }
 

@@ -27,7 +27,11 @@
 /// the face grid or its frame (GridSettings::face_point_nodes; core/warp/src/face_point_nodes.hpp),
 /// placed at each key's point, so all 17 are nodes and a head shift is carried exactly too.
 /// Apart from those inserted nodes, the face grid, the frame and the mouth grid's ring are the
-/// same in every key.
+/// same in every key's own layout. Then (GridSettings::warp_layouts, on by default) the layouts
+/// are made to follow the warp: one reference key keeps its own, every other key's is the
+/// reference's moved by the transition's warp (but for its own lip block and feature points),
+/// so that the two passes of a frame put the nodes between the feature points nearer one place
+/// too (core/warp/src/warp_layouts.hpp).
 ///
 /// Nodes on the image border may only slide along it: their displacement across the border is
 /// forced to 0 (so the warped mesh always covers the whole image and the corners never move).
@@ -38,6 +42,7 @@
 #include <array>
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "talkface/core/result.hpp"
@@ -78,6 +83,13 @@ struct FaceMesh {
   /// The node that carries each feature point in every key's layout, or -1. The points outside
   /// the mouth grid have nodes after the mouth grid's (from mouth_node_end on).
   std::array<int, kFeaturePointCount> feature_nodes = filled(-1);
+  /// The key whose layout every other key's follows (GridSettings::warp_layouts,
+  /// core/warp/src/warp_layouts.hpp: rest_k = rest_R + D_Rk), or -1 when each key has its own.
+  int layout_reference_key = -1;
+  /// Why the layouts are not what the settings ask for (a key's own layout inverted at rest, so
+  /// every key uses the regular grid; or the warped layouts inverted, so each key keeps its
+  /// own), for diagnostics; empty when they are.
+  std::string layout_note;
   /// Node adjacency (CSR: the neighbours of n are neighbours[neighbour_begin[n] ..
   /// neighbour_begin[n + 1]]), for smoothing passes such as fold repair.
   std::vector<int> neighbour_begin;

@@ -86,6 +86,11 @@ struct GridSettings {
   /// from 1 to 0 smoothly in the coarse face grid; false leaves the grid as it is (the
   /// weights are then carried by whatever nodes there are, and the head is not rigid).
   bool head_ring_nodes = true;
+  /// Every key's layout but its lip block follows the warp from one reference key (rest_k =
+  /// rest_R + D_Rk, face_mesh.hpp), so that the passes of a frame put the nodes nearer one
+  /// place and more frames can be drawn in one pass; false keeps each key's own feature-aware
+  /// layout (for comparisons).
+  bool warp_layouts = true;
 };
 
 /// A face: K key images of one size with their feature points.
