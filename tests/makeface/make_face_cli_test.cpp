@@ -315,16 +315,17 @@ TEST(MakeFaceRoundTrip, RecoversEveryKeyOfTheDefaultFace) {
   EXPECT_EQ(read_report(m.out).size(), 26u) << "26 keys; render draws no blinks, so no blink key";
   EXPECT_NE(m.log.find("blink: none found"), std::string::npos);
   // Issue 18's bounds are 1.5 px median and 4 px worst. The head's outline and the nose meet the
-  // median (measured 0.47 px) but not the worst: the jaw, an outline against the plain backdrop
-  // where motion along it does not show (13.3 px). The worst held here is a guard against the
+  // median (measured 0.43 px) but not the worst: the jaw, an outline against the plain backdrop
+  // where motion along it does not show (14.0 px). The worst held here is a guard against the
   // tracker getting worse, not the issue's bound (docs/make-face.md, Round trip).
   EXPECT_LE(e.rest.median(), 1.5);
   EXPECT_LE(e.rest.worst(), 20.0);
-  // The lips meet neither (measured 3.8 px median, 59 px worst): a rendered in-between shows
-  // each lip outline twice and the tracker follows one (docs/make-face.md). They are found again
-  // at rest, which is held to the issue's bound; the median is guarded.
+  // The lips meet neither (measured 1.63 px median, 29.2 px worst): the inner lips, which touch
+  // at rest, are lost as the mouth opens (docs/make-face.md, Tracking). They are found again at
+  // rest, which is held to the issue's bound; the median and the worst are guarded.
   EXPECT_LE(e.cm_lips.worst(), 1.0);
-  EXPECT_LE(e.lips.median(), 6.0);
+  EXPECT_LE(e.lips.median(), 2.5);
+  EXPECT_LE(e.lips.worst(), 50.0);
   // check-face's verdict: ok, or (6) the lips' order where the tracker lost them; the face is
   // written either way.
   EXPECT_TRUE(m.exit_code == 0 || m.exit_code == 6) << m.log;
@@ -337,9 +338,11 @@ TEST(MakeFaceRoundTrip, FollowsTheHeadAtALowBitRate) {
                                               (double(read_truth(v.truth).size()) / 30.0));
   PointErrors e;
   round_trip(v, "moving-face", 0.0, e);
-  // Issue 18 asks for 3 px worst here; not met (docs/make-face.md, Round trip). Guarded: the
-  // outline's and the nose's median.
+  // Issue 18 asks for 3 px worst here; not met (measured: outline and nose 0.92 px median, 13.4
+  // px worst; lips 2.50 px median, 42.8 px worst; docs/make-face.md, Round trip). Guarded: the
+  // outline's and the nose's median, the lips' median.
   EXPECT_LE(e.rest.median(), 2.5);
+  EXPECT_LE(e.lips.median(), 4.0);
 }
 
 // --- Bad input: each a clear error, nothing where the face was to go -----------------------
