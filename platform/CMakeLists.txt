@@ -174,6 +174,7 @@ add_library(talkface_platform_face STATIC
   face/image_io.cpp
   face/json_strict.cpp
   face/labelme.cpp
+  face/point_check.cpp
 )
 add_library(talkface::platform_face ALIAS talkface_platform_face)
 target_include_directories(talkface_platform_face PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

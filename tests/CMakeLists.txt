@@ -239,6 +239,8 @@ if(TARGET talkface::platform_makeface)
   talkface_test(key_image_test makeface/key_image_test.cpp
     LIBS talkface::platform_makeface talkface::platform_face)
   add_dependencies(key_image_test talkface_default_face)
+  talkface_test(label_points_test makeface/label_points_test.cpp
+    LIBS talkface::platform_makeface talkface::platform_face)
 endif()
 if(TARGET talkface::platform_makeface AND TARGET talkface::platform_encode)
   talkface_test(make_face_cli_test makeface/make_face_cli_test.cpp COST 240

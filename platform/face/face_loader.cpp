@@ -10,6 +10,7 @@
 #include "face/image_io.hpp"
 #include "face/json_strict.hpp"
 #include "face/labelme.hpp"
+#include "face/point_check.hpp"
 #include "io/file_io.hpp"
 #include "talkface/core/viseme.hpp"
 #include "talkface/core/warp/fold_check.hpp"
@@ -19,14 +20,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-std::string size_text(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
-
-std::string point_text(core::Vec2 p) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "(%.1f, %.1f)", double(p.x), double(p.y));
-  return buf;
-}
 
 /// One key while loading: what was read, and whether it is whole.
 struct KeyDraft {
@@ -313,80 +306,10 @@ class Loader {
   void check_points(const KeyDraft& d, core::FaceKey& key) {
     key.name = d.name;
     if (d.points_file.empty()) return;  // no point source: already reported
-    std::array<const LabelledPoint*, core::kFeaturePointCount> seen{};
-    bool inside = true;
-    for (const auto& p : d.points) {
-      auto fp = core::parse_feature_point(p.label);
-      if (!fp) {
-        error(FaceIssue::LabelUnknown, d.points_file, d.name, p.field,
-              "unknown label \"" + p.label +
-                  "\" (labels: mouth_left, mouth_right, ..., nose_tip; see docs/face-format.md)");
-        continue;
-      }
-      auto& slot = seen[std::size_t(*fp)];
-      if (slot != nullptr) {
-        error(FaceIssue::LabelDuplicate, d.points_file, d.name, p.field,
-              "label \"" + p.label + "\" given twice (also at " + slot->field + ")");
-        continue;
-      }
-      slot = &p;
-      key.points[std::size_t(*fp)] = p.position;
-      if (d.image_ok &&
-          (p.position.x < 0 || p.position.y < 0 || p.position.x > float(d.image.width) ||
-           p.position.y > float(d.image.height))) {
-        inside = false;
-        error(FaceIssue::PointOutside, d.points_file, d.name, p.field,
-              point_text(p.position) + " is outside the " +
-                  size_text(d.image.width, d.image.height) + " image");
-      }
-    }
-    bool complete = true;
-    for (int i = 0; i < core::kFeaturePointCount; ++i)
-      if (seen[std::size_t(i)] == nullptr) {
-        complete = false;
-        const std::string label(core::feature_point_label(core::FeaturePoint(i)));
-        error(FaceIssue::LabelMissing, d.points_file, d.name, label,
-              "feature point \"" + label + "\" is missing");
-      }
-    if (complete && inside) check_order(d, key.points, seen);
-  }
-
-  /// The order of the points on a face that is upright to within a few degrees: left of right
-  /// (the viewer's left), lips stacked top to bottom, nose between forehead and lips. Swapped
-  /// labels are the commonest labelling mistake; the warp's fold repair would otherwise hide
-  /// them and draw a face turned inside out.
-  void check_order(const KeyDraft& d, const core::FeaturePoints& p,
-                   const std::array<const LabelledPoint*, core::kFeaturePointCount>& seen) {
-    using FP = core::FeaturePoint;
-    struct Rule {
-      FP first, second;
-      bool along_x;  ///< first.x < second.x, else first.y <= second.y
-      const char* what;
-    };
-    static constexpr Rule kRules[] = {
-        {FP::MouthLeft, FP::MouthRight, true, "left of"},
-        {FP::LowerLipLeft, FP::LowerLipRight, true, "left of"},
-        {FP::MouthLeft, FP::LowerLipLeft, true, "left of"},
-        {FP::LowerLipRight, FP::MouthRight, true, "left of"},
-        {FP::TempleLeft, FP::TempleRight, true, "left of"},
-        {FP::CheekLeft, FP::CheekRight, true, "left of"},
-        {FP::JawLeft, FP::JawRight, true, "left of"},
-        {FP::UpperLipTop, FP::UpperLipBottom, false, "above"},
-        {FP::UpperLipBottom, FP::LowerLipTop, false, "above"},
-        {FP::LowerLipTop, FP::LowerLipBottom, false, "above"},
-        {FP::Forehead, FP::NoseTip, false, "above"},
-        {FP::NoseTip, FP::UpperLipTop, false, "above"},
-        {FP::LowerLipBottom, FP::Chin, false, "above"},
-    };
-    for (const Rule& r : kRules) {
-      const auto a = p[std::size_t(r.first)], b = p[std::size_t(r.second)];
-      if (r.along_x ? a.x < b.x : a.y <= b.y) continue;
-      const std::string la(core::feature_point_label(r.first)),
-          lb(core::feature_point_label(r.second));
-      error(FaceIssue::PointOrder, d.points_file, d.name, seen[std::size_t(r.first)]->field,
-            la + " " + point_text(a) + " must be " + r.what + " " + lb + " " + point_text(b) +
-                " (left and right are the viewer's; swapped labels?)");
-    }
+    const CheckedPoints c =
+        face::check_points(d.points, d.points_file, d.name, d.image_ok ? d.image.width : 0,
+                           d.image_ok ? d.image.height : 0, report_.errors);
+    key.points = c.points;
   }
 
   fs::path dir_;

@@ -397,16 +397,16 @@ TEST(MakeFaceBadInput, EachIsAClearErrorAndLeavesNothing) {
       {"label-extra",
        video + " --label " +
            quote(write_edited_label("extra", "", {}, {{"ear", {100, 100}}}).string()),
-       3, "\"ear\" is not one of the 17 labels"},
+       3, "unknown label \"ear\""},
       {"label-twice",
        video + " --label " +
            quote(write_edited_label("twice", "", {}, {{"chin", {456, 430}}}).string()),
-       3, "\"chin\" is given twice"},
+       3, "label \"chin\" given twice"},
       {"label-outside",
        video + " --label " +
            quote(
                write_edited_label("outside", "nose_tip", {}, {{"nose_tip", {456, 600}}}).string()),
-       3, "lies outside the 912x512 frame"},
+       3, "is outside the 912x512 image"},
       {"label-other-size",
        video + " --label " +
            quote(write_text("small", talkface::platform::face::write_labelme(cm_points(),
