@@ -22,6 +22,8 @@
 #include "speech_pipeline.hpp"
 #include "video/y4m_writer.hpp"
 
+#include "cli_support.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -30,23 +32,12 @@ using talkface::app::SpeechPipeline;
 constexpr int kFps = 15;
 constexpr double kEnter = 2.0;  // the script's Enter, seconds
 
-fs::path scratch() {
-  const fs::path p =
-      fs::temp_directory_path() / ("talkface_run_audio_test_" + std::to_string(::getpid()));
-  fs::create_directories(p);
-  return p;
-}
+fs::path scratch() { return talkface::test::scratch_dir("run_audio_test"); }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using talkface::test::slurp;
 
 int run(const std::string& args, const fs::path& err) {
-  const std::string cmd =
-      std::string("'") + TALKFACE_BIN + "' " + args + " > /dev/null 2> '" + err.string() + "'";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return talkface::test::run_binary(TALKFACE_BIN, args, "/dev/null", err.string());
 }
 
 std::size_t count(const std::string& haystack, const std::string& needle) {

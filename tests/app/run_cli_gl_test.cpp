@@ -13,27 +13,20 @@
 
 #include "video/y4m_writer.hpp"
 
+#include "cli_support.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch() {
-  const fs::path p = fs::temp_directory_path() / ("talkface_run_test_" + std::to_string(::getpid()));
-  fs::create_directories(p);
-  return p;
-}
+fs::path scratch() { return talkface::test::scratch_dir("run_test"); }
 
 void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using talkface::test::slurp;
 
 int run(const std::string& args, const fs::path& err) {
-  const std::string cmd = std::string("'") + TALKFACE_BIN + "' " + args + " > /dev/null 2> '" + err.string() + "'";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return talkface::test::run_binary(TALKFACE_BIN, args, "/dev/null", err.string());
 }
 
 // Mean absolute luma difference of two frames inside [x0, x1) x [y0, y1).

@@ -27,6 +27,8 @@
 #include "video/png_writer.hpp"
 #include "video/y4m_writer.hpp"
 
+#include "cli_support.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -41,29 +43,21 @@ std::string bin() {
 std::string assets() { return TALKFACE_BUILD_ASSETS_DIR; }
 std::string face_dir() { return assets() + "/faces/default"; }
 
-fs::path scratch() {
-  const fs::path p = fs::temp_directory_path() / ("talkface_render_test_" + std::to_string(::getpid()));
-  fs::create_directories(p);
-  return p;
-}
+fs::path scratch() { return talkface::test::scratch_dir("render_test"); }
 
 // Runs the binary with `args` (already quoted), stdout to `out_file`, stderr to
 // `out_file`.err (or nowhere); returns the exit code.
-int run(const std::string& args, const std::string& out_file = "/dev/null", const std::string& binary = bin()) {
-  const std::string err = out_file == "/dev/null" ? out_file : out_file + ".err";
-  const std::string cmd = "'" + binary + "' " + args + " > '" + out_file + "' 2> '" + err + "'";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+int run(const std::string& args, const std::string& out_file = "/dev/null",
+        const std::string& binary = bin()) {
+  return talkface::test::run_binary(binary, args, out_file,
+                                    out_file == "/dev/null" ? out_file : out_file + ".err");
 }
 
 std::string common(const std::string& extra) {
   return "--data-dir '" + assets() + "' --face '" + face_dir() + "' --text \"" + kSentence + "\" " + extra;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using talkface::test::slurp;
 
 // The track's duration as `talkface track` prints it (rounded to the millisecond).
 double track_duration() {

@@ -28,6 +28,8 @@
 #include "talkface/core/warp/head_rig.hpp"
 #include "video/png_writer.hpp"
 
+#include "cli_support.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -39,25 +41,14 @@ constexpr int kWidth = 456, kHeight = 256;  // the default face (912x512) at hal
 std::string assets() { return TALKFACE_BUILD_ASSETS_DIR; }
 std::string face_dir() { return assets() + "/faces/default"; }
 
-fs::path scratch() {
-  const fs::path p =
-      fs::temp_directory_path() / ("talkface_points_test_" + std::to_string(::getpid()));
-  fs::create_directories(p);
-  return p;
-}
+fs::path scratch() { return talkface::test::scratch_dir("points_test"); }
 
 // Runs the binary with `args` (already quoted), stderr to `err`; returns the exit code.
 int run(const std::string& args, const std::string& err = "/dev/null") {
-  const std::string bin = TALKFACE_BIN;
-  const std::string cmd = "'" + bin + "' " + args + " > /dev/null 2> '" + err + "'";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return talkface::test::run_binary(TALKFACE_BIN, args, "/dev/null", err);
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using talkface::test::slurp;
 
 // Renders kText on the CPU at kWidth x kHeight with `extra` options and --points; the
 // points file's path.
