@@ -17,7 +17,7 @@ enum class PassMode : std::uint8_t {
 
 /// The default bound on core::PassSpread under which a frame is drawn in one pass (pixels),
 /// chosen by the PSNR table in docs/rendering.md.
-inline constexpr float kOnePassBoundPx = 3.5f;
+inline constexpr float kOnePassBoundPx = 8.0f;
 
 /// "auto" or "exact"; nothing for anything else.
 inline std::optional<PassMode> parse_pass_mode(std::string_view s) {
