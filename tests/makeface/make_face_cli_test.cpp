@@ -33,6 +33,8 @@
 #include "talkface/core/warp/face_model.hpp"
 #include "video/png_writer.hpp"
 
+#include "cli_support.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -54,31 +56,16 @@ std::string assets() { return TALKFACE_BUILD_ASSETS_DIR; }
 std::string face_dir() { return assets() + "/faces/default"; }
 
 fs::path scratch() {
-  static const fs::path p = [] {
-    const fs::path d =
-        fs::temp_directory_path() / ("talkface_make_face_test_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
+  static const fs::path p = talkface::test::scratch_dir("make_face_test");
   return p;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
+using talkface::test::quote;
+using talkface::test::slurp;
 
 // Runs the binary with `args` (already quoted), stdout and stderr into `log`; the exit code.
 int run(const std::string& args, const fs::path& log) {
-  const std::string cmd = quote(TALKFACE_BIN) + " " + args + " > " + quote(log.string()) + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return talkface::test::run_binary(TALKFACE_BIN, args, log.string(), log.string());
 }
 
 std::string script_text() {
@@ -468,17 +455,18 @@ TEST(MakeFaceStill, WritesTheFrameToLabel) {
 TEST(MakeFaceCheck, AFaceThatFailsTheChecksIsWrittenWithExit6) {
   const Rendered& v = still_video();
   ASSERT_EQ(v.exit_code, 0);
-  // The mouth's corners labelled the wrong way round: tracked faithfully, and refused by
-  // check-face's order check in every key.
-  const fs::path swapped = write_edited_label(
-      "swapped", "mouth_left", {"mouth_right", "mouth_left"}, {{"mouth_right", cm_points()[0]}});
+  // A crop that cuts off the top of the head (the forehead lies at y = 116 of the frame): the
+  // label and the tracking are sound, but every key's forehead lands above its image, which
+  // check-face refuses. (Swapped labels no longer get this far: --label refuses them.)
   const MakeFace m =
-      make_face("swapped-face", quote(v.video.string()) + " --label " + quote(swapped.string()) +
-                                    " --crop 0,0,912,512" + text_args());
+      make_face("cropped-face", quote(v.video.string()) + " --label " +
+                                    quote(write_label("cm").string()) + " --crop 100,140,656,369" +
+                                    text_args());
   EXPECT_EQ(m.exit_code, 6) << m.log;
   EXPECT_TRUE(fs::exists(m.out / "face.json"));
   EXPECT_TRUE(fs::exists(m.out / "make-face.txt"));
-  EXPECT_NE(m.log.find("mouth_left"), std::string::npos) << m.log;
+  EXPECT_NE(m.log.find("(forehead)"), std::string::npos) << m.log;
+  EXPECT_NE(m.log.find("is outside the 912x512 image"), std::string::npos) << m.log;
 }
 
 }  // namespace
