@@ -17,6 +17,7 @@
 #include <string>
 #include <thread>
 
+#include "cli_support.hpp"
 #include "fake_service_manager.hpp"
 #include "video/y4m_writer.hpp"
 
@@ -25,7 +26,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("talkface_faults_" + std::to_string(::getpid())) / name;
+  const fs::path p = talkface::test::scratch_dir("faults") / name;
   fs::create_directories(p);
   return p;
 }

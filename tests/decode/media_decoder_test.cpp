@@ -20,6 +20,7 @@
 #include <utility>
 #include <vector>
 
+#include "cli_support.hpp"
 #include "decode/frame_rotation.hpp"
 #include "decode/h264_writer.hpp"
 #include "encode/media_encoder.hpp"
@@ -38,12 +39,7 @@ using talkface::test::test_picture;
 constexpr int kW = 160, kH = 96, kFps = 25, kFrames = 40;  // 1.6 s
 constexpr double kToneHz = 440, kToneAmp = 8000, kSilentS = 0.4;
 
-fs::path scratch() {
-  const fs::path p =
-      fs::temp_directory_path() / ("talkface_decode_test_" + std::to_string(::getpid()));
-  fs::create_directories(p);
-  return p;
-}
+fs::path scratch() { return talkface::test::scratch_dir("decode_test"); }
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_support.hpp"
 #include "encode/media_encoder.hpp"
 #include "video/y4m_writer.hpp"
 
@@ -40,12 +41,7 @@ std::string bin() {
 }
 std::string assets() { return TALKFACE_BUILD_ASSETS_DIR; }
 
-fs::path scratch() {
-  const fs::path p =
-      fs::temp_directory_path() / ("talkface_encode_test_" + std::to_string(::getpid()));
-  fs::create_directories(p);
-  return p;
-}
+fs::path scratch() { return talkface::test::scratch_dir("encode_test"); }
 
 // Runs `cmd` through sh, stderr to `err`; returns the exit code.
 int sh(const std::string& cmd, const fs::path& err) {

@@ -9,7 +9,7 @@ clock for FRAMES frames of continuous scripted typing and speaking, with --stats
 Not a CTest case (it runs for an hour or more): scripts/soak.sh runs it.
 usage: soak.py TALKFACE_BIN DATA_DIR [--frames N] [--fps N] [--size WxH] [--renderer gles2|cpu]
                [--stats-every S] [--warmup-s S] [--out FILE] [--keep DIR]"""
-import argparse, os, re, subprocess, sys, tempfile, time
+import argparse, os, re, shutil, subprocess, sys, tempfile, time
 
 SENTENCES = [
     "hello there, how are you today?",
@@ -118,6 +118,10 @@ def main():
     for p in problems:
         print("soak: FAIL:", p)
     print("soak:", "FAIL" if problems else "ok")
+    if problems or a.keep:
+        print("soak: the script and the log are in", work)
+    else:
+        shutil.rmtree(work, ignore_errors=True)  # a passing run leaves nothing in /tmp
     return 1 if problems else 0
 
 
