@@ -43,6 +43,8 @@ std::string check_options(const TrackOptions& o) {
     return "track: the error bounds must be positive";
   if (o.max_iterations < 1 || !(o.epsilon > 0))
     return "track: max_iterations must be at least 1 and epsilon positive";
+  if (!(o.outline_inset_px >= 0) || o.outline_inset_px > 200)
+    return "track: outline_inset_px " + std::to_string(o.outline_inset_px) + " must be 0..200";
   if (o.neighbours < 1 || o.neighbours > int(kPoints) - 1)
     return "track: neighbours " + std::to_string(o.neighbours) + " must be 1..16";
   return {};
@@ -72,8 +74,11 @@ struct PointTracker::State {
   cv::Size window, lip_window;
   cv::TermCriteria criteria;
   std::vector<cv::Mat> labelled_pyramid, prev_pyramid;
-  CvPoints labels;  ///< the labelled frame's points, OpenCV coordinates
+  CvPoints labels;  ///< where the points are followed in the labelled frame, OpenCV coordinates
   CvPoints current;
+  /// From where a point is followed to where it is reported (non-zero for the outline's
+  /// stand-ins, TrackOptions::outline_inset_px).
+  CvPoints inset;
   core::FeaturePoints points{};
   /// For each point, its nearest other points in the labelled frame, nearest first.
   std::array<std::array<std::uint8_t, kPoints - 1>, kPoints> nearest{};
@@ -124,30 +129,45 @@ struct PointTracker::State {
     }
   }
 
-  /// Where `p` goes if it moves as the points `use` moved from `before` to `after`: their
-  /// least-squares similarity (rotation, scale, shift), a shift when they are one or all in one
-  /// place, `p` itself when there are none.
-  static cv::Point2f move_like(cv::Point2f p0, const CvPoints& before, const CvPoints& after,
-                               const std::array<std::size_t, kPoints>& use, std::size_t n) {
-    if (n == 0) return p0;
-    cv::Point2d pc{0, 0}, qc{0, 0};
+  /// The least-squares similarity (rotation, scale, shift) that takes the points `use` from
+  /// `before` to `after`: their centroids, and a, b of the linear part [a -b; b a] (1, 0, a
+  /// shift, when they are one or all in one place).
+  struct Similarity {
+    cv::Point2d from{0, 0}, to{0, 0};
+    double a = 1, b = 0;
+    cv::Point2d linear(cv::Point2d p) const { return {a * p.x - b * p.y, b * p.x + a * p.y}; }
+  };
+  static Similarity fit(const CvPoints& before, const CvPoints& after,
+                        const std::array<std::size_t, kPoints>& use, std::size_t n) {
+    Similarity t;
     for (std::size_t k = 0; k < n; ++k) {
-      pc += cv::Point2d(before[use[k]]);
-      qc += cv::Point2d(after[use[k]]);
+      t.from += cv::Point2d(before[use[k]]);
+      t.to += cv::Point2d(after[use[k]]);
     }
-    pc *= 1.0 / double(n);
-    qc *= 1.0 / double(n);
+    t.from *= 1.0 / double(n);
+    t.to *= 1.0 / double(n);
     double spread = 0, dot = 0, cross = 0;
     for (std::size_t k = 0; k < n; ++k) {
-      const cv::Point2d p = cv::Point2d(before[use[k]]) - pc, q = cv::Point2d(after[use[k]]) - qc;
+      const cv::Point2d p = cv::Point2d(before[use[k]]) - t.from;
+      const cv::Point2d q = cv::Point2d(after[use[k]]) - t.to;
       spread += p.dot(p);
       dot += p.dot(q);
       cross += p.x * q.y - p.y * q.x;
     }
-    const cv::Point2d p = cv::Point2d(p0) - pc;
-    if (spread < 1e-6) return cv::Point2f(qc + p);
-    const double a = dot / spread, b = cross / spread;
-    return cv::Point2f(qc + cv::Point2d(a * p.x - b * p.y, b * p.x + a * p.y));
+    if (spread >= 1e-6) {
+      t.a = dot / spread;
+      t.b = cross / spread;
+    }
+    return t;
+  }
+
+  /// Where `p` goes if it moves as the points `use` moved from `before` to `after` (their
+  /// similarity, above); `p` itself when there are none.
+  static cv::Point2f move_like(cv::Point2f p0, const CvPoints& before, const CvPoints& after,
+                               const std::array<std::size_t, kPoints>& use, std::size_t n) {
+    if (n == 0) return p0;
+    const Similarity t = fit(before, after, use, n);
+    return cv::Point2f(t.to + t.linear(cv::Point2d(p0) - t.from));
   }
 
   /// Point i moved as its nearest good neighbours (options.neighbours of them) moved.
@@ -170,6 +190,16 @@ PointTracker::PointTracker(const GrayFrame& labelled, const core::FeaturePoints&
   s.options = options;
   s.points = labels;
   s.labels = to_cv(labels);
+  s.inset.assign(kPoints, cv::Point2f(0, 0));
+  const cv::Point2f nose = s.labels[std::size_t(core::FeaturePoint::NoseTip)];
+  for (std::size_t i = kLipPoints; i < std::size_t(core::FeaturePoint::NoseTip); ++i) {
+    const cv::Point2f towards = nose - s.labels[i];
+    const double length = std::hypot(double(towards.x), double(towards.y));
+    if (length < 1e-6) continue;
+    const double move = std::min(options.outline_inset_px, 0.5 * length);
+    s.inset[i] = towards * float(move / length);
+    s.labels[i] += s.inset[i];
+  }
   s.current = s.labels;
   s.setup_error = check_options(options);
   if (s.setup_error.empty() && (labelled.width <= 0 || labelled.height <= 0))
@@ -273,7 +303,16 @@ core::Result<TrackStep> PointTracker::step(const GrayFrame& next) {
       out.reestimated &= ~(1u << i);
     }
   }
-  for (std::size_t i = 0; i < kPoints; ++i) out.points[i] = from_cv(placed[i]);
+  // The outline's stand-ins give their points back at the labelled offset, turned and scaled
+  // as the head (the outline and the nose) turned and scaled since the labelled frame.
+  std::array<std::size_t, kPoints> head{};
+  std::size_t n_head = 0;
+  for (std::size_t i = kLipPoints; i < kPoints; ++i)
+    if (good[i]) head[n_head++] = i;
+  const State::Similarity pose =
+      n_head >= 2 ? State::fit(s.labels, placed, head, n_head) : State::Similarity{};
+  for (std::size_t i = 0; i < kPoints; ++i)
+    out.points[i] = from_cv(placed[i] - cv::Point2f(pose.linear(cv::Point2d(s.inset[i]))));
   s.current = std::move(placed);
   s.points = out.points;
   s.prev_pyramid = next_pyramid;

@@ -10,7 +10,8 @@
 /// labelled frame itself, so that the error of a long run does not grow with its length
 /// (frame-to-frame tracking alone drifts like a random walk). A point that fails the check, or
 /// that LK loses, is re-estimated from the motion of its nearest good neighbours since its last
-/// good position, and flagged.
+/// good position, and flagged. The face's outline points are followed at stand-ins inside the
+/// face and reported at their labelled offset (TrackOptions::outline_inset_px).
 ///
 /// Coordinates are image pixels as face.json's: x right, y down, 0 at the top-left corner of the
 /// top-left pixel, so a pixel's centre is at +0.5.
@@ -43,6 +44,12 @@ struct TrackOptions {
   /// lip's point at rest holds both lips, and a large one follows whichever lip has more of it
   /// as the mouth opens (docs/make-face.md, Measured on the default face).
   int lip_window = 15;
+  /// The face's outline points (forehead to chin) are followed at a stand-in this far inside
+  /// the face, towards the nose tip (at most half the way), and reported at their labelled
+  /// offset from it. On the outline a window is half backdrop, or neck, which does not move
+  /// with the jaw, and the outline's edge outweighs the skin's texture, so motion along the
+  /// outline does not show (the jaw's worst, docs/make-face.md). 0: tracked where they are.
+  double outline_inset_px = 12;
   int levels = 3;  ///< pyramid levels above the full image (OpenCV's maxLevel)
   /// A point whose track back to the previous frame lands further than this from where it
   /// started has failed the forward-backward check.

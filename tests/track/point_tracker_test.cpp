@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <string>
 #include <vector>
@@ -32,8 +33,8 @@ struct Texture {
     double kx, ky, phase, amp;
   };
   std::vector<Wave> waves;
-  Texture() {
-    std::mt19937 rng(7);
+  explicit Texture(unsigned seed = 7) {
+    std::mt19937 rng(seed);
     std::uniform_real_distribution<double> u(0, 1);
     for (int i = 0; i < 16; ++i) {
       const double ang = kPi * (i + u(rng)) / 16, wavelength = 6 + 14 * u(rng);
@@ -144,7 +145,11 @@ TEST(PointTracker, OccludedPointIsFlaggedAndPlacedFromItsNeighbours) {
   const Texture tex;
   const core::FeaturePoints start = labels();
   const std::size_t hidden = 7;  // an inner point: neighbours on every side
-  PointTracker tracker(render(tex, {}), start);
+  // This grid is no face: its "outline" points are followed where they are, so that the
+  // patch stays clear of every other point's window.
+  platform::track::TrackOptions at_the_points;
+  at_the_points.outline_inset_px = 0;
+  PointTracker tracker(render(tex, {}), start, at_the_points);
   const Motion per{0.06, 0.3, 0.2};
   // A still grey square over where the point is in frames 10-20, clear of its neighbours'
   // windows.
@@ -172,6 +177,58 @@ TEST(PointTracker, OccludedPointIsFlaggedAndPlacedFromItsNeighbours) {
   EXPECT_LT(error(tracker.points()[hidden],
                   moved(start, {per.angle_deg * 30, per.dx * 30, per.dy * 30})[hidden]),
             0.2);
+}
+
+// A textured disc (a head) moving over a still textured backdrop, the outline's 8 points on its
+// edge, the lips and the nose inside: a window about an edge point is half backdrop, which
+// pulls it towards standing still. The stand-ins inside the disc follow it.
+TEST(PointTracker, OutlinePointsAreFollowedFromInsideTheFace) {
+  const Texture head_texture, backdrop(11);
+  constexpr double kRadius = 62;
+  const Motion per{0.05, 0.05, 0.3};  // the head turning a little and going down
+  auto frame = [&](const Motion& m) {
+    GrayFrame f = render(head_texture, m);
+    const GrayFrame still = render(backdrop, {});
+    const core::Vec2 centre = m.apply({float(kCx), float(kCy)});
+    for (int y = 0; y < kH; ++y)
+      for (int x = 0; x < kW; ++x)
+        if (std::hypot(x + 0.5 - centre.x, y + 0.5 - centre.y) > kRadius)
+          f.pixels[std::size_t(y) * kW + std::size_t(x)] =
+              still.pixels[std::size_t(y) * kW + std::size_t(x)];
+    return f;
+  };
+  core::FeaturePoints start{};
+  for (std::size_t i = 0; i < 8; ++i) {  // the lips: a ring about the middle
+    const double a = 2 * kPi * double(i) / 8;
+    start[i] = {float(kCx + 22 * std::cos(a)), float(kCy + 16 + 12 * std::sin(a))};
+  }
+  for (std::size_t i = 8; i < 16; ++i) {  // the outline, clockwise from the top
+    const double a = 2 * kPi * double(i - 8) / 8 - kPi / 2;
+    start[i] = {float(kCx + kRadius * std::cos(a)), float(kCy + kRadius * std::sin(a))};
+  }
+  start[16] = {float(kCx), float(kCy - 8)};  // the nose
+  auto worst_outline_error = [&](double inset) {
+    platform::track::TrackOptions options;
+    options.outline_inset_px = inset;
+    PointTracker tracker(frame({}), start, options);
+    double worst = 0;
+    for (int k = 1; k <= 30; ++k) {
+      const Motion m{per.angle_deg * k, per.dx * k, per.dy * k};
+      auto step = tracker.step(frame(m));
+      EXPECT_TRUE(step.ok());
+      if (!step.ok()) return 1e9;
+      const core::FeaturePoints truth = moved(start, m);
+      for (std::size_t i = 8; i < 16; ++i)
+        worst = std::max(worst, error(step.value().points[i], truth[i]));
+    }
+    return worst;
+  };
+  const double inside = worst_outline_error(platform::track::TrackOptions{}.outline_inset_px);
+  const double on_the_edge = worst_outline_error(0);
+  EXPECT_LT(inside, 0.3);
+  EXPECT_GT(on_the_edge, 3 * inside) << "the edge points alone did as well: the case shows nothing";
+  std::printf("outline worst: %.3f px followed inside the face, %.3f px on its edge\n", inside,
+              on_the_edge);
 }
 
 TEST(PointTracker, FrameOfAnotherSizeIsAnErrorNamingBoth) {
@@ -209,6 +266,13 @@ TEST(PointTracker, EmptyLabelledFrameAndBadOptionsAreErrors) {
   ASSERT_FALSE(lips_refused.ok());
   EXPECT_NE(lips_refused.error().message.find("lip_window 12"), std::string::npos)
       << lips_refused.error().message;
+  platform::track::TrackOptions outward;
+  outward.outline_inset_px = -3;
+  PointTracker bad_inset(render(tex, {}), labels(), outward);
+  auto inset_refused = bad_inset.step(render(tex, {}));
+  ASSERT_FALSE(inset_refused.ok());
+  EXPECT_NE(inset_refused.error().message.find("outline_inset_px"), std::string::npos)
+      << inset_refused.error().message;
 }
 
 TEST(PointTracker, ForwardsThenBackwardsReturnsToTheStart) {
