@@ -302,11 +302,12 @@ TEST(MakeFaceRoundTrip, RecoversEveryKeyOfTheDefaultFace) {
   EXPECT_EQ(read_report(m.out).size(), 26u) << "26 keys; render draws no blinks, so no blink key";
   EXPECT_NE(m.log.find("blink: none found"), std::string::npos);
   // Issue 18's bounds are 1.5 px median and 4 px worst. The head's outline and the nose meet the
-  // median (measured 0.43 px) but not the worst: the jaw, an outline against the plain backdrop
-  // where motion along it does not show (14.0 px). The worst held here is a guard against the
-  // tracker getting worse, not the issue's bound (docs/make-face.md, Round trip).
+  // median (measured 0.30 px) but not the worst: the right jaw (9.1 px), whose label slides
+  // along the generated outline while the skin under it moves less (docs/make-face.md,
+  // Tracking). The worst held here is a guard against the tracker getting worse (14.2 px before
+  // the outline's stand-ins), not the issue's bound.
   EXPECT_LE(e.rest.median(), 1.5);
-  EXPECT_LE(e.rest.worst(), 20.0);
+  EXPECT_LE(e.rest.worst(), 12.0);
   // The lips meet neither (measured 1.63-1.78 px median, 29-48 px worst as the renderer's key
   // layouts changed): the inner lips, which touch at rest, are lost as the mouth opens
   // (docs/make-face.md, Tracking). They are found again at rest, which is held to the issue's
@@ -326,10 +327,12 @@ TEST(MakeFaceRoundTrip, FollowsTheHeadAtALowBitRate) {
                                               (double(read_truth(v.truth).size()) / 30.0));
   PointErrors e;
   round_trip(v, "moving-face", 0.0, e);
-  // Issue 18 asks for 3 px worst here; not met (measured: outline and nose 0.85-0.92 px median,
-  // 13-15 px worst; lips 1.9-3.0 px median, 37-43 px worst; docs/make-face.md, Round trip).
-  // Guarded: the outline's and the nose's median, the lips' median.
+  // Issue 18 asks for 3 px worst here; not met (measured: outline and nose 0.66 px median,
+  // 10.0 px worst, 14.9 px before the outline's stand-ins; lips 1.9-3.0 px median, 34-43 px
+  // worst; docs/make-face.md, Round trip). Guarded: the outline's and the nose's median and
+  // worst, the lips' median.
   EXPECT_LE(e.rest.median(), 2.5);
+  EXPECT_LE(e.rest.worst(), 15.0);
   EXPECT_LE(e.lips.median(), 4.0);
 }
 
