@@ -320,6 +320,52 @@ TEST(MakeFaceRoundTrip, RecoversEveryKeyOfTheDefaultFace) {
   EXPECT_TRUE(m.exit_code == 0 || m.exit_code == 6) << m.log;
 }
 
+// --label-time: the points labelled on a frame in the middle of the recording (a pause, the
+// mouth at rest), tracked backwards to the start and forwards to the end from there.
+TEST(MakeFaceRoundTrip, ALabelInTheMiddleIsTrackedBothWays) {
+  const Rendered& v = still_video();
+  ASSERT_EQ(v.exit_code, 0) << slurp(scratch() / "still.log");
+  const auto truth = read_truth(v.truth);
+  ASSERT_FALSE(truth.empty());
+  const core::FeaturePoints cm = cm_points();
+  // The first frame past a third of the video that shows CM alone.
+  int label_frame = -1;
+  for (const auto& [frame, points] : truth) {
+    if (frame < int(truth.size()) / 3) continue;
+    double d = 0;
+    for (std::size_t i = 0; i < points.size(); ++i)
+      d = std::max(d, double(std::hypot(points[i].x - cm[i].x, points[i].y - cm[i].y)));
+    if (d < 0.01) {
+      label_frame = frame;
+      break;
+    }
+  }
+  ASSERT_GT(label_frame, 0) << "no rest frame past the first third";
+  char at[32];
+  std::snprintf(at, sizeof at, "%.3f", (label_frame + 0.25) / 30.0);  // render's 30 fps
+  const fs::path label = write_text(
+      "middle", talkface::platform::face::write_labelme(truth.at(label_frame), "still.png", 912, 512));
+  const MakeFace m =
+      make_face("middle-face", quote(v.video.string()) + " --label " + quote(label.string()) +
+                                   " --label-time " + at + " --crop 0,0,912,512" + text_args());
+  std::printf("%s", m.log.c_str());
+  char from[64];
+  std::snprintf(from, sizeof from, "from the one at %.3f s", label_frame / 30.0);
+  EXPECT_NE(m.log.find(from), std::string::npos) << "the labelled frame is frame " << label_frame;
+  ASSERT_TRUE(fs::exists(m.out / "face.json")) << m.log;
+  EXPECT_TRUE(m.exit_code == 0 || m.exit_code == 6) << m.log;
+  PointErrors e;
+  compare(m.out, v.truth, 35.0, e);
+  std::printf("middle-face: outline and nose median %.2f px, worst %.2f px; lips median %.2f px, "
+              "worst %.2f px; CM's lips worst %.3f px\n",
+              e.rest.median(), e.rest.worst(), e.lips.median(), e.lips.worst(), e.cm_lips.worst());
+  // The bounds of the labelled-at-the-start round trip above.
+  EXPECT_LE(e.rest.median(), 1.5);
+  EXPECT_LE(e.rest.worst(), 12.0);
+  EXPECT_LE(e.cm_lips.worst(), 1.0);
+  EXPECT_LE(e.lips.median(), 2.5);
+}
+
 TEST(MakeFaceRoundTrip, FollowsTheHeadAtALowBitRate) {
   const Rendered& v = moving_video();
   ASSERT_EQ(v.exit_code, 0) << slurp(scratch() / "moving.log");
