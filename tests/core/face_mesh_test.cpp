@@ -129,6 +129,39 @@ TEST(FaceMeshTest, FeaturePointsAreNodesOfEveryKeysMesh) {
 // Then the two passes of a pair put the nodes nearer one place than with the keys' own layouts
 // (core::PassSpread; measured on this face's 12 ordered pairs: largest 33.19 -> 23.38 px, none
 // within 3.5 px either way: its keys move far more than the default face's).
+// A key whose warped layout would fold at rest (AA's chin raised 60 px: the warp from the
+// reference key carries the nodes below the mouth over the chin's) makes every key keep its own
+// layout, with a note that names the key; the mesh is then the one built with warp_layouts off.
+TEST(FaceMeshTest, AWarpedLayoutInvertedAtRestLeavesEveryKeyItsOwn) {
+  FaceModel face = basic_face();
+  const int aa = face.find_key("AA");
+  ASSERT_GE(aa, 0);
+  face.keys[std::size_t(aa)].points[std::size_t(FeaturePoint::Chin)].y -= 60;
+  const FaceMesh m = build_face_mesh(face, face.grid).value();
+  EXPECT_EQ(m.layout_reference_key, -1);
+  EXPECT_NE(m.layout_note.find("key 'AA'"), std::string::npos) << m.layout_note;
+  EXPECT_NE(m.layout_note.find("inverted at rest; each key keeps its own"), std::string::npos)
+      << m.layout_note;
+  GridSettings own_grid = face.grid;
+  own_grid.warp_layouts = false;
+  const FaceMesh own = build_face_mesh(face, own_grid).value();
+  ASSERT_EQ(m.node_count(), own.node_count());
+  for (int k = 0; k < static_cast<int>(face.keys.size()); ++k) {
+    const auto rest = m.rest(k), own_rest = own.rest(k);
+    for (int n = 0; n < m.node_count(); ++n) {
+      EXPECT_EQ(rest[n].x, own_rest[n].x) << face.keys[std::size_t(k)].name << " node " << n;
+      EXPECT_EQ(rest[n].y, own_rest[n].y) << face.keys[std::size_t(k)].name << " node " << n;
+    }
+  }
+  // Each key's own layout is valid at rest: no triangle of it inverted.
+  for (int k = 0; k < static_cast<int>(face.keys.size()); ++k) {
+    const auto rest = m.rest(k);
+    for (const auto& t : m.triangles)
+      EXPECT_GT(signed_area2(rest[t[0]], rest[t[1]], rest[t[2]]), 0.f)
+          << face.keys[std::size_t(k)].name;
+  }
+}
+
 TEST(FaceMeshTest, KeyLayoutsFollowTheWarpFromTheReferenceKey) {
   const FaceModel& face = basic_face();
   const FaceMesh& m = test::basic_mesh();
@@ -236,3 +269,4 @@ TEST(FaceMeshTest, LocateAndInterpolateReproduceNodeValues) {
 
 }  // namespace
 }  // namespace talkface::core
+
