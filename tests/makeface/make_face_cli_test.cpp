@@ -302,10 +302,10 @@ TEST(MakeFaceRoundTrip, RecoversEveryKeyOfTheDefaultFace) {
   EXPECT_EQ(read_report(m.out).size(), 26u) << "26 keys; render draws no blinks, so no blink key";
   EXPECT_NE(m.log.find("blink: none found"), std::string::npos);
   // Issue 18's bounds are 1.5 px median and 4 px worst. The head's outline and the nose meet the
-  // median (measured 0.30 px) but not the worst: the right jaw (9.1 px), whose label slides
-  // along the generated outline while the skin under it moves less (docs/make-face.md,
-  // Tracking). The worst held here is a guard against the tracker getting worse (14.2 px before
-  // the outline's stand-ins), not the issue's bound.
+  // median (measured 0.30 px) but not the worst: the right jaw (9.1 px; its mirror image, the
+  // left jaw, within 1.9 px; docs/make-face.md, Tracking). The worst held here is a guard
+  // against the tracker getting worse (14.2 px before the outline's stand-ins), not the issue's
+  // bound.
   EXPECT_LE(e.rest.median(), 1.5);
   EXPECT_LE(e.rest.worst(), 12.0);
   // The lips meet neither (measured 1.63-1.78 px median, 29-48 px worst as the renderer's key
