@@ -7,9 +7,8 @@
 //   talkface render "TEXT" --out x.y4m --points truth.tsv --size 912x512 --speech flite
 //       --voice rms --wpm 140 --coarticulation off --motion 0  (one line)
 //   track_bench x.y4m truth.tsv [--face DIR] [--no-refine] [--window N] [--lip-window N]
-//       [--outline-inset PX] [--levels N] [--fb PX] [--refine-shift PX] [--refine-fb PX] [--anchor
-//       GREY]
-//       [--dump FILE.tsv]
+//       [--outline-inset PX] [--levels N] [--fb PX] [--refine-shift PX] [--refine-fb PX]
+//       [--anchor GREY] [--dump FILE.tsv]
 #include <algorithm>
 #include <array>
 #include <chrono>

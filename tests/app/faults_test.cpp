@@ -33,10 +33,7 @@ fs::path scratch(const std::string& name) {
 
 void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using talkface::test::slurp;
 
 std::size_t count(const std::string& haystack, const std::string& needle) {
   std::size_t n = 0;

@@ -122,13 +122,6 @@ TEST(FaceMeshTest, FeaturePointsAreNodesOfEveryKeysMesh) {
   EXPECT_EQ(coarse.value().head_node_begin, coarse.value().mouth_node_end);
 }
 
-// By default the layouts follow the warp (face_mesh.hpp): the reference key CM keeps its own,
-// every other key's node is CM's moved by the transition CM -> k as the bank computes it
-// (pair_displacements, snapped to 1/16 px), except its own lip block and its feature points,
-// which sit on its own points; border nodes stay on the border; the topology is the same.
-// Then the two passes of a pair put the nodes nearer one place than with the keys' own layouts
-// (core::PassSpread; measured on this face's 12 ordered pairs: largest 33.19 -> 23.38 px, none
-// within 3.5 px either way: its keys move far more than the default face's).
 // A key whose warped layout would fold at rest (AA's chin raised 60 px: the warp from the
 // reference key carries the nodes below the mouth over the chin's) makes every key keep its own
 // layout, with a note that names the key; the mesh is then the one built with warp_layouts off.
@@ -162,6 +155,13 @@ TEST(FaceMeshTest, AWarpedLayoutInvertedAtRestLeavesEveryKeyItsOwn) {
   }
 }
 
+// By default the layouts follow the warp (face_mesh.hpp): the reference key CM keeps its own,
+// every other key's node is CM's moved by the transition CM -> k as the bank computes it
+// (pair_displacements, snapped to 1/16 px), except its own lip block and its feature points,
+// which sit on its own points; border nodes stay on the border; the topology is the same.
+// Then the two passes of a pair put the nodes nearer one place than with the keys' own layouts
+// (core::PassSpread; measured on this face's 12 ordered pairs: largest 33.19 -> 23.38 px, none
+// within 3.5 px either way: its keys move far more than the default face's).
 TEST(FaceMeshTest, KeyLayoutsFollowTheWarpFromTheReferenceKey) {
   const FaceModel& face = basic_face();
   const FaceMesh& m = test::basic_mesh();
@@ -269,4 +269,3 @@ TEST(FaceMeshTest, LocateAndInterpolateReproduceNodeValues) {
 
 }  // namespace
 }  // namespace talkface::core
-

@@ -41,10 +41,7 @@ constexpr double kToneHz = 440, kToneAmp = 8000, kSilentS = 0.4;
 
 fs::path scratch() { return talkface::test::scratch_dir("decode_test"); }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using talkface::test::slurp;
 
 // kFrames test pictures at kFps and 48 kHz sound: kSilentS of silence, then a 440 Hz tone.
 std::string encoded(talkface::platform::video::VideoContainer c, const char* name) {

@@ -56,10 +56,7 @@ std::string render_args(const fs::path& out) {
          "' --text \"" + kSentence + "\" --out '" + out.string() + "'";
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using talkface::test::slurp;
 
 // What FFmpeg's libraries read back from a file: both streams decoded to the end.
 struct Decoded {

@@ -186,9 +186,9 @@ TEST(PointTracker, OutlinePointsAreFollowedFromInsideTheFace) {
   const Texture head_texture, backdrop(11);
   constexpr double kRadius = 62;
   const Motion per{0.05, 0.05, 0.3};  // the head turning a little and going down
+  const GrayFrame still = render(backdrop, {});
   auto frame = [&](const Motion& m) {
     GrayFrame f = render(head_texture, m);
-    const GrayFrame still = render(backdrop, {});
     const core::Vec2 centre = m.apply({float(kCx), float(kCy)});
     for (int y = 0; y < kH; ++y)
       for (int x = 0; x < kW; ++x)
