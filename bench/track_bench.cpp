@@ -6,9 +6,9 @@
 //
 //   talkface render "TEXT" --out x.y4m --points truth.tsv --size 912x512 --speech flite
 //       --voice rms --wpm 140 --coarticulation off --motion 0  (one line)
-//   track_bench x.y4m truth.tsv [--face DIR] [--no-refine] [--window N] [--lip-window N]
-//       [--outline-inset PX] [--levels N] [--fb PX] [--refine-shift PX] [--refine-fb PX]
-//       [--anchor GREY] [--dump FILE.tsv]
+//   track_bench x.y4m truth.tsv [--face DIR] [--no-refine] [--no-lip-shape] [--window N]
+//       [--lip-window N] [--outline-inset PX] [--levels N] [--fb PX] [--refine-shift PX]
+//       [--refine-fb PX] [--anchor GREY] [--dump FILE.tsv]
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -120,6 +120,8 @@ int main(int argc, char** argv) {
       options.lip_window = std::atoi(value().c_str());
     else if (a == "--outline-inset")
       options.outline_inset_px = std::atof(value().c_str());
+    else if (a == "--no-lip-shape")
+      options.lip_shape = false;
     else if (a == "--levels")
       options.levels = std::atoi(value().c_str());
     else if (a == "--fb")
@@ -205,10 +207,10 @@ int main(int argc, char** argv) {
   std::printf("%zu frames; CM labels vs frame 0's true points: worst %.3f px\n", frames, frame0);
   std::printf(
       "tracking: %.2f ms a frame (window %d, lips %d, outline inset %.1f px, levels %d, fb %.2f "
-      "px, refine %s)\n",
+      "px, refine %s, lip shape %s)\n",
       1000 * seconds / double(frames - 1), options.window, options.lip_window,
       options.outline_inset_px, options.levels, options.max_fb_error_px,
-      options.refine_to_labelled ? "on" : "off");
+      options.refine_to_labelled ? "on" : "off", options.lip_shape ? "on" : "off");
   std::printf("%-9s %8s %8s %8s  (px)\n", "class", "median", "p90", "worst");
   std::vector<double> all;
   for (int c = 0; c < kClasses; ++c) {

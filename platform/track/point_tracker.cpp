@@ -50,6 +50,47 @@ std::string check_options(const TrackOptions& o) {
   return {};
 }
 
+using FP = core::FeaturePoint;
+constexpr std::size_t at(FP p) { return std::size_t(p); }
+
+/// A point in the mouth's frame: along the line from the left corner to the right one, and
+/// across it (down when the mouth is level), from the left corner, in pixels.
+struct MouthFrame {
+  cv::Point2f origin, along, across;
+  explicit MouthFrame(const CvPoints& p) : origin(p[at(FP::MouthLeft)]) {
+    const cv::Point2f d = p[at(FP::MouthRight)] - origin;
+    along = d * (1 / std::max(1e-3f, std::hypot(d.x, d.y)));
+    across = {-along.y, along.x};
+  }
+  cv::Point2f local(cv::Point2f q) const {
+    return {(q - origin).dot(along), (q - origin).dot(across)};
+  }
+  cv::Point2f image(cv::Point2f l) const { return origin + along * l.x + across * l.y; }
+};
+
+/// The lips' inner edges and the lower lip's sides placed from the outer four as the labelled
+/// mouth has them (TrackOptions::lip_shape); `scale` is the head's since the labelled frame.
+void place_lips_by_shape(const CvPoints& labelled, double scale, CvPoints& p) {
+  const MouthFrame was(labelled), now(p);
+  for (const auto& [inner, outer] : {std::pair{FP::UpperLipBottom, FP::UpperLipTop},
+                                     std::pair{FP::LowerLipTop, FP::LowerLipBottom}}) {
+    const cv::Point2f thickness = was.local(labelled[at(inner)]) - was.local(labelled[at(outer)]);
+    p[at(inner)] = now.image(now.local(p[at(outer)]) + thickness * float(scale));
+  }
+  for (const auto& [side, corner] :
+       {std::pair{FP::LowerLipLeft, FP::MouthLeft}, std::pair{FP::LowerLipRight, FP::MouthRight}}) {
+    // Where the side lies between its corner and the bottom, in each of the two directions.
+    const cv::Point2f c0 = was.local(labelled[at(corner)]);
+    const cv::Point2f span0 = was.local(labelled[at(FP::LowerLipBottom)]) - c0;
+    const cv::Point2f s0 = was.local(labelled[at(side)]) - c0;
+    const cv::Point2f f{std::abs(span0.x) > 1e-3f ? s0.x / span0.x : 0.5f,
+                        std::abs(span0.y) > 1e-3f ? s0.y / span0.y : 1.0f};
+    const cv::Point2f c = now.local(p[at(corner)]);
+    const cv::Point2f span = now.local(p[at(FP::LowerLipBottom)]) - c;
+    p[at(side)] = now.image(c + cv::Point2f{f.x * span.x, f.y * span.y});
+  }
+}
+
 }  // namespace
 
 GrayFrame to_gray(const core::ImageRgba8& image) {
@@ -74,7 +115,8 @@ struct PointTracker::State {
   cv::Size window, lip_window;
   cv::TermCriteria criteria;
   std::vector<cv::Mat> labelled_pyramid, prev_pyramid;
-  CvPoints labels;  ///< where the points are followed in the labelled frame, OpenCV coordinates
+  CvPoints labelled;  ///< the labels as given, OpenCV coordinates
+  CvPoints labels;    ///< where the points are followed in the labelled frame, OpenCV coordinates
   CvPoints current;
   /// From where a point is followed to where it is reported (non-zero for the outline's
   /// stand-ins, TrackOptions::outline_inset_px).
@@ -189,7 +231,7 @@ PointTracker::PointTracker(const GrayFrame& labelled, const core::FeaturePoints&
   State& s = *state_;
   s.options = options;
   s.points = labels;
-  s.labels = to_cv(labels);
+  s.labels = s.labelled = to_cv(labels);
   s.inset.assign(kPoints, cv::Point2f(0, 0));
   const cv::Point2f nose = s.labels[std::size_t(core::FeaturePoint::NoseTip)];
   for (std::size_t i = kLipPoints; i < std::size_t(core::FeaturePoint::NoseTip); ++i) {
@@ -311,8 +353,19 @@ core::Result<TrackStep> PointTracker::step(const GrayFrame& next) {
     if (good[i]) head[n_head++] = i;
   const State::Similarity pose =
       n_head >= 2 ? State::fit(s.labels, placed, head, n_head) : State::Similarity{};
+  CvPoints reported(kPoints);
   for (std::size_t i = 0; i < kPoints; ++i)
-    out.points[i] = from_cv(placed[i] - cv::Point2f(pose.linear(cv::Point2d(s.inset[i]))));
+    reported[i] = placed[i] - cv::Point2f(pose.linear(cv::Point2d(s.inset[i])));
+  if (o.lip_shape) {
+    place_lips_by_shape(s.labelled, std::hypot(pose.a, pose.b), reported);
+    // Followed from there (they have no stand-in) in the next step.
+    for (const FP p : {FP::UpperLipBottom, FP::LowerLipTop, FP::LowerLipLeft, FP::LowerLipRight}) {
+      placed[at(p)] = reported[at(p)];
+      out.reestimated &= ~(1u << at(p));
+      out.refined &= ~(1u << at(p));
+    }
+  }
+  for (std::size_t i = 0; i < kPoints; ++i) out.points[i] = from_cv(reported[i]);
   s.current = std::move(placed);
   s.points = out.points;
   s.prev_pyramid = next_pyramid;

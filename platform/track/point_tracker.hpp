@@ -11,7 +11,9 @@
 /// (frame-to-frame tracking alone drifts like a random walk). A point that fails the check, or
 /// that LK loses, is re-estimated from the motion of its nearest good neighbours since its last
 /// good position, and flagged. The face's outline points are followed at stand-ins inside the
-/// face and reported at their labelled offset (TrackOptions::outline_inset_px).
+/// face and reported at their labelled offset (TrackOptions::outline_inset_px); the lips' inner
+/// edges and the lower lip's sides are placed from the outer lips by the labelled mouth's shape
+/// (TrackOptions::lip_shape).
 ///
 /// Coordinates are image pixels as face.json's: x right, y down, 0 at the top-left corner of the
 /// top-left pixel, so a pixel's centre is at +0.5.
@@ -40,16 +42,22 @@ GrayFrame to_gray(const core::ImageRgba8& image);
 /// The tracker's settings. The defaults are the measured choices of docs/make-face.md.
 struct TrackOptions {
   int window = 21;  ///< LK window, pixels square (odd)
-  /// The lips' LK window (odd; 0: `window`). Smaller than the face's: a window about an inner
-  /// lip's point at rest holds both lips, and a large one follows whichever lip has more of it
-  /// as the mouth opens (docs/make-face.md, Measured on the default face).
-  int lip_window = 15;
+  /// The lips' LK window (odd; 0: `window`). Smaller than the face's: a window about a lip's
+  /// point takes in the other lip and the mouth's inside as the mouth opens, and follows them
+  /// (docs/make-face.md, Measured on the default face, and The lips' shape).
+  int lip_window = 11;
   /// The face's outline points (forehead to chin) are followed at a stand-in this far inside
   /// the face, towards the nose tip (at most half the way), and reported at their labelled
   /// offset from it. On the outline a window is half backdrop, or neck, which does not move
   /// with the jaw, and the outline's edge outweighs the skin's texture, so motion along the
   /// outline does not show (the jaw's worst, docs/make-face.md). 0: tracked where they are.
   double outline_inset_px = 12;
+  /// The lips' other points (the inner edges of both lips, the lower lip's sides) are placed
+  /// from the outer four by the labelled frame's mouth: each lip keeps its labelled thickness
+  /// across the mouth's line, scaled as the head is, and each side its place between its corner
+  /// and the lower lip's bottom. Their own windows see the teeth and the mouth's dark come and
+  /// go, which LK cannot follow (docs/make-face.md, Lips). false: tracked as the others.
+  bool lip_shape = true;
   int levels = 3;  ///< pyramid levels above the full image (OpenCV's maxLevel)
   /// A point whose track back to the previous frame lands further than this from where it
   /// started has failed the forward-backward check.
@@ -77,7 +85,8 @@ struct TrackOptions {
 struct TrackStep {
   core::FeaturePoints points{};
   /// Bit i (FeaturePoint i) set: point i failed the forward-backward check, or LK lost it, and
-  /// was re-estimated from its neighbours' motion and its last good position.
+  /// was re-estimated from its neighbours' motion and its last good position. The points the
+  /// lips' shape places (TrackOptions::lip_shape) have neither this bit nor `refined`'s.
   std::uint32_t reestimated = 0;
   /// Bit i set: point i was refined against the labelled frame, or found again there after it
   /// was lost (then its reestimated bit is clear); see TrackOptions.

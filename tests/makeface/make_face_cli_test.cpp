@@ -308,13 +308,13 @@ TEST(MakeFaceRoundTrip, RecoversEveryKeyOfTheDefaultFace) {
   // bound.
   EXPECT_LE(e.rest.median(), 1.5);
   EXPECT_LE(e.rest.worst(), 12.0);
-  // The lips meet neither (measured 1.63-1.78 px median, 29-48 px worst as the renderer's key
-  // layouts changed): the inner lips, which touch at rest, are lost as the mouth opens
-  // (docs/make-face.md, Tracking). They are found again at rest, which is held to the issue's
-  // bound; the median is guarded, and the worst no worse than before the lips' own window.
+  // The lips meet the median since their inner edges and the lower lip's sides are placed by
+  // the labelled mouth's shape (measured 0.71 px, 1.74 px tracked) but not the worst (16.8 px,
+  // 50.4 px tracked): the outer lips' own windows are pulled by the mouth's inside as it opens
+  // (docs/make-face.md, Lips). At rest they are held to the issue's bound; the worst is a guard.
   EXPECT_LE(e.cm_lips.worst(), 1.0);
-  EXPECT_LE(e.lips.median(), 2.5);
-  EXPECT_LE(e.lips.worst(), 60.0);
+  EXPECT_LE(e.lips.median(), 1.5);
+  EXPECT_LE(e.lips.worst(), 25.0);
   // check-face's verdict: ok, or (6) the lips' order where the tracker lost them; the face is
   // written either way.
   EXPECT_TRUE(m.exit_code == 0 || m.exit_code == 6) << m.log;
@@ -343,8 +343,8 @@ TEST(MakeFaceRoundTrip, ALabelInTheMiddleIsTrackedBothWays) {
   ASSERT_GT(label_frame, 0) << "no rest frame past the first third";
   char at[32];
   std::snprintf(at, sizeof at, "%.3f", (label_frame + 0.25) / 30.0);  // render's 30 fps
-  const fs::path label = write_text(
-      "middle", talkface::platform::face::write_labelme(truth.at(label_frame), "still.png", 912, 512));
+  const fs::path label = write_text("middle", talkface::platform::face::write_labelme(
+                                                  truth.at(label_frame), "still.png", 912, 512));
   const MakeFace m =
       make_face("middle-face", quote(v.video.string()) + " --label " + quote(label.string()) +
                                    " --label-time " + at + " --crop 0,0,912,512" + text_args());
@@ -356,14 +356,16 @@ TEST(MakeFaceRoundTrip, ALabelInTheMiddleIsTrackedBothWays) {
   EXPECT_TRUE(m.exit_code == 0 || m.exit_code == 6) << m.log;
   PointErrors e;
   compare(m.out, v.truth, 35.0, e);
-  std::printf("middle-face: outline and nose median %.2f px, worst %.2f px; lips median %.2f px, "
-              "worst %.2f px; CM's lips worst %.3f px\n",
-              e.rest.median(), e.rest.worst(), e.lips.median(), e.lips.worst(), e.cm_lips.worst());
+  std::printf(
+      "middle-face: outline and nose median %.2f px, worst %.2f px; lips median %.2f px, "
+      "worst %.2f px; CM's lips worst %.3f px\n",
+      e.rest.median(), e.rest.worst(), e.lips.median(), e.lips.worst(), e.cm_lips.worst());
   // The bounds of the labelled-at-the-start round trip above.
   EXPECT_LE(e.rest.median(), 1.5);
   EXPECT_LE(e.rest.worst(), 12.0);
   EXPECT_LE(e.cm_lips.worst(), 1.0);
-  EXPECT_LE(e.lips.median(), 2.5);
+  EXPECT_LE(e.lips.median(), 1.5);
+  EXPECT_LE(e.lips.worst(), 25.0);
 }
 
 TEST(MakeFaceRoundTrip, FollowsTheHeadAtALowBitRate) {
@@ -373,10 +375,10 @@ TEST(MakeFaceRoundTrip, FollowsTheHeadAtALowBitRate) {
                                               (double(read_truth(v.truth).size()) / 30.0));
   PointErrors e;
   round_trip(v, "moving-face", 0.0, e);
-  // Issue 18 asks for 3 px worst here; not met (measured: outline and nose 0.66 px median,
-  // 10.0 px worst, 14.9 px before the outline's stand-ins; lips 1.9-3.0 px median, 34-43 px
-  // worst; docs/make-face.md, Round trip). Guarded: the outline's and the nose's median and
-  // worst, the lips' median.
+  // Issue 18 asks for 3 px worst here; not met (measured: outline and nose 0.63 px median,
+  // 10.0 px worst, 14.9 px before the outline's stand-ins; lips 2.3 px median, 31.5 px worst,
+  // the lower lip's bottom edge lost in the low bit rate's blur; docs/make-face.md, Round
+  // trip). Guarded: the outline's and the nose's median and worst, the lips' median.
   EXPECT_LE(e.rest.median(), 2.5);
   EXPECT_LE(e.rest.worst(), 15.0);
   EXPECT_LE(e.lips.median(), 4.0);
@@ -507,10 +509,9 @@ TEST(MakeFaceCheck, AFaceThatFailsTheChecksIsWrittenWithExit6) {
   // A crop that cuts off the top of the head (the forehead lies at y = 116 of the frame): the
   // label and the tracking are sound, but every key's forehead lands above its image, which
   // check-face refuses. (Swapped labels no longer get this far: --label refuses them.)
-  const MakeFace m =
-      make_face("cropped-face", quote(v.video.string()) + " --label " +
-                                    quote(write_label("cm").string()) + " --crop 100,140,656,369" +
-                                    text_args());
+  const MakeFace m = make_face("cropped-face", quote(v.video.string()) + " --label " +
+                                                   quote(write_label("cm").string()) +
+                                                   " --crop 100,140,656,369" + text_args());
   EXPECT_EQ(m.exit_code, 6) << m.log;
   EXPECT_TRUE(fs::exists(m.out / "face.json"));
   EXPECT_TRUE(fs::exists(m.out / "make-face.txt"));

@@ -92,6 +92,14 @@ core::FeaturePoints labels() {
   return p;
 }
 
+// This grid is no face: the lips' shape (TrackOptions::lip_shape) would place its first
+// points from neighbours 30-120 px away, where a tenth of a degree is 0.2 px. They are tracked.
+platform::track::TrackOptions grid_options() {
+  platform::track::TrackOptions o;
+  o.lip_shape = false;
+  return o;
+}
+
 core::FeaturePoints moved(const core::FeaturePoints& p, const Motion& m) {
   core::FeaturePoints out{};
   for (std::size_t i = 0; i < p.size(); ++i) out[i] = m.apply(p[i]);
@@ -117,7 +125,7 @@ TEST_P(PointTrackerMotion, FollowsWithinAFifthOfAPixel) {
   const MotionCase& c = GetParam();
   const Texture tex;
   const core::FeaturePoints start = labels();
-  PointTracker tracker(render(tex, {}), start);
+  PointTracker tracker(render(tex, {}), start, grid_options());
   double worst = 0;
   for (int k = 1; k <= c.frames; ++k) {
     const Motion m{c.per_frame.angle_deg * k, c.per_frame.dx * k, c.per_frame.dy * k};
@@ -147,7 +155,7 @@ TEST(PointTracker, OccludedPointIsFlaggedAndPlacedFromItsNeighbours) {
   const std::size_t hidden = 7;  // an inner point: neighbours on every side
   // This grid is no face: its "outline" points are followed where they are, so that the
   // patch stays clear of every other point's window.
-  platform::track::TrackOptions at_the_points;
+  platform::track::TrackOptions at_the_points = grid_options();
   at_the_points.outline_inset_px = 0;
   PointTracker tracker(render(tex, {}), start, at_the_points);
   const Motion per{0.06, 0.3, 0.2};
@@ -231,6 +239,75 @@ TEST(PointTracker, OutlinePointsAreFollowedFromInsideTheFace) {
               on_the_edge);
 }
 
+// A head turning and moving (as in the motion cases) with a mouth whose inside slides down
+// through the band between the lips' inner edges, as teeth and tongue do when the jaw opens
+// while the lips are still: windows about the inner edges follow the slide, and pass the
+// forward-backward check doing so, since it is a motion like any other. Placed by the lips'
+// shape from the outer four, they stay on the lips.
+TEST(PointTracker, TheLipsShapeKeepsTheInnerLipsOnTheLips) {
+  const Texture head, inside(23);
+  constexpr double kSlide = 0.6;  // px a frame, down, in the head's own frame
+  auto frame = [&](const Motion& m, int k) {
+    GrayFrame f{kW, kH, std::vector<std::uint8_t>(std::size_t(kW) * kH)};
+    const double a = -m.angle_deg * kPi / 180, c = std::cos(a), s = std::sin(a);
+    for (int y = 0; y < kH; ++y)
+      for (int x = 0; x < kW; ++x) {
+        const double px = x + 0.5 - kCx - m.dx, py = y + 0.5 - kCy - m.dy;
+        const double hx = c * px - s * py + kCx, hy = s * px + c * py + kCy;  // head's frame
+        const bool in_mouth = std::abs(hx - kCx) < 34 && hy > kCy + 15 && hy < kCy + 26;
+        const double v = in_mouth ? inside.at(hx, hy - kSlide * k) : head.at(hx, hy);
+        f.pixels[std::size_t(y) * kW + std::size_t(x)] =
+            std::uint8_t(std::lround(std::clamp(v, 0.0, 255.0)));
+      }
+    return f;
+  };
+  core::FeaturePoints start = labels();  // the outline and the nose: the grid's, away from it
+  using FP = core::FeaturePoint;
+  auto put = [&](FP p, double x, double y) {
+    start[std::size_t(p)] = {float(kCx + x), float(kCy + y)};
+  };
+  put(FP::MouthLeft, -40, 22);
+  put(FP::MouthRight, 40, 22);
+  put(FP::UpperLipTop, 0, 8);
+  put(FP::UpperLipBottom, 0, 17);
+  put(FP::LowerLipTop, 0, 24);
+  put(FP::LowerLipBottom, 0, 36);
+  put(FP::LowerLipLeft, -20, 33);
+  put(FP::LowerLipRight, 20, 33);
+  for (std::size_t i = 8; i < 16; ++i)  // the grid's far corners and edges, clear of the mouth
+    start[i] = {float(12 + 24 * (i - 8)), float(i % 2 ? 14 : kH - 14)};
+  start[16] = {float(kCx), float(kCy - 30)};
+  const Motion per{0.04, 0.2, -0.1};
+  auto worst_inner = [&](bool lip_shape) {
+    platform::track::TrackOptions options;
+    options.lip_shape = lip_shape;
+    options.outline_inset_px = 0;  // no outline here
+    PointTracker tracker(frame({}, 0), start, options);
+    double worst = 0;
+    for (int k = 1; k <= 30; ++k) {
+      const Motion m{per.angle_deg * k, per.dx * k, per.dy * k};
+      auto step = tracker.step(frame(m, k));
+      EXPECT_TRUE(step.ok());
+      if (!step.ok()) return 1e9;
+      const core::FeaturePoints truth = moved(start, m);
+      for (const FP p : {FP::UpperLipBottom, FP::LowerLipTop})
+        worst = std::max(worst, error(step.value().points[std::size_t(p)], truth[std::size_t(p)]));
+      if (lip_shape) {
+        EXPECT_EQ(step.value().reestimated & 0xffu, 0u) << "frame " << k;
+        for (std::size_t i = 0; i < 8; ++i)
+          EXPECT_LT(error(step.value().points[i], truth[i]), 0.5)
+              << "frame " << k << " point " << i;
+      }
+    }
+    return worst;
+  };
+  const double shaped = worst_inner(true), tracked = worst_inner(false);
+  EXPECT_LT(shaped, 0.5);
+  EXPECT_GT(tracked, 3.0) << "LK kept the inner lips without the shape: the case shows nothing";
+  std::printf("inner lips worst: %.3f px placed by the lips' shape, %.3f px tracked\n", shaped,
+              tracked);
+}
+
 TEST(PointTracker, FrameOfAnotherSizeIsAnErrorNamingBoth) {
   const Texture tex;
   PointTracker tracker(render(tex, {}), labels());
@@ -282,9 +359,9 @@ TEST(PointTracker, ForwardsThenBackwardsReturnsToTheStart) {
   const core::FeaturePoints start = labels();
   std::vector<GrayFrame> frames;
   for (int k = 0; k <= 45; ++k) frames.push_back(render(tex, {0.05 * k, 0.29 * k, -0.17 * k}));
-  PointTracker forward(frames.front(), start);
+  PointTracker forward(frames.front(), start, grid_options());
   for (std::size_t k = 1; k < frames.size(); ++k) ASSERT_TRUE(forward.step(frames[k]).ok());
-  PointTracker backward(frames.back(), forward.points());
+  PointTracker backward(frames.back(), forward.points(), grid_options());
   for (std::size_t k = frames.size() - 1; k-- > 0;) ASSERT_TRUE(backward.step(frames[k]).ok());
   for (std::size_t i = 0; i < start.size(); ++i)
     EXPECT_LT(error(backward.points()[i], start[i]), 0.2) << "point " << i;
