@@ -10,6 +10,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <variant>
 #include <vector>
@@ -24,6 +25,7 @@
 #include "makeface/key_image.hpp"
 #include "makeface/label_points.hpp"
 #include "talkface/core/text/key_picking.hpp"
+#include "track/gray_spool.hpp"
 #include "track/point_tracker.hpp"
 #include "video/png_writer.hpp"
 
@@ -130,6 +132,24 @@ int run_make_face(const MakeFaceRequest& rq) {
                                 " is outside the video (0 to " + seconds_text(info.duration_s) +
                                 " s)");
 
+  // The frames before the labelled one are kept in $TMPDIR: a folder that cannot hold them is
+  // said before the alignment's time is spent.
+  const auto new_spool = [&]() -> core::Result<pt::GraySpool> {
+    const char* tmp = std::getenv("TMPDIR");
+    auto spool = pt::GraySpool::create(tmp && *tmp ? tmp : "/tmp");
+    if (!spool.ok())
+      return core::Error{"--label-time " + seconds_text(rq.label_time) +
+                         ": the frames before it are kept on disk, in $TMPDIR or /tmp, and " +
+                         spool.error().message};
+    return spool;
+  };
+  std::optional<pt::GraySpool> before;
+  if (rq.label_time > 0) {
+    auto spool = new_spool();
+    if (!spool.ok()) return fail(kExitOutput, spool.error().message);
+    before.emplace(std::move(spool.value()));
+  }
+
   // 1. Alignment: Flite's readings of the script matched to the recording's sound.
   progress.step("reading the sound and aligning the script");
   auto sound = video.read_audio(16000);
@@ -148,11 +168,10 @@ int run_make_face(const MakeFaceRequest& rq) {
   const auto instances =
       core::viseme_instances(alignment.in_recording, spoken->utterance, [](double t) { return t; });
 
-  // 2. Tracking: forwards from the labelled frame; the frames before it are kept (grey) and
-  //    tracked backwards after.
+  // 2. Tracking: forwards from the labelled frame; the frames before it are kept (grey, on
+  //    disk: a minute of 1080p is 3.7 GB) and tracked backwards after.
   progress.step("tracking the points");
   std::vector<FrameTrack> frames;
-  std::vector<pt::GrayFrame> before;
   std::optional<pt::GrayFrame> labelled;
   std::optional<pt::PointTracker> forward;
   std::size_t label_index = 0;
@@ -175,7 +194,13 @@ int run_make_face(const MakeFaceRequest& rq) {
       // The labelled frame is the last whose time is <= label_time.
       if (t <= rq.label_time + 1e-6 || !pending) {
         if (pending) {
-          before.push_back(std::move(*pending));
+          if (!before) {
+            auto spool = new_spool();
+            if (!spool.ok()) return fail(kExitOutput, spool.error().message);
+            before.emplace(std::move(spool.value()));
+          }
+          if (auto kept = before->push(*pending); !kept.ok())
+            return fail(kExitOutput, kept.error().message);
           frames.push_back({pending_time, {}, 0, 0});
         }
         pending = std::move(g);
@@ -195,16 +220,19 @@ int run_make_face(const MakeFaceRequest& rq) {
   if (!labelled && pending) start_tracking(std::move(*pending), pending_time);
   progress.end();
   if (!labelled) return fail(kExitData, rq.video + ": no frames");
-  if (!before.empty()) {
+  if (before && !before->empty()) {
     pt::PointTracker backward(*labelled, labels.value());
-    for (std::size_t k = before.size(); k-- > 0;) {
-      auto s = backward.step(before[k]);
+    pt::GrayFrame g;
+    for (std::size_t k = before->size(); k-- > 0;) {
+      if (auto read = before->read(k, g); !read.ok())
+        return fail(kExitOutput, read.error().message);
+      auto s = backward.step(g);
       if (!s.ok()) return fail(kExitData, s.error().message);
       frames[k].points = s.value().points;
       frames[k].reestimated = s.value().reestimated;
-      frames[k].eye_change = mf::eye_change(before[k], s.value().points, *labelled, labels.value());
+      frames[k].eye_change = mf::eye_change(g, s.value().points, *labelled, labels.value());
     }
-    before.clear();
+    before.reset();
   }
   int reestimated_frames = 0, reestimated_points = 0;
   for (const FrameTrack& f : frames) {

@@ -229,9 +229,11 @@ if(TARGET talkface::platform_decode AND TARGET talkface::platform_encode)
     LIBS talkface::platform_decode talkface::platform_encode talkface::platform_speech
     PkgConfig::TALKFACE_DECODE_FFMPEG)
 endif()
-# make-face's tracking (platform/track): a textured image moved by known sub-pixel motions.
+# make-face's tracking (platform/track): a textured image moved by known sub-pixel motions;
+# the spool of frames tracked backwards.
 if(TARGET talkface::platform_track)
   talkface_test(point_tracker_test track/point_tracker_test.cpp LIBS talkface::platform_track)
+  talkface_test(gray_spool_test track/gray_spool_test.cpp LIBS talkface::platform_track)
 endif()
 # talkface make-face end to end (docs/make-face.md): the round trip on the default face (still,
 # then with head motion at a low bit rate), the bad inputs, --still, exit 6 for a failing face.

@@ -462,6 +462,25 @@ TEST(MakeFaceBadInput, EachIsAClearErrorAndLeavesNothing) {
   for (const BadCase& c : cases) expect_refused(c);
 }
 
+// The frames before the labelled one are kept on disk, in $TMPDIR, to be tracked backwards:
+// where it cannot hold them, the error names it, and nothing is left where the face was to go.
+TEST(MakeFaceBadInput, NoRoomForTheFramesBeforeTheLabel) {
+  const Rendered& v = still_video();
+  ASSERT_EQ(v.exit_code, 0);
+  const char* was = std::getenv("TMPDIR");
+  const std::string kept = was ? was : "";
+  setenv("TMPDIR", "/nonexistent/talkface-tmp", 1);
+  const BadCase c{"no-room",
+                  quote(v.video.string()) + " --label " + quote(write_label("cm").string()) +
+                      " --label-time 1.0" + text_args(),
+                  5, "cannot keep frames in /nonexistent/talkface-tmp: No such file"};
+  expect_refused(c);
+  if (was)
+    setenv("TMPDIR", kept.c_str(), 1);
+  else
+    unsetenv("TMPDIR");
+}
+
 TEST(MakeFaceBadInput, NeverReplacesAFace) {
   const Rendered& v = still_video();
   ASSERT_EQ(v.exit_code, 0);
