@@ -9,6 +9,8 @@
 #include <opencv2/core.hpp>
 #include <opencv2/video/tracking.hpp>
 
+#include "talkface/core/warp/warp_settings.hpp"
+
 namespace talkface::platform::track {
 namespace {
 
@@ -70,13 +72,29 @@ struct MouthFrame {
 
 /// The lips' inner edges and the lower lip's sides placed from the outer four as the labelled
 /// mouth has them (TrackOptions::lip_shape); `scale` is the head's since the labelled frame.
-void place_lips_by_shape(const CvPoints& labelled, double scale, CvPoints& p) {
+void shape_lips(const CvPoints& labelled, double scale, CvPoints& p) {
   const MouthFrame was(labelled), now(p);
-  for (const auto& [inner, outer] : {std::pair{FP::UpperLipBottom, FP::UpperLipTop},
-                                     std::pair{FP::LowerLipTop, FP::LowerLipBottom}}) {
-    const cv::Point2f thickness = was.local(labelled[at(inner)]) - was.local(labelled[at(outer)]);
-    p[at(inner)] = now.image(now.local(p[at(outer)]) + thickness * float(scale));
+  const auto thickness = [&](FP inner, FP outer) {
+    return (was.local(labelled[at(inner)]) - was.local(labelled[at(outer)])) * float(scale);
+  };
+  cv::Point2f upper = thickness(FP::UpperLipBottom, FP::UpperLipTop);
+  cv::Point2f lower = thickness(FP::LowerLipTop, FP::LowerLipBottom);
+  const cv::Point2f top = now.local(p[at(FP::UpperLipTop)]);
+  const cv::Point2f bottom = now.local(p[at(FP::LowerLipBottom)]);
+  // A closed mouth whose lips press together: the inner edges would cross. They keep the
+  // labelled gap (at least the warp's least separation, with a margin), and both lips thin in
+  // proportion, as pressed lips do.
+  const float rest_gap = std::max(
+      (was.local(labelled[at(FP::LowerLipTop)]) - was.local(labelled[at(FP::UpperLipBottom)])).y,
+      1.5f * core::kMinPointSeparation);
+  const float room = bottom.y - top.y - rest_gap;
+  if (upper.y - lower.y > room && upper.y - lower.y > 0) {
+    const float k = std::max(0.f, room) / (upper.y - lower.y);
+    upper.y *= k;
+    lower.y *= k;
   }
+  p[at(FP::UpperLipBottom)] = now.image(top + upper);
+  p[at(FP::LowerLipTop)] = now.image(bottom + lower);
   for (const auto& [side, corner] :
        {std::pair{FP::LowerLipLeft, FP::MouthLeft}, std::pair{FP::LowerLipRight, FP::MouthRight}}) {
     // Where the side lies between its corner and the bottom, in each of the two directions.
@@ -92,6 +110,14 @@ void place_lips_by_shape(const CvPoints& labelled, double scale, CvPoints& p) {
 }
 
 }  // namespace
+
+core::FeaturePoints place_lips_by_shape(const core::FeaturePoints& labelled, double scale,
+                                        core::FeaturePoints points) {
+  CvPoints p = to_cv(points);
+  shape_lips(to_cv(labelled), scale, p);
+  for (std::size_t i = 0; i < kPoints; ++i) points[i] = from_cv(p[i]);
+  return points;
+}
 
 GrayFrame to_gray(const core::ImageRgba8& image) {
   GrayFrame g;
@@ -357,7 +383,7 @@ core::Result<TrackStep> PointTracker::step(const GrayFrame& next) {
   for (std::size_t i = 0; i < kPoints; ++i)
     reported[i] = placed[i] - cv::Point2f(pose.linear(cv::Point2d(s.inset[i])));
   if (o.lip_shape) {
-    place_lips_by_shape(s.labelled, std::hypot(pose.a, pose.b), reported);
+    shape_lips(s.labelled, std::hypot(pose.a, pose.b), reported);
     // Followed from there (they have no stand-in) in the next step.
     for (const FP p : {FP::UpperLipBottom, FP::LowerLipTop, FP::LowerLipLeft, FP::LowerLipRight}) {
       placed[at(p)] = reported[at(p)];

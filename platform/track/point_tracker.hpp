@@ -39,6 +39,15 @@ struct GrayFrame {
 /// BT.601 luma of an RGBA image (0.299 R + 0.587 G + 0.114 B, full range, alpha ignored).
 GrayFrame to_gray(const core::ImageRgba8& image);
 
+/// `points` with the lips' inner edges and the lower lip's sides placed from its corners and
+/// outer edges by the mouth of `labelled` (TrackOptions::lip_shape): each lip keeps its
+/// labelled thickness across the corners' line, times `scale` (the head's since the labelled
+/// frame), and each side its place between its corner and the lower lip's bottom. A closed mouth
+/// pressed tighter than when labelled keeps the labelled gap between the inner edges (at least
+/// 1.5 times the warp's least separation), both lips thinned in proportion.
+core::FeaturePoints place_lips_by_shape(const core::FeaturePoints& labelled, double scale,
+                                        core::FeaturePoints points);
+
 /// The tracker's settings. The defaults are the measured choices of docs/make-face.md.
 struct TrackOptions {
   int window = 21;  ///< LK window, pixels square (odd)

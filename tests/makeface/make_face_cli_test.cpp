@@ -315,9 +315,9 @@ TEST(MakeFaceRoundTrip, RecoversEveryKeyOfTheDefaultFace) {
   EXPECT_LE(e.cm_lips.worst(), 1.0);
   EXPECT_LE(e.lips.median(), 1.5);
   EXPECT_LE(e.lips.worst(), 25.0);
-  // check-face's verdict: ok, or (6) the lips' order where the tracker lost them; the face is
-  // written either way.
-  EXPECT_TRUE(m.exit_code == 0 || m.exit_code == 6) << m.log;
+  // check-face's verdict: ok. Before the lips' shape kept the inner lips from crossing in a
+  // pressed mouth, P's failed it (exit 6: its inner lips 0.79 px apart, or crossed).
+  EXPECT_EQ(m.exit_code, 0) << m.log;
 }
 
 // --label-time: the points labelled on a frame in the middle of the recording (a pause, the
@@ -353,6 +353,8 @@ TEST(MakeFaceRoundTrip, ALabelInTheMiddleIsTrackedBothWays) {
   std::snprintf(from, sizeof from, "from the one at %.3f s", label_frame / 30.0);
   EXPECT_NE(m.log.find(from), std::string::npos) << "the labelled frame is frame " << label_frame;
   ASSERT_TRUE(fs::exists(m.out / "face.json")) << m.log;
+  // ok, or (6) folds where the tracker's lips are off (measured: AO->AA and AW->AA with the
+  // whole script, ok with the sanitizers' text).
   EXPECT_TRUE(m.exit_code == 0 || m.exit_code == 6) << m.log;
   PointErrors e;
   compare(m.out, v.truth, 35.0, e);
@@ -374,7 +376,8 @@ TEST(MakeFaceRoundTrip, FollowsTheHeadAtALowBitRate) {
   std::printf("the video: %.0f kbit/s\n", double(fs::file_size(v.video)) * 8 / 1000 /
                                               (double(read_truth(v.truth).size()) / 30.0));
   PointErrors e;
-  round_trip(v, "moving-face", 0.0, e);
+  const MakeFace m = round_trip(v, "moving-face", 0.0, e);
+  EXPECT_EQ(m.exit_code, 0) << "check-face refused the face:\n" << m.log;
   // Issue 18 asks for 3 px worst here; not met (measured: outline and nose 0.63 px median,
   // 10.0 px worst, 14.9 px before the outline's stand-ins; lips 2.3 px median, 31.5 px worst,
   // the lower lip's bottom edge lost in the low bit rate's blur; docs/make-face.md, Round

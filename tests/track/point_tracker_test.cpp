@@ -308,6 +308,67 @@ TEST(PointTracker, TheLipsShapeKeepsTheInnerLipsOnTheLips) {
               tracked);
 }
 
+// The lips' shape alone: the default face's CM mouth as the labels.
+core::FeaturePoints cm_mouth() {
+  core::FeaturePoints p = labels();
+  const float xy[8][2] = {{406.f, 356.f}, {506.f, 356.f}, {456, 347.784f}, {456.f, 355.f},
+                          {456, 356.5f},  {456, 367.5f},  {431, 366.059f}, {481, 366.059f}};
+  for (std::size_t i = 0; i < 8; ++i) p[i] = {xy[i][0], xy[i][1]};
+  return p;
+}
+
+TEST(LipShape, MovesWithTheMouthAsOnePiece) {
+  // The whole face turned by 10 degrees, scaled by 1.2 and shifted: the placed points are the
+  // labelled ones moved alike.
+  const core::FeaturePoints was = cm_mouth();
+  const double a = 10 * kPi / 180, k = 1.2;
+  core::FeaturePoints now{};
+  for (std::size_t i = 0; i < now.size(); ++i)
+    now[i] = {float(k * (std::cos(a) * was[i].x - std::sin(a) * was[i].y) + 30),
+              float(k * (std::sin(a) * was[i].x + std::cos(a) * was[i].y) - 12)};
+  core::FeaturePoints given = now;
+  for (std::size_t i : {3, 4, 6, 7}) given[i] = {0, 0};  // the placed ones: not read
+  const core::FeaturePoints placed = platform::track::place_lips_by_shape(was, k, given);
+  for (std::size_t i = 0; i < now.size(); ++i)
+    EXPECT_LT(error(placed[i], now[i]), 2e-3) << "point " << i;
+}
+
+TEST(LipShape, AnOpenMouthKeepsItsLipsThickness) {
+  const core::FeaturePoints was = cm_mouth();
+  core::FeaturePoints now = was;
+  now[5].y += 24;  // the lower lip's bottom: the jaw drops
+  now[0].x += 4;   // the corners come in
+  now[1].x -= 4;
+  const core::FeaturePoints p = platform::track::place_lips_by_shape(was, 1.0, now);
+  EXPECT_NEAR(p[3].y - p[2].y, was[3].y - was[2].y, 1e-3) << "the upper lip's thickness";
+  EXPECT_NEAR(p[5].y - p[4].y, was[5].y - was[4].y, 1e-3) << "the lower lip's thickness";
+  EXPECT_NEAR(p[4].y, 356.5f + 24, 1e-3);
+  // The sides: half way along from their corner to the bottom, 0.875 of the way down.
+  EXPECT_NEAR(p[6].x, (410 + 456) / 2.0, 1e-3);
+  EXPECT_NEAR(p[7].x, (502 + 456) / 2.0, 1e-3);
+  const double down = (366.059 - 356) / (367.5 - 356);
+  EXPECT_NEAR(p[6].y, 356 + down * (367.5 + 24 - 356), 1e-3);
+}
+
+TEST(LipShape, PressedLipsThinAndNeverCross) {
+  // The lips pressed 6 px tighter than when labelled: the thicknesses (7.2 and 11 px) no longer
+  // fit. The inner edges keep the labelled gap (1.5 px) and the lips share what is left.
+  const core::FeaturePoints was = cm_mouth();
+  core::FeaturePoints now = was;
+  now[2].y += 3;
+  now[5].y -= 3;
+  const core::FeaturePoints p = platform::track::place_lips_by_shape(was, 1.0, now);
+  EXPECT_NEAR(p[4].y - p[3].y, 1.5, 1e-3) << "the gap between the inner edges";
+  const double upper = p[3].y - p[2].y, lower = p[5].y - p[4].y;
+  EXPECT_NEAR(upper / lower, 7.216 / 11.0, 1e-3) << "thinned in proportion";
+  EXPECT_NEAR(upper + lower + 1.5, now[5].y - now[2].y, 1e-3);
+  // Labels whose inner edges touch still get a gap the warp can take (1.5 x 1 px).
+  core::FeaturePoints touching = was;
+  touching[4].y = touching[3].y;
+  const core::FeaturePoints q = platform::track::place_lips_by_shape(touching, 1.0, now);
+  EXPECT_NEAR(q[4].y - q[3].y, 1.5, 1e-3);
+}
+
 TEST(PointTracker, FrameOfAnotherSizeIsAnErrorNamingBoth) {
   const Texture tex;
   PointTracker tracker(render(tex, {}), labels());
