@@ -55,6 +55,28 @@ void print_report(const core::FaceModel& face, const core::FaceMesh& mesh,
               report.transitions_checked, core::describe(core::WarpSettings{}).c_str());
 }
 
+// Draws the contact sheet; the exit code of a failure, or kExitOk.
+int write_sheet(const core::FaceModel& face, const core::FaceMesh& mesh, const std::string& path,
+                const char* note) {
+  auto painter = platform::video::TextPainter::open(platform::video::default_font_path(), 18);
+  if (!painter) {
+    std::fprintf(stderr, "check-face: %s\n", painter.error().message.c_str());
+    return kExitData;
+  }
+  auto sheet = pf::draw_face_sheet(face, mesh, painter.value());
+  if (!sheet) {
+    std::fprintf(stderr, "check-face: %s\n", sheet.error().message.c_str());
+    return kExitFailure;
+  }
+  if (auto st = pf::write_png(path, sheet.value()); !st) {
+    std::fprintf(stderr, "check-face: %s\n", st.error().message.c_str());
+    return kExitOutput;
+  }
+  std::printf("contact sheet: %s (%dx%d)%s\n", path.c_str(), sheet.value().width,
+              sheet.value().height, note);
+  return kExitOk;
+}
+
 }  // namespace
 
 int cmd_check_face(int argc, char** argv) {
@@ -76,6 +98,17 @@ int cmd_check_face(int argc, char** argv) {
     for (const auto& e : report.errors) std::fprintf(stderr, "error: %s\n", e.text().c_str());
     std::fprintf(stderr, "check-face: %s: %zu error%s\n", report.manifest_path.c_str(),
                  report.errors.size(), report.errors.size() == 1 ? "" : "s");
+    // A face whose only faults are folds can still be drawn, and the sheet is what shows which
+    // points to move (make-face's faces, before they are corrected in LabelMe).
+    if (!sheet_path.empty() && report.fold_overs > 0) {
+      pf::FaceLoadOptions no_folds;
+      no_folds.check_fold_overs = false;
+      const pf::FaceLoadReport drawable = pf::load_face_report(dir, no_folds);
+      auto mesh = drawable.face ? core::build_face_mesh(*drawable.face)
+                                : core::Result<core::FaceMesh>(core::Error{"not loaded"});
+      if (mesh)
+        write_sheet(*drawable.face, mesh.value(), sheet_path, ", of the face above that fails");
+    }
     return kExitBadFace;
   }
   const core::FaceModel& face = *report.face;
@@ -86,24 +119,8 @@ int cmd_check_face(int argc, char** argv) {
   }
   print_report(face, mesh.value(), report, all_points);
 
-  if (!sheet_path.empty()) {
-    auto painter = platform::video::TextPainter::open(platform::video::default_font_path(), 18);
-    if (!painter) {
-      std::fprintf(stderr, "check-face: %s\n", painter.error().message.c_str());
-      return kExitData;
-    }
-    auto sheet = pf::draw_face_sheet(face, mesh.value(), painter.value());
-    if (!sheet) {
-      std::fprintf(stderr, "check-face: %s\n", sheet.error().message.c_str());
-      return kExitFailure;
-    }
-    if (auto st = pf::write_png(sheet_path, sheet.value()); !st) {
-      std::fprintf(stderr, "check-face: %s\n", st.error().message.c_str());
-      return kExitOutput;
-    }
-    std::printf("contact sheet: %s (%dx%d)\n", sheet_path.c_str(), sheet.value().width,
-                sheet.value().height);
-  }
+  if (!sheet_path.empty())
+    if (const int e = write_sheet(face, mesh.value(), sheet_path, ""); e != kExitOk) return e;
   std::printf("ok\n");
   return kExitOk;
 }

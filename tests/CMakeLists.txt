@@ -188,6 +188,11 @@ talkface_test(render_cli_gl_test platform/render_cli_gl_test.cpp COST 25
   LIBS talkface::platform_render talkface::platform_face talkface::platform_video nlohmann_json::nlohmann_json)
 target_compile_definitions(render_cli_gl_test PRIVATE TALKFACE_BIN="${TALKFACE_TEST_BIN}")
 add_dependencies(render_cli_gl_test talkface talkface_default_face)
+# `talkface check-face` end to end on edited copies of the default face: contact sheets of a
+# sound face and of one that only folds; none for a face out of order.
+talkface_test(check_face_cli_test app/check_face_cli_test.cpp COST 10 LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(check_face_cli_test PRIVATE TALKFACE_BIN="${TALKFACE_TEST_BIN}")
+add_dependencies(check_face_cli_test talkface talkface_default_face)
 # `render --points` (platform/render/frame_points): the true feature points of every frame, in
 # process on the default face and end to end through the binary (CPU renderer).
 talkface_test(frame_points_test platform/frame_points_test.cpp
