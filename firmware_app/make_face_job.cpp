@@ -73,16 +73,22 @@ struct FrameTrack {
   double eye_change = 0;
 };
 
+// The mean speed of the lips' followed points at frame i (central difference, px a frame).
+// The points the lips' shape places move as the outer lips do, and would count them twice.
 double lip_speed(const std::vector<FrameTrack>& f, std::size_t i) {
   const std::size_t a = i > 0 ? i - 1 : i, b = i + 1 < f.size() ? i + 1 : i;
   if (a == b) return 0;
+  const std::uint32_t shaped = pt::shaped_points(pt::TrackOptions{});
   double sum = 0;
-  for (int p = 0; p < 8; ++p) {
+  int n = 0;
+  for (int p = 0; p < core::kLipPointCount; ++p) {
+    if ((shaped >> p) & 1u) continue;
     const auto& pa = f[a].points[std::size_t(p)];
     const auto& pb = f[b].points[std::size_t(p)];
     sum += std::hypot(double(pb.x - pa.x), double(pb.y - pa.y));
+    ++n;
   }
-  return sum / 8 / double(b - a);
+  return sum / n / double(b - a);
 }
 
 }  // namespace

@@ -55,6 +55,10 @@ std::string check_options(const TrackOptions& o) {
 using FP = core::FeaturePoint;
 constexpr std::size_t at(FP p) { return std::size_t(p); }
 
+/// The points TrackOptions::lip_shape places, as TrackStep's bits.
+constexpr std::uint32_t kShapedLips = 1u << at(FP::UpperLipBottom) | 1u << at(FP::LowerLipTop) |
+                                      1u << at(FP::LowerLipLeft) | 1u << at(FP::LowerLipRight);
+
 /// A point in the mouth's frame: along the line from the left corner to the right one, and
 /// across it (down when the mouth is level), from the left corner, in pixels.
 struct MouthFrame {
@@ -79,8 +83,19 @@ void shape_lips(const CvPoints& labelled, double scale, CvPoints& p) {
   };
   cv::Point2f upper = thickness(FP::UpperLipBottom, FP::UpperLipTop);
   cv::Point2f lower = thickness(FP::LowerLipTop, FP::LowerLipBottom);
-  const cv::Point2f top = now.local(p[at(FP::UpperLipTop)]);
-  const cv::Point2f bottom = now.local(p[at(FP::LowerLipBottom)]);
+  // The outer edges' mid-line points keep their labelled place along the corners' line, as
+  // a fraction of the mouth's width: LK cannot see motion along a lip's edge (the aperture
+  // problem), and at a low bit rate they slid along it by up to 10 px.
+  const float width0 = was.local(labelled[at(FP::MouthRight)]).x;
+  const float width = now.local(p[at(FP::MouthRight)]).x;
+  const auto on_mid_line = [&](FP q) {
+    cv::Point2f l = now.local(p[at(q)]);
+    if (std::abs(width0) > 1e-3f) l.x = was.local(labelled[at(q)]).x / width0 * width;
+    p[at(q)] = now.image(l);
+    return l;
+  };
+  const cv::Point2f top = on_mid_line(FP::UpperLipTop);
+  const cv::Point2f bottom = on_mid_line(FP::LowerLipBottom);
   // A closed mouth whose lips press together: the inner edges would cross. They keep the
   // labelled gap (at least the warp's least separation, with a margin), and both lips thin in
   // proportion, as pressed lips do.
@@ -110,6 +125,10 @@ void shape_lips(const CvPoints& labelled, double scale, CvPoints& p) {
 }
 
 }  // namespace
+
+std::uint32_t shaped_points(const TrackOptions& options) {
+  return options.lip_shape ? kShapedLips : 0u;
+}
 
 core::FeaturePoints place_lips_by_shape(const core::FeaturePoints& labelled, double scale,
                                         core::FeaturePoints points) {
@@ -238,11 +257,20 @@ struct PointTracker::State {
     return cv::Point2f(t.to + t.linear(cv::Point2d(p0) - t.from));
   }
 
-  /// Point i moved as its nearest good neighbours (options.neighbours of them) moved.
+  /// Point i moved as its nearest good neighbours (options.neighbours of them) moved. The lower
+  /// lip's bottom is carried by the jaw: where the labelled frame has it, moved as the chin and
+  /// the jaws (two or more of them good) moved since then, which does not drift as a chain of
+  /// frame-to-frame estimates does (at a low bit rate it is lost in a third of the frames).
   cv::Point2f from_neighbours(std::size_t i, const CvPoints& before, const CvPoints& after,
                               const std::array<bool, kPoints>& good) const {
     std::array<std::size_t, kPoints> use{};
     std::size_t n = 0;
+    if (i == at(FP::LowerLipBottom)) {
+      for (const FP j : {FP::Chin, FP::JawLeft, FP::JawRight})
+        if (good[at(j)]) use[n++] = at(j);
+      if (n >= 2) return move_like(labels[i], labels, after, use, n);
+      n = 0;
+    }
     for (std::uint8_t j : nearest[i]) {
       if (n == std::size_t(options.neighbours)) break;
       if (good[j]) use[n++] = j;
@@ -324,6 +352,12 @@ core::Result<TrackStep> PointTracker::step(const GrayFrame& next) {
   std::array<bool, kPoints> good{};
   for (std::size_t i = 0; i < kPoints; ++i)
     good[i] = fwd_ok[i] && back_ok[i] && distance(back[i], s.current[i]) <= o.max_fb_error_px;
+  // The points the lips' shape places are followed, but never trusted: they are nobody's
+  // neighbour or anchor (each would carry the outer lips' own error back to them).
+  const std::uint32_t shaped = shaped_points(o);
+  std::array<bool, kPoints> trusted = good;
+  for (std::size_t i = 0; i < kPoints; ++i)
+    if ((shaped >> i) & 1u) trusted[i] = false;
 
   TrackStep out;
   CvPoints placed = forward;
@@ -335,7 +369,7 @@ core::Result<TrackStep> PointTracker::step(const GrayFrame& next) {
     s.lk(s.labelled_pyramid, next_pyramid, s.labels, refined, ref_ok);
     s.lk(next_pyramid, s.labelled_pyramid, refined, refined_back, ref_back_ok);
     for (std::size_t i = 0; i < kPoints; ++i) {
-      if (!good[i] || !ref_ok[i] || !ref_back_ok[i]) continue;
+      if (!trusted[i] || !ref_ok[i] || !ref_back_ok[i]) continue;
       if (distance(refined_back[i], s.labels[i]) > o.max_refine_fb_error_px) continue;
       if (distance(refined[i], forward[i]) > o.max_refine_shift_px) continue;
       placed[i] = refined[i];
@@ -344,7 +378,7 @@ core::Result<TrackStep> PointTracker::step(const GrayFrame& next) {
   }
   for (std::size_t i = 0; i < kPoints; ++i) {
     if (good[i]) continue;
-    placed[i] = s.from_neighbours(i, s.current, placed, good);
+    placed[i] = s.from_neighbours(i, s.current, placed, trusted);
     out.reestimated |= 1u << i;
   }
   if (o.refine_to_labelled && out.refined != 0 && o.max_anchor_difference > 0) {
@@ -385,11 +419,11 @@ core::Result<TrackStep> PointTracker::step(const GrayFrame& next) {
   if (o.lip_shape) {
     shape_lips(s.labelled, std::hypot(pose.a, pose.b), reported);
     // Followed from there (they have no stand-in) in the next step.
-    for (const FP p : {FP::UpperLipBottom, FP::LowerLipTop, FP::LowerLipLeft, FP::LowerLipRight}) {
-      placed[at(p)] = reported[at(p)];
-      out.reestimated &= ~(1u << at(p));
-      out.refined &= ~(1u << at(p));
-    }
+    for (std::size_t i = 0; i < kPoints; ++i)
+      if ((shaped >> i) & 1u || i == at(FP::UpperLipTop) || i == at(FP::LowerLipBottom))
+        placed[i] = reported[i];
+    out.reestimated &= ~shaped;
+    out.refined &= ~shaped;
   }
   for (std::size_t i = 0; i < kPoints; ++i) out.points[i] = from_cv(reported[i]);
   s.current = std::move(placed);

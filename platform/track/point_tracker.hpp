@@ -40,13 +40,20 @@ struct GrayFrame {
 GrayFrame to_gray(const core::ImageRgba8& image);
 
 /// `points` with the lips' inner edges and the lower lip's sides placed from its corners and
-/// outer edges by the mouth of `labelled` (TrackOptions::lip_shape): each lip keeps its
+/// outer edges by the mouth of `labelled` (TrackOptions::lip_shape), the outer edges' mid-line
+/// points first put back at their labelled place along the corners' line (a fraction of the
+/// mouth's width; LK cannot see motion along an edge): each lip keeps its
 /// labelled thickness across the corners' line, times `scale` (the head's since the labelled
 /// frame), and each side its place between its corner and the lower lip's bottom. A closed mouth
 /// pressed tighter than when labelled keeps the labelled gap between the inner edges (at least
 /// 1.5 times the warp's least separation), both lips thinned in proportion.
 core::FeaturePoints place_lips_by_shape(const core::FeaturePoints& labelled, double scale,
                                         core::FeaturePoints points);
+
+struct TrackOptions;
+/// The points TrackOptions::lip_shape places (bit i for point i; 0 when it is off): their
+/// motion is the outer lips', so measures of the lips' motion leave them out.
+std::uint32_t shaped_points(const TrackOptions& options);
 
 /// The tracker's settings. The defaults are the measured choices of docs/make-face.md.
 struct TrackOptions {
@@ -85,8 +92,10 @@ struct TrackOptions {
   double max_anchor_difference = 6.0;
   int max_iterations = 40;  ///< LK iterations per pyramid level
   double epsilon = 0.001;   ///< LK stops when an iteration moves the point less, pixels
-  /// A lost point is moved by the motion of this many of its nearest good neighbours (nearest
-  /// in the labelled frame): an affine fit with 3 or more, a translation with fewer.
+  /// A lost point is moved by the motion of this many of its nearest trusted neighbours
+  /// (nearest in the labelled frame; their similarity, a shift with one). The lower lip's bottom
+  /// is moved as the chin and the jaws moved since the labelled frame instead, and the points
+  /// the lips' shape places are nobody's neighbour.
   int neighbours = 4;
 };
 

@@ -308,15 +308,17 @@ TEST(MakeFaceRoundTrip, RecoversEveryKeyOfTheDefaultFace) {
   // bound.
   EXPECT_LE(e.rest.median(), 1.5);
   EXPECT_LE(e.rest.worst(), 12.0);
-  // The lips meet the median since their inner edges and the lower lip's sides are placed by
-  // the labelled mouth's shape (measured 0.71 px, 1.74 px tracked) but not the worst (16.8 px,
-  // 50.4 px tracked): the outer lips' own windows are pulled by the mouth's inside as it opens
-  // (docs/make-face.md, Lips). At rest they are held to the issue's bound; the worst is a guard.
+  // The lips meet the median since the lips' shape places their inner edges and the lower
+  // lip's sides from the outer four, and the lower lip's bottom, when lost, moves with the jaw
+  // (measured 0.56 px, 1.74 px with all 8 tracked) but not the worst (12.1 px, 50.4 px): the
+  // top of the upper lip is pulled down by the teeth as the mouth opens (docs/make-face.md,
+  // The lips' shape). At rest they are held to the issue's bound; the worst is a guard.
   EXPECT_LE(e.cm_lips.worst(), 1.0);
   EXPECT_LE(e.lips.median(), 1.5);
-  EXPECT_LE(e.lips.worst(), 25.0);
+  EXPECT_LE(e.lips.worst(), 16.0);
   // check-face's verdict: ok. Before the lips' shape kept the inner lips from crossing in a
-  // pressed mouth, P's failed it (exit 6: its inner lips 0.79 px apart, or crossed).
+  // pressed mouth, P's failed it (exit 6: its inner lips 0.79 px apart, or crossed), and the
+  // face labelled in the middle folded AO->AA and AW->AA.
   EXPECT_EQ(m.exit_code, 0) << m.log;
 }
 
@@ -353,9 +355,7 @@ TEST(MakeFaceRoundTrip, ALabelInTheMiddleIsTrackedBothWays) {
   std::snprintf(from, sizeof from, "from the one at %.3f s", label_frame / 30.0);
   EXPECT_NE(m.log.find(from), std::string::npos) << "the labelled frame is frame " << label_frame;
   ASSERT_TRUE(fs::exists(m.out / "face.json")) << m.log;
-  // ok, or (6) folds where the tracker's lips are off (measured: AO->AA and AW->AA with the
-  // whole script, ok with the sanitizers' text).
-  EXPECT_TRUE(m.exit_code == 0 || m.exit_code == 6) << m.log;
+  EXPECT_EQ(m.exit_code, 0) << "check-face refused the face:\n" << m.log;
   PointErrors e;
   compare(m.out, v.truth, 35.0, e);
   std::printf(
@@ -367,7 +367,7 @@ TEST(MakeFaceRoundTrip, ALabelInTheMiddleIsTrackedBothWays) {
   EXPECT_LE(e.rest.worst(), 12.0);
   EXPECT_LE(e.cm_lips.worst(), 1.0);
   EXPECT_LE(e.lips.median(), 1.5);
-  EXPECT_LE(e.lips.worst(), 25.0);
+  EXPECT_LE(e.lips.worst(), 16.0);
 }
 
 TEST(MakeFaceRoundTrip, FollowsTheHeadAtALowBitRate) {
@@ -378,13 +378,14 @@ TEST(MakeFaceRoundTrip, FollowsTheHeadAtALowBitRate) {
   PointErrors e;
   const MakeFace m = round_trip(v, "moving-face", 0.0, e);
   EXPECT_EQ(m.exit_code, 0) << "check-face refused the face:\n" << m.log;
-  // Issue 18 asks for 3 px worst here; not met (measured: outline and nose 0.63 px median,
-  // 10.0 px worst, 14.9 px before the outline's stand-ins; lips 2.3 px median, 31.5 px worst,
-  // the lower lip's bottom edge lost in the low bit rate's blur; docs/make-face.md, Round
-  // trip). Guarded: the outline's and the nose's median and worst, the lips' median.
+  // Issue 18 asks for 3 px worst here; not met (measured: outline and nose 0.66 px median,
+  // 10.0 px worst, 14.9 px before the outline's stand-ins; lips 0.90 px median, 10.2 px worst,
+  // 2.3 and 31.5 px before the lower lip's bottom moved with the jaw and the mid-line points
+  // kept to it; docs/make-face.md, Round trip). Guarded: the medians and the worsts.
   EXPECT_LE(e.rest.median(), 2.5);
   EXPECT_LE(e.rest.worst(), 15.0);
-  EXPECT_LE(e.lips.median(), 4.0);
+  EXPECT_LE(e.lips.median(), 1.5);
+  EXPECT_LE(e.lips.worst(), 16.0);
 }
 
 // --- Bad input: each a clear error, nothing where the face was to go -----------------------

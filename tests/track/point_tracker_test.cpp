@@ -350,6 +350,20 @@ TEST(LipShape, AnOpenMouthKeepsItsLipsThickness) {
   EXPECT_NEAR(p[6].y, 356 + down * (367.5 + 24 - 356), 1e-3);
 }
 
+TEST(LipShape, TheMidLinePointsStayOnTheMidLine) {
+  // LK slid the lips' mid-line points along their edges (the aperture problem): they go back to
+  // their labelled place along the corners' line, keeping how far across it LK put them.
+  const core::FeaturePoints was = cm_mouth();
+  core::FeaturePoints now = was;
+  now[2] = {was[2].x + 8, was[2].y - 3};
+  now[5] = {was[5].x - 9.5f, was[5].y + 5};
+  const core::FeaturePoints p = platform::track::place_lips_by_shape(was, 1.0, now);
+  EXPECT_NEAR(p[2].x, 456, 1e-3);
+  EXPECT_NEAR(p[2].y, was[2].y - 3, 1e-3);
+  EXPECT_NEAR(p[5].x, 456, 1e-3);
+  EXPECT_NEAR(p[5].y, was[5].y + 5, 1e-3);
+}
+
 TEST(LipShape, PressedLipsThinAndNeverCross) {
   // The lips pressed 6 px tighter than when labelled: the thicknesses (7.2 and 11 px) no longer
   // fit. The inner edges keep the labelled gap (1.5 px) and the lips share what is left.
