@@ -10,9 +10,10 @@
 /// labelled frame itself, so that the error of a long run does not grow with its length
 /// (frame-to-frame tracking alone drifts like a random walk). A point that fails the check, or
 /// that LK loses, is re-estimated from the motion of its nearest good neighbours since its last
-/// good position, and flagged. The face's outline points are followed at stand-ins inside the
-/// face and reported at their labelled offset (TrackOptions::outline_inset_px); the lips' inner
-/// edges and the lower lip's sides are placed from the outer lips by the labelled mouth's shape
+/// good position (the lower lip's bottom: from the jaw's since the labelled frame), and
+/// flagged. The face's outline points are followed at stand-ins inside the face and reported at
+/// their labelled offset (TrackOptions::outline_inset_px); the lips' inner edges and the lower
+/// lip's sides are placed from the outer lips by the labelled mouth's shape
 /// (TrackOptions::lip_shape).
 ///
 /// Coordinates are image pixels as face.json's: x right, y down, 0 at the top-left corner of the
