@@ -138,23 +138,23 @@ int run_make_face(const MakeFaceRequest& rq) {
                                 " is outside the video (0 to " + seconds_text(info.duration_s) +
                                 " s)");
 
-  // The frames before the labelled one are kept in $TMPDIR: a folder that cannot hold them is
-  // said before the alignment's time is spent.
-  const auto new_spool = [&]() -> core::Result<pt::GraySpool> {
+  // The frames before the labelled one are kept on disk, in $TMPDIR or /tmp. The file is made
+  // once, when the first is kept, or here when --label-time is past the start, so that a folder
+  // that cannot hold them is said before the alignment's time is spent.
+  std::optional<pt::GraySpool> before;
+  const auto open_before = [&]() -> core::Status {
+    if (before) return {};
     const char* tmp = std::getenv("TMPDIR");
     auto spool = pt::GraySpool::create(tmp && *tmp ? tmp : "/tmp");
     if (!spool.ok())
       return core::Error{"--label-time " + seconds_text(rq.label_time) +
                          ": the frames before it are kept on disk, in $TMPDIR or /tmp, and " +
                          spool.error().message};
-    return spool;
-  };
-  std::optional<pt::GraySpool> before;
-  if (rq.label_time > 0) {
-    auto spool = new_spool();
-    if (!spool.ok()) return fail(kExitOutput, spool.error().message);
     before.emplace(std::move(spool.value()));
-  }
+    return {};
+  };
+  if (rq.label_time > 0)
+    if (auto st = open_before(); !st.ok()) return fail(kExitOutput, st.error().message);
 
   // 1. Alignment: Flite's readings of the script matched to the recording's sound.
   progress.step("reading the sound and aligning the script");
@@ -200,11 +200,7 @@ int run_make_face(const MakeFaceRequest& rq) {
       // The labelled frame is the last whose time is <= label_time.
       if (t <= rq.label_time + 1e-6 || !pending) {
         if (pending) {
-          if (!before) {
-            auto spool = new_spool();
-            if (!spool.ok()) return fail(kExitOutput, spool.error().message);
-            before.emplace(std::move(spool.value()));
-          }
+          if (auto st = open_before(); !st.ok()) return fail(kExitOutput, st.error().message);
           if (auto kept = before->push(*pending); !kept.ok())
             return fail(kExitOutput, kept.error().message);
           frames.push_back({pending_time, {}, 0, 0});
