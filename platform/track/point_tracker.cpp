@@ -7,6 +7,7 @@
 #include <utility>
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
 
 #include "talkface/core/warp/warp_settings.hpp"
@@ -43,6 +44,8 @@ std::string check_options(const TrackOptions& o) {
     return "track: levels " + std::to_string(o.levels) + " must be 0..8";
   if (!(o.max_fb_error_px > 0) || !(o.max_refine_fb_error_px > 0) || !(o.max_refine_shift_px > 0))
     return "track: the error bounds must be positive";
+  if (!(o.max_fine_back_difference >= 0) || !(o.max_anchor_difference >= 0))
+    return "track: max_fine_back_difference and max_anchor_difference must be 0 or more";
   if (o.max_iterations < 1 || !(o.epsilon > 0))
     return "track: max_iterations must be at least 1 and epsilon positive";
   if (!(o.outline_inset_px >= 0) || o.outline_inset_px > 200)
@@ -187,10 +190,12 @@ struct PointTracker::State {
     std::vector<float> err;
     lk(from, to, start, guess, status, err);
   }
-  /// The same, with each point's mean absolute difference between the two windows (grey levels).
+  /// The same, with each point's mean absolute difference between the two windows (grey
+  /// levels); `lip_levels` (>= 0) the pyramid levels for the lips instead of options.levels.
   void lk(const std::vector<cv::Mat>& from, const std::vector<cv::Mat>& to, const CvPoints& start,
-          CvPoints& guess, std::vector<std::uint8_t>& status, std::vector<float>& err) const {
-    if (lip_window == window) {
+          CvPoints& guess, std::vector<std::uint8_t>& status, std::vector<float>& err,
+          int lip_levels = -1) const {
+    if (lip_window == window && lip_levels < 0) {
       cv::calcOpticalFlowPyrLK(from, to, start, guess, status, err, window, options.levels,
                                criteria, cv::OPTFLOW_USE_INITIAL_FLOW);
       return;
@@ -206,7 +211,8 @@ struct PointTracker::State {
       std::vector<std::uint8_t> part_status;
       std::vector<float> part_err;
       cv::calcOpticalFlowPyrLK(from, to, from_points, to_points, part_status, part_err,
-                               lips ? lip_window : window, options.levels, criteria,
+                               lips ? lip_window : window,
+                               lips && lip_levels >= 0 ? lip_levels : options.levels, criteria,
                                cv::OPTFLOW_USE_INITIAL_FLOW);
       for (std::size_t i = begin; i < end; ++i) {
         guess[i] = to_points[i - begin];
@@ -214,6 +220,16 @@ struct PointTracker::State {
         err[i] = part_err[i - begin];
       }
     }
+  }
+
+  /// The mean absolute difference, grey levels, between point i's window in the labelled frame
+  /// and one at `p` in `frame`, at the full image: what LK's err measures.
+  double window_difference(const std::vector<cv::Mat>& frame, cv::Point2f p, std::size_t i) const {
+    const cv::Size w = i < kLipPoints ? lip_window : window;
+    cv::Mat a, b;
+    cv::getRectSubPix(labelled_pyramid[0], w, labels[i], a, CV_32F);
+    cv::getRectSubPix(frame[0], w, p, b, CV_32F);
+    return cv::norm(a, b, cv::NORM_L1) / double(w.area());
   }
 
   /// The least-squares similarity (rotation, scale, shift) that takes the points `use` from
@@ -271,8 +287,11 @@ struct PointTracker::State {
       if (n >= 2) return move_like(labels[i], labels, after, use, n);
       n = 0;
     }
+    // The upper lip rises as the jaw drops: the jaw's points would pull it down with them.
+    const bool upper = i == at(FP::UpperLipTop);
     for (std::uint8_t j : nearest[i]) {
       if (n == std::size_t(options.neighbours)) break;
+      if (upper && (j == at(FP::LowerLipBottom) || j == at(FP::Chin))) continue;
       if (good[j]) use[n++] = j;
     }
     return move_like(before[i], before, after, use, n);
@@ -347,11 +366,28 @@ core::Result<TrackStep> PointTracker::step(const GrayFrame& next) {
   // followed something that is not there in both frames (an occluder, a changing lip).
   CvPoints forward = s.current, back = s.current;
   std::vector<std::uint8_t> fwd_ok, back_ok;
-  s.lk(s.prev_pyramid, next_pyramid, s.current, forward, fwd_ok);
+  std::vector<float> fwd_difference;
+  s.lk(s.prev_pyramid, next_pyramid, s.current, forward, fwd_ok, fwd_difference);
   s.lk(next_pyramid, s.prev_pyramid, forward, back, back_ok);
   std::array<bool, kPoints> good{};
-  for (std::size_t i = 0; i < kPoints; ++i)
+  bool lip_lost = false;
+  for (std::size_t i = 0; i < kPoints; ++i) {
     good[i] = fwd_ok[i] && back_ok[i] && distance(back[i], s.current[i]) <= o.max_fb_error_px;
+    lip_lost |= i < kLipPoints && !good[i] && fwd_ok[i];
+  }
+  if (lip_lost && o.max_fine_back_difference > 0) {
+    // A lip whose way back flew off where its coarse windows take in the whole mouth: the way
+    // back again at the full image, from where it started, and the two windows alike.
+    CvPoints fine_back = s.current;
+    std::vector<std::uint8_t> fine_ok;
+    std::vector<float> unused;
+    s.lk(next_pyramid, s.prev_pyramid, forward, fine_back, fine_ok, unused, 0);
+    for (std::size_t i = 0; i < kLipPoints; ++i)
+      if (!good[i] && fwd_ok[i] && fine_ok[i] &&
+          distance(fine_back[i], s.current[i]) <= o.max_fb_error_px &&
+          double(fwd_difference[i]) <= o.max_fine_back_difference)
+        good[i] = true;
+  }
   // The points the lips' shape places are followed, but never trusted: they are nobody's
   // neighbour or anchor (each would carry the outer lips' own error back to them).
   const std::uint32_t shaped = shaped_points(o);
@@ -400,6 +436,9 @@ core::Result<TrackStep> PointTracker::step(const GrayFrame& next) {
       if ((out.refined >> i) & 1u || !found_ok[i] || !found_back_ok[i]) continue;
       if (distance(found_back[i], s.labels[i]) > o.max_refine_fb_error_px) continue;
       if (double(difference[i]) > o.max_anchor_difference) continue;
+      // Found where the labelled window matches no better than where the point was followed:
+      // along the jaw's edge a match slides, and the followed point was right.
+      if (double(difference[i]) >= s.window_difference(next_pyramid, placed[i], i)) continue;
       placed[i] = found[i];
       out.refined |= 1u << i;
       out.reestimated &= ~(1u << i);

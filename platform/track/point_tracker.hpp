@@ -5,7 +5,8 @@
 /// (OpenCV's video module, kept inside point_tracker.cpp: no OpenCV type crosses this header).
 ///
 /// Each step tracks the points from the previous frame to the next, checks every point by
-/// tracking it back (the forward-backward check of Kalal, Mikolajczyk and Matas), then, where
+/// tracking it back (the forward-backward check of Kalal, Mikolajczyk and Matas; a lip point
+/// that fails it once more at the full image only, its windows alike), then, where
 /// the next frame still looks like the labelled one around a point, refines it by LK from the
 /// labelled frame itself, so that the error of a long run does not grow with its length
 /// (frame-to-frame tracking alone drifts like a random walk). A point that fails the check, or
@@ -81,6 +82,13 @@ struct TrackOptions {
   double max_fb_error_px = 1.0;
   /// Refine every point by LK from the labelled frame, the frame-to-frame estimate as the start.
   bool refine_to_labelled = true;
+  /// A lip point that fails the forward-backward check is checked again on the way back at the
+  /// full image only, from where it started, and kept if it lands within max_fb_error_px and
+  /// its windows in the two frames differ by at most this mean absolute difference, grey
+  /// levels (0: never). At the pyramid's coarse levels a lip's window takes in the whole mouth,
+  /// and the way back from a mouth that opened in one frame flew off by up to 114 px though
+  /// the way there was right (docs/make-face.md, The lips' way back).
+  double max_fine_back_difference = 4.0;
   /// A refinement is taken only if it tracks back to the labelled point within this distance
   /// (its own forward-backward check) ...
   double max_refine_fb_error_px = 0.5;
@@ -89,14 +97,17 @@ struct TrackOptions {
   double max_refine_shift_px = 2.0;
   /// A point not refined is looked for afresh where the labelled frame has it (moved as the
   /// refined points moved), and taken there if it tracks back within max_refine_fb_error_px and
-  /// the two windows differ by at most this mean absolute difference, grey levels (0: never).
+  /// the two windows differ by at most this mean absolute difference, grey levels (0: never),
+  /// and by less than they do where the point was followed to: along the jaw's edge the found
+  /// point slid to another place that the labelled window matches nearly as well.
   double max_anchor_difference = 6.0;
   int max_iterations = 40;  ///< LK iterations per pyramid level
   double epsilon = 0.001;   ///< LK stops when an iteration moves the point less, pixels
   /// A lost point is moved by the motion of this many of its nearest trusted neighbours
   /// (nearest in the labelled frame; their similarity, a shift with one). The lower lip's bottom
-  /// is moved as the chin and the jaws moved since the labelled frame instead, and the points
-  /// the lips' shape places are nobody's neighbour.
+  /// is moved as the chin and the jaws moved since the labelled frame instead; the top of the
+  /// upper lip never by the lower lip's bottom or the chin (the jaw drops, the upper lip does
+  /// not); the points the lips' shape places are nobody's neighbour.
   int neighbours = 4;
 };
 

@@ -301,18 +301,19 @@ TEST(MakeFaceRoundTrip, RecoversEveryKeyOfTheDefaultFace) {
   const MakeFace m = round_trip(v, "still-face", 35.0, e);
   EXPECT_EQ(read_report(m.out).size(), 26u) << "26 keys; render draws no blinks, so no blink key";
   EXPECT_NE(m.log.find("blink: none found"), std::string::npos);
-  // Issue 18's bounds are 1.5 px median and 4 px worst. The head's outline and the nose meet the
-  // median (measured 0.30 px) but not the worst: the right jaw (9.1 px; its mirror image, the
-  // left jaw, within 1.9 px; docs/make-face.md, Tracking). The worst held here is a guard
-  // against the tracker getting worse (14.2 px before the outline's stand-ins), not the issue's
-  // bound.
+  // Issue 18's bounds are 1.5 px median and 4 px worst. The head's outline and the nose meet
+  // both (measured 0.30 and 1.51 px) since a point found again in the labelled frame replaces
+  // the followed one only where its window matches better: before, the right jaw slid along
+  // its edge to a match nearly as good, 9.1 px off (14.2 px before the outline's stand-ins;
+  // docs/make-face.md, Tracking).
   EXPECT_LE(e.rest.median(), 1.5);
-  EXPECT_LE(e.rest.worst(), 12.0);
+  EXPECT_LE(e.rest.worst(), 4.0);
   // The lips meet the median since the lips' shape places their inner edges and the lower
   // lip's sides from the outer four, and the lower lip's bottom, when lost, moves with the jaw
-  // (measured 0.56 px, 1.74 px with all 8 tracked) but not the worst (12.1 px, 50.4 px): the
-  // top of the upper lip is pulled down by the teeth as the mouth opens (docs/make-face.md,
-  // The lips' shape). At rest they are held to the issue's bound; the worst is a guard.
+  // (measured 0.56 px, 1.74 px with all 8 tracked) but not the worst (12.1 px, 50.4 px): AA's
+  // lower inner lip, placed by the lips' shape from a lower lip's bottom followed short of its
+  // place (docs/make-face.md, The lips' shape, and the jaw's slide and the lips' way back). At
+  // rest they are held to the issue's bound; the worst is a guard.
   EXPECT_LE(e.cm_lips.worst(), 1.0);
   EXPECT_LE(e.lips.median(), 1.5);
   EXPECT_LE(e.lips.worst(), 16.0);
@@ -362,9 +363,10 @@ TEST(MakeFaceRoundTrip, ALabelInTheMiddleIsTrackedBothWays) {
       "middle-face: outline and nose median %.2f px, worst %.2f px; lips median %.2f px, "
       "worst %.2f px; CM's lips worst %.3f px\n",
       e.rest.median(), e.rest.worst(), e.lips.median(), e.lips.worst(), e.cm_lips.worst());
-  // The bounds of the labelled-at-the-start round trip above.
+  // The bounds of the labelled-at-the-start round trip above (the outline measured 1.41 px
+  // worst, 8.89 px before the anchors had to match better).
   EXPECT_LE(e.rest.median(), 1.5);
-  EXPECT_LE(e.rest.worst(), 12.0);
+  EXPECT_LE(e.rest.worst(), 4.0);
   EXPECT_LE(e.cm_lips.worst(), 1.0);
   EXPECT_LE(e.lips.median(), 1.5);
   EXPECT_LE(e.lips.worst(), 16.0);
@@ -379,7 +381,7 @@ TEST(MakeFaceRoundTrip, FollowsTheHeadAtALowBitRate) {
   const MakeFace m = round_trip(v, "moving-face", 0.0, e);
   EXPECT_EQ(m.exit_code, 0) << "check-face refused the face:\n" << m.log;
   // Issue 18 asks for 3 px worst here; not met (measured: outline and nose 0.66 px median,
-  // 10.0 px worst, 14.9 px before the outline's stand-ins; lips 0.90 px median, 10.2 px worst,
+  // 10.0 px worst, 14.9 px before the outline's stand-ins; lips 0.90 px median, 11.4 px worst,
   // 2.3 and 31.5 px before the lower lip's bottom moved with the jaw and the mid-line points
   // kept to it; docs/make-face.md, Round trip). Guarded: the medians and the worsts.
   EXPECT_LE(e.rest.median(), 2.5);

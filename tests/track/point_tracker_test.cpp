@@ -404,27 +404,25 @@ TEST(PointTracker, EmptyLabelledFrameAndBadOptionsAreErrors) {
   ASSERT_FALSE(step.ok());
   EXPECT_NE(step.error().message.find("labelled frame is empty"), std::string::npos)
       << step.error().message;
+  // Each bad setting refused at the first step, its message naming it.
+  auto expect_refused = [&](const platform::track::TrackOptions& options, const char* says) {
+    PointTracker bad(render(tex, {}), labels(), options);
+    auto refused = bad.step(render(tex, {}));
+    ASSERT_FALSE(refused.ok()) << says;
+    EXPECT_NE(refused.error().message.find(says), std::string::npos) << refused.error().message;
+  };
   platform::track::TrackOptions even;
   even.window = 20;
-  PointTracker bad(render(tex, {}), labels(), even);
-  auto refused = bad.step(render(tex, {}));
-  ASSERT_FALSE(refused.ok());
-  EXPECT_NE(refused.error().message.find("window 20"), std::string::npos)
-      << refused.error().message;
+  expect_refused(even, "window 20");
   platform::track::TrackOptions even_lips;
   even_lips.lip_window = 12;
-  PointTracker bad_lips(render(tex, {}), labels(), even_lips);
-  auto lips_refused = bad_lips.step(render(tex, {}));
-  ASSERT_FALSE(lips_refused.ok());
-  EXPECT_NE(lips_refused.error().message.find("lip_window 12"), std::string::npos)
-      << lips_refused.error().message;
+  expect_refused(even_lips, "lip_window 12");
   platform::track::TrackOptions outward;
   outward.outline_inset_px = -3;
-  PointTracker bad_inset(render(tex, {}), labels(), outward);
-  auto inset_refused = bad_inset.step(render(tex, {}));
-  ASSERT_FALSE(inset_refused.ok());
-  EXPECT_NE(inset_refused.error().message.find("outline_inset_px"), std::string::npos)
-      << inset_refused.error().message;
+  expect_refused(outward, "outline_inset_px");
+  platform::track::TrackOptions negative;
+  negative.max_fine_back_difference = -1;
+  expect_refused(negative, "max_fine_back_difference");
 }
 
 TEST(PointTracker, ForwardsThenBackwardsReturnsToTheStart) {
