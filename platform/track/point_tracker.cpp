@@ -273,22 +273,41 @@ struct PointTracker::State {
     return cv::Point2f(t.to + t.linear(cv::Point2d(p0) - t.from));
   }
 
-  /// Point i moved as its nearest good neighbours (options.neighbours of them) moved. The lower
-  /// lip's bottom is carried by the jaw: where the labelled frame has it, moved as the chin and
-  /// the jaws (two or more of them good) moved since then, which does not drift as a chain of
-  /// frame-to-frame estimates does (at a low bit rate it is lost in a third of the frames).
+  /// Point i moved as its nearest good neighbours (options.neighbours of them) moved. Two lip
+  /// points go by the head instead, which does not drift as a chain of frame-to-frame estimates
+  /// does: the top of the upper lip, where the labelled frame has it, moved as the head (the
+  /// forehead, temples, cheeks and nose) moved since then; the lower lip's bottom the same,
+  /// and as far again as the chin moved against the head, since the jaw carries it. At a low
+  /// bit rate the lower lip's bottom is lost in a third of the frames.
   cv::Point2f from_neighbours(std::size_t i, const CvPoints& before, const CvPoints& after,
                               const std::array<bool, kPoints>& good) const {
     std::array<std::size_t, kPoints> use{};
     std::size_t n = 0;
-    if (i == at(FP::LowerLipBottom)) {
-      for (const FP j : {FP::Chin, FP::JawLeft, FP::JawRight})
+    const bool upper = i == at(FP::UpperLipTop);
+    const bool lower = i == at(FP::LowerLipBottom) && good[at(FP::Chin)];
+    if (upper || lower) {
+      for (const FP j : {FP::Forehead, FP::TempleRight, FP::TempleLeft, FP::CheekRight,
+                         FP::CheekLeft, FP::NoseTip})
         if (good[at(j)]) use[n++] = at(j);
-      if (n >= 2) return move_like(labels[i], labels, after, use, n);
+      if (n >= 2) {
+        const Similarity head = fit(labels, after, use, n);
+        const auto moved = [&](cv::Point2f p) {
+          return cv::Point2f(head.to + head.linear(cv::Point2d(p) - head.from));
+        };
+        if (upper) return moved(labels[i]);
+        return moved(labels[i]) + (after[at(FP::Chin)] - moved(labels[at(FP::Chin)]));
+      }
       n = 0;
     }
-    // The upper lip rises as the jaw drops: the jaw's points would pull it down with them.
-    const bool upper = i == at(FP::UpperLipTop);
+    if (i == at(FP::LowerLipBottom)) {
+      // The chin lost too: as the jaws (both good) moved since the labelled frame.
+      for (const FP j : {FP::JawLeft, FP::JawRight})
+        if (good[at(j)]) use[n++] = at(j);
+      if (n == 2) return move_like(labels[i], labels, after, use, n);
+      n = 0;
+    }
+    // Without the head (fewer than two of its points good): the upper lip rises as the jaw
+    // drops, and the jaw's points would pull it down with them.
     for (std::uint8_t j : nearest[i]) {
       if (n == std::size_t(options.neighbours)) break;
       if (upper && (j == at(FP::LowerLipBottom) || j == at(FP::Chin))) continue;

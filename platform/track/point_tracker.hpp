@@ -11,7 +11,8 @@
 /// labelled frame itself, so that the error of a long run does not grow with its length
 /// (frame-to-frame tracking alone drifts like a random walk). A point that fails the check, or
 /// that LK loses, is re-estimated from the motion of its nearest good neighbours since its last
-/// good position (the lower lip's bottom: from the jaw's since the labelled frame), and
+/// good position (the outer lips' mid-line: from the head's and the chin's since the labelled
+/// frame), and
 /// flagged. The face's outline points are followed at stand-ins inside the face and reported at
 /// their labelled offset (TrackOptions::outline_inset_px); the lips' inner edges and the lower
 /// lip's sides are placed from the outer lips by the labelled mouth's shape
@@ -104,10 +105,10 @@ struct TrackOptions {
   int max_iterations = 40;  ///< LK iterations per pyramid level
   double epsilon = 0.001;   ///< LK stops when an iteration moves the point less, pixels
   /// A lost point is moved by the motion of this many of its nearest trusted neighbours
-  /// (nearest in the labelled frame; their similarity, a shift with one). The lower lip's bottom
-  /// is moved as the chin and the jaws moved since the labelled frame instead; the top of the
-  /// upper lip never by the lower lip's bottom or the chin (the jaw drops, the upper lip does
-  /// not); the points the lips' shape places are nobody's neighbour.
+  /// (nearest in the labelled frame; their similarity, a shift with one). The top of the upper
+  /// lip is put where the labelled frame has it, moved as the head (forehead, temples, cheeks,
+  /// nose) moved since then instead, and the lower lip's bottom the same and as far again as
+  /// the chin moved against the head; the points the lips' shape places are nobody's neighbour.
   int neighbours = 4;
 };
 

@@ -60,10 +60,13 @@ TEST(CheckFace, ASoundFacePassesWithItsSheet) {
 }
 
 TEST(CheckFace, AFaceThatFoldsStillGetsItsSheet) {
-  // AA's top of the upper lip 30 px up: the transition from CM folds (one triangle, here).
-  const Checked c = check("folding", "AA", "upper_lip_top", 0, -30);
+  // AA's lower lip's left side 21 px right, under the middle of the lip: the transitions to the
+  // rounded mouths fold (AA->W, UW, OW; it folds from 20 to 22 px, beyond which the warp's
+  // repair holds it; since the generated jaw carries its skin, AA's top of the upper lip moved
+  // up no longer folds anywhere).
+  const Checked c = check("folding", "AA", "lower_lip_left", 21, 0);
   EXPECT_EQ(c.exit_code, 6) << c.log;
-  EXPECT_NE(c.log.find("transition CM->AA: "), std::string::npos) << c.log;
+  EXPECT_NE(c.log.find("transition AA->UW: "), std::string::npos) << c.log;
   EXPECT_NE(c.log.find("mesh triangles fold over"), std::string::npos) << c.log;
   EXPECT_TRUE(fs::exists(c.sheet)) << c.log;
   EXPECT_GT(fs::file_size(c.sheet), 10000u);

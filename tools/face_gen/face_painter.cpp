@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <utility>
 
 #include "canvas.hpp"
 
@@ -115,8 +116,27 @@ float value_noise(P2 q) {
   const float b = lattice(x, y + 1) + (lattice(x + 1, y + 1) - lattice(x, y + 1)) * tx;
   return a + (b - a) * ty;
 }
+/// The jaw's opening as a map of face-local points, `rest` to open: the jaw's ellipse (sd_head)
+/// stretched from its rest shape to its open one, wholly below the mouth's corners and not at
+/// all above the cheeks. The skin below the mouth, its outline included, is carried by it, as a
+/// real jaw carries its skin: a point of the outline stays on the outline, so the jaw's feature
+/// points are points of the skin that a tracker can follow (make-face, docs/make-face.md).
+float jaw_weight(float rest_y) { return smoothstep(kMouthY - 16.f, kMouthY + 20.f, rest_y); }
+P2 jaw_stretch(P2 rest, float jaw) {
+  return {kCx + (rest.x - kCx) * (99 - 0.1f * jaw) / 99.f,
+          330 + 0.5f * jaw + (rest.y - 330) * (98 + 0.5f * jaw) / 98.f};
+}
+P2 jaw_map(P2 rest, float jaw) { return rest + (jaw_stretch(rest, jaw) - rest) * jaw_weight(rest.y); }
+/// Its inverse, by fixed-point iteration (the map moves a point by at most a few tens of pixels,
+/// smoothly, so a handful of steps converge far below a pixel).
+P2 jaw_unmap(P2 q, float jaw) {
+  P2 rest = q;
+  for (int i = 0; i < 8; ++i) rest = q - (jaw_map(rest, jaw) - rest);
+  return rest;
+}
+
 float skin_texture(P2 q, float jaw) {
-  q.y -= jaw * clamp01((q.y - 330.f) / 98.f);
+  q = jaw_unmap(q, jaw);
   return 1.f + 0.08f * (value_noise(q * (1 / 2.5f)) - 0.5f) + 0.03f * (value_noise(q * (1 / 7.f)) - 0.5f);
 }
 
@@ -239,8 +259,12 @@ void paint_head(Painter& pt, float jaw) {
            [&](P2 q) {
              // A pseudo-normal from the outline: facing the viewer inside, turning outwards
              // towards the edge; lit from the upper left and the front.
-             const float d = f(q);
-             const P2 g = gradient(f, q);
+             // Shaded where the rest face has this point of skin: the jaw carries its light
+             // and shade with it, as a jaw that turns a little does.
+             const P2 r = jaw_unmap(q, jaw);
+             auto rest_head = [](P2 x) { return sd_head(x, 0); };
+             const float d = rest_head(r);
+             const P2 g = gradient(rest_head, r);
              const float in = clamp01(-d / 70.f);
              const float nz = std::sqrt(in * (2 - in));
              const float nxy = std::sqrt(std::max(0.f, 1 - nz * nz));
@@ -597,9 +621,16 @@ PaintedKey paint_key(const KeySpec& spec, int width, int height, int supersample
   at(FP::TempleLeft, boundary(window, {kCx, 205}, {-1, 0}, 200));
   at(FP::CheekRight, boundary(head, {kCx, 300}, {1, 0}, 200));
   at(FP::CheekLeft, boundary(head, {kCx, 300}, {-1, 0}, 200));
-  const float jaw_y = 382 + 0.6f * m.jaw;
-  at(FP::JawRight, boundary(head, {kCx, jaw_y}, {1, 0}, 200));
-  at(FP::JawLeft, boundary(head, {kCx, jaw_y}, {-1, 0}, 200));
+  // The jaw's points are points of its skin: where the rest face has them at the height of 382,
+  // carried by the jaw's opening, and put back on the outline along the ray from the jaw's
+  // centre (the ellipse's stretch keeps them on it but for the blend with the cranium).
+  auto rest_head = [](P2 q) { return sd_head(q, 0); };
+  const P2 centre{kCx, 330 + 0.5f * m.jaw};
+  for (const auto& [fp, side] : {std::pair{FP::JawRight, 1.f}, std::pair{FP::JawLeft, -1.f}}) {
+    const P2 moved = jaw_map(boundary(rest_head, {kCx, 382}, {side, 0}, 200), m.jaw);
+    const P2 d = moved - centre;
+    at(fp, boundary(head, centre, d * (1 / length(d)), 200));
+  }
   at(FP::Chin, boundary(head, {kCx, 380}, {0, 1}, 200));
   at(FP::NoseTip, {kCx, 304});
   return out;
