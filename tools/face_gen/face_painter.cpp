@@ -101,8 +101,8 @@ class Painter {
 
 /// Fine skin texture, pores and blotches, as a factor near 1: value noise at two scales on a
 /// deterministic lattice. Without it the shaded skin is too smooth for an optical-flow tracker
-/// (make-face's round trip, docs/make-face.md, Tracking). `q` is face-local; below the mouth the
-/// texture rides on the jaw, so that it moves with the chin as the mouth opens.
+/// (make-face's round trip, docs/make-face.md, Tracking). It is taken where the rest face has the
+/// point of skin (skin_texture's `rest`, from jaw_unmap), so below the mouth it rides on the jaw.
 float lattice(int x, int y) {
   std::uint32_t h = std::uint32_t(x) * 0x8da6b343u ^ std::uint32_t(y) * 0xd8163841u;
   h = (h ^ (h >> 13)) * 0x5bd1e995u;
@@ -121,10 +121,19 @@ float value_noise(P2 q) {
 /// all above the cheeks. The skin below the mouth, its outline included, is carried by it, as a
 /// real jaw carries its skin: a point of the outline stays on the outline, so the jaw's feature
 /// points are points of the skin that a tracker can follow (make-face, docs/make-face.md).
+/// The jaw's ellipse, dropped by `jaw` design pixels: the outline's lower half (sd_head) and
+/// the stretch that carries the skin.
+struct JawEllipse {
+  P2 centre, radii;
+};
+JawEllipse jaw_ellipse(float jaw) {
+  return {{kCx, 330 + 0.5f * jaw}, {99 - 0.1f * jaw, 98 + 0.5f * jaw}};
+}
 float jaw_weight(float rest_y) { return smoothstep(kMouthY - 16.f, kMouthY + 20.f, rest_y); }
 P2 jaw_stretch(P2 rest, float jaw) {
-  return {kCx + (rest.x - kCx) * (99 - 0.1f * jaw) / 99.f,
-          330 + 0.5f * jaw + (rest.y - 330) * (98 + 0.5f * jaw) / 98.f};
+  const JawEllipse r = jaw_ellipse(0), e = jaw_ellipse(jaw);
+  return {e.centre.x + (rest.x - r.centre.x) * e.radii.x / r.radii.x,
+          e.centre.y + (rest.y - r.centre.y) * e.radii.y / r.radii.y};
 }
 P2 jaw_map(P2 rest, float jaw) { return rest + (jaw_stretch(rest, jaw) - rest) * jaw_weight(rest.y); }
 /// Its inverse, by fixed-point iteration (the map moves a point by at most a few tens of pixels,
@@ -135,15 +144,17 @@ P2 jaw_unmap(P2 q, float jaw) {
   return rest;
 }
 
-float skin_texture(P2 q, float jaw) {
-  q = jaw_unmap(q, jaw);
-  return 1.f + 0.08f * (value_noise(q * (1 / 2.5f)) - 0.5f) + 0.03f * (value_noise(q * (1 / 7.f)) - 0.5f);
+/// `rest`: where the rest face has this point of skin (jaw_unmap of the face-local point).
+float skin_texture(P2 rest) {
+  return 1.f + 0.08f * (value_noise(rest * (1 / 2.5f)) - 0.5f) +
+         0.03f * (value_noise(rest * (1 / 7.f)) - 0.5f);
 }
 
 /// The head outline: cranium and jaw blended; the jaw drops with the mouth.
 float sd_head(P2 q, float jaw) {
   const float cranium = sd_ellipse(q, kCranium, kCraniumR);
-  const float jaw_sd = sd_ellipse(q, {kCx, 330 + 0.5f * jaw}, {99 - 0.1f * jaw, 98 + 0.5f * jaw});
+  const JawEllipse e = jaw_ellipse(jaw);
+  const float jaw_sd = sd_ellipse(q, e.centre, e.radii);
   return smin(cranium, jaw_sd, 40);
 }
 
@@ -205,7 +216,7 @@ void paint_neck(Painter& pt, float jaw) {
              const float shadow = 1.f - smoothstep(0, 30, below);
              const float side = smoothstep(25, 50, std::abs(q.x - kCx));
              Rgb c = mix(kSkin * 0.9f, kSkinShadow, 0.55f * shadow + 0.3f * side);
-             return c * skin_texture(q + P2{0, 200}, 0);
+             return c * skin_texture(jaw_unmap(q + P2{0, 200}, 0));
            });
 }
 
@@ -271,7 +282,7 @@ void paint_head(Painter& pt, float jaw) {
              const float nx = g.x * nxy, ny = g.y * nxy;
              const float diffuse = std::max(0.f, -0.45f * nx - 0.35f * ny + 0.82f * nz);
              const float light = 0.62f + 0.42f * diffuse;
-             return mix(kSkinShadow, kSkin, clamp01(light)) * (0.92f + 0.1f * light) * skin_texture(q, jaw);
+             return mix(kSkinShadow, kSkin, clamp01(light)) * (0.92f + 0.1f * light) * skin_texture(r);
            });
 }
 
@@ -625,7 +636,7 @@ PaintedKey paint_key(const KeySpec& spec, int width, int height, int supersample
   // carried by the jaw's opening, and put back on the outline along the ray from the jaw's
   // centre (the ellipse's stretch keeps them on it but for the blend with the cranium).
   auto rest_head = [](P2 q) { return sd_head(q, 0); };
-  const P2 centre{kCx, 330 + 0.5f * m.jaw};
+  const P2 centre = jaw_ellipse(m.jaw).centre;
   for (const auto& [fp, side] : {std::pair{FP::JawRight, 1.f}, std::pair{FP::JawLeft, -1.f}}) {
     const P2 moved = jaw_map(boundary(rest_head, {kCx, 382}, {side, 0}, 200), m.jaw);
     const P2 d = moved - centre;
