@@ -1,10 +1,11 @@
 // one_pass_table: the measured table that chooses the one-pass bound (docs/rendering.md, "One
-// pass per frame"). For the default face, every unordered pair of keys at c = 0.25, 0.5, 0.75
+// pass per frame"). For the default face, every unordered pair of keys at c = 0.05 ... 0.95
 // and the 3- and 4-key frames of co-articulated sentences are drawn three ways: in one pass (the
 // mean geometry, bound lifted so that every frame takes it), with one pass per key (exact), and
-// by the CPU reference. The frames are grouped by their spread (core::PassSpread, the largest
-// over the frame's pairs) and the worst PSNR of each group printed, with the count of ordered
-// pairs within each bound.
+// by the CPU reference. The frames are grouped by their weighted spread (what the bound holds:
+// core::PassSpread::weighted_px), and again by the largest spread of their pairs (the first
+// bound's measure), and the worst PSNR of each group printed, with the count of ordered pairs
+// within each spread.
 //
 //   one_pass_table [--step N] [--spread-only] [--own-layouts]
 //     --step N: every N-th pair only, for a quick look; --spread-only: the spread figures, no
@@ -49,6 +50,10 @@ double psnr(const core::ImageRgba8& a, const core::ImageRgba8& b) {
 // Spread groups: [edge[i], edge[i + 1]) px.
 constexpr double kEdges[] = {0.0, 0.5, 1.0, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 6.0, 8.0, 12.0, 1e9};
 constexpr int kGroups = int(std::size(kEdges)) - 1;
+// The same for the frame's weighted spread (PassSpread::weighted_px), which the bound holds.
+constexpr double kWeightedEdges[] = {0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0,
+                                     3.5, 4.0, 5.0, 6.0, 8.0, 1e9};
+constexpr int kWeightedGroups = int(std::size(kWeightedEdges)) - 1;
 
 struct Group {
   int frames = 0;
@@ -56,6 +61,27 @@ struct Group {
   double one_vs_cpu = std::numeric_limits<double>::infinity();
   double exact_vs_cpu = std::numeric_limits<double>::infinity();
 };
+
+// One table of frames grouped by `what`: per group the worst PSNR of the three comparisons.
+template <std::size_t N>
+void print_table(const char* what, const Group (&groups)[2][N], const double* edges, int count) {
+  std::printf(
+      "\n| frames | %s | frames drawn | worst PSNR one pass vs per-key passes | worst one "
+      "pass vs CPU reference | worst per-key passes vs CPU reference |\n",
+      what);
+  std::printf("|---|---|---:|---:|---:|---:|\n");
+  for (int kind = 0; kind < 2; ++kind)
+    for (int gi = 0; gi < count; ++gi) {
+      const Group& gr = groups[kind][gi];
+      if (gr.frames == 0) continue;
+      const std::string range = gi + 1 == count ? ">= " + std::to_string(edges[gi]).substr(0, 4)
+                                                : std::to_string(edges[gi]).substr(0, 4) + " - " +
+                                                      std::to_string(edges[gi + 1]).substr(0, 4);
+      std::printf("| %s | %s | %d | %.1f dB | %.1f dB | %.1f dB |\n",
+                  kind == 0 ? "2 keys" : "3-4 keys", range.c_str(), gr.frames, gr.one_vs_exact,
+                  gr.one_vs_cpu, gr.exact_vs_cpu);
+    }
+}
 
 int fail(const std::string& what) {
   std::fprintf(stderr, "one_pass_table: %s\n", what.c_str());
@@ -184,7 +210,7 @@ int main(int argc, char** argv) {
   for (int a = 0; a < k; ++a)
     for (int b = a + 1; b < k; ++b, ++pair_index) {
       if (pair_index % step != 0) continue;
-      for (const float c : {0.25f, 0.5f, 0.75f}) {
+      for (const float c : {0.05f, 0.1f, 0.25f, 0.5f, 0.75f, 0.9f, 0.95f}) {
         core::FrameDescription d;
         if (sampler.describe(core::FrameState{std::uint16_t(a), std::uint16_t(b),
                                               std::uint16_t(std::lround(c * 32768.0f))},
@@ -214,7 +240,8 @@ int main(int argc, char** argv) {
     }
   }
 
-  Group groups[2][kGroups];  // [0] pairs, [1] 3-4 keys
+  Group groups[2][kGroups];                   // [0] pairs, [1] 3-4 keys
+  Group weighted_groups[2][kWeightedGroups];  // the same frames by their weighted spread
   core::ImageRgba8 g1, g2, c;
   for (std::size_t f = 0; f < frames.size(); ++f) {
     const core::FrameDescription& d = frames[f];
@@ -230,30 +257,22 @@ int main(int argc, char** argv) {
     if (!cpu.value()->render(d, c).ok()) return fail("CPU frame");
     int gi = 0;
     while (gi + 1 < kGroups && worst >= kEdges[gi + 1]) ++gi;
-    Group& gr = groups[f < pair_frames ? 0 : 1][gi];
-    ++gr.frames;
-    gr.one_vs_exact = std::min(gr.one_vs_exact, psnr(g1, g2));
-    gr.one_vs_cpu = std::min(gr.one_vs_cpu, psnr(g1, c));
-    gr.exact_vs_cpu = std::min(gr.exact_vs_cpu, psnr(g2, c));
+    const float weighted = spread.weighted_px(d);
+    int wi = 0;
+    while (wi + 1 < kWeightedGroups && weighted >= kWeightedEdges[wi + 1]) ++wi;
+    const double one_exact = psnr(g1, g2), one_cpu = psnr(g1, c), exact_cpu = psnr(g2, c);
+    for (Group* gr :
+         {&groups[f < pair_frames ? 0 : 1][gi], &weighted_groups[f < pair_frames ? 0 : 1][wi]}) {
+      ++gr->frames;
+      gr->one_vs_exact = std::min(gr->one_vs_exact, one_exact);
+      gr->one_vs_cpu = std::min(gr->one_vs_cpu, one_cpu);
+      gr->exact_vs_cpu = std::min(gr->exact_vs_cpu, exact_cpu);
+    }
   }
   if (one.value().one_pass_frames() != frames.size())
     return fail("a frame was not drawn in one pass");
 
-  std::printf(
-      "| frames | spread (px) | frames drawn | worst PSNR one pass vs per-key passes | worst one "
-      "pass vs CPU reference | worst per-key passes vs CPU reference |\n");
-  std::printf("|---|---|---:|---:|---:|---:|\n");
-  for (int kind = 0; kind < 2; ++kind)
-    for (int gi = 0; gi < kGroups; ++gi) {
-      const Group& gr = groups[kind][gi];
-      if (gr.frames == 0) continue;
-      const std::string range = gi + 1 == kGroups
-                                    ? ">= " + std::to_string(kEdges[gi]).substr(0, 4)
-                                    : std::to_string(kEdges[gi]).substr(0, 4) + " - " +
-                                          std::to_string(kEdges[gi + 1]).substr(0, 4);
-      std::printf("| %s | %s | %d | %.1f dB | %.1f dB | %.1f dB |\n",
-                  kind == 0 ? "2 keys" : "3-4 keys", range.c_str(), gr.frames, gr.one_vs_exact,
-                  gr.one_vs_cpu, gr.exact_vs_cpu);
-    }
+  print_table("largest pair spread (px)", groups, kEdges, kGroups);
+  print_table("weighted spread (px)", weighted_groups, kWeightedEdges, kWeightedGroups);
   return 0;
 }

@@ -199,9 +199,13 @@ int main(int argc, char** argv) {
   auto r_forced = gl::Gles2Renderer::create(rf.face, rf.mesh, rf.bank, forced_opts);
   if (!r_forced) return fail(r_forced.error().message);
   const core::PassSpread& spread = r_auto.value().pass_spread();
-  std::printf("one pass within %.2f px: %d of %d ordered pairs of the face; ",
-              auto_opts.one_pass_bound_px, spread.pairs_within(auto_opts.one_pass_bound_px),
-              spread.key_count() * (spread.key_count() - 1));
+  // A pair within twice the bound is within it at every c (its weighted spread at c = 0.5 is
+  // half its spread).
+  std::printf(
+      "one pass within a weighted spread of %.2f px: %d of %d ordered pairs of the face at every "
+      "c; ",
+      auto_opts.one_pass_bound_px, spread.pairs_within(2.0f * auto_opts.one_pass_bound_px),
+      spread.key_count() * (spread.key_count() - 1));
   {
     core::FrameSampler s(rf.bank);
     core::FrameDescription d;
@@ -213,6 +217,14 @@ int main(int argc, char** argv) {
       four_one += s.describe(b, d) && r_auto.value().draws_in_one_pass(d);
     std::printf("of the sentence's frames, %d of %d of 2 keys and %d of %zu of 4 keys\n", two_one,
                 two_keys, four_one, blends4.size());
+    // Other bounds, for the choice of the default (docs/rendering.md).
+    for (const float bound : {2.0f, 3.0f, 4.0f, 5.0f}) {
+      int two = 0, four = 0;
+      for (const core::FrameState& st : states)
+        two += s.describe(st, d) && d.pass_count == 2 && spread.within(d, bound);
+      for (const core::BlendState& b : blends4) four += s.describe(b, d) && spread.within(d, bound);
+      std::printf("  within %.1f px: %d of 2 keys, %d of 4 keys\n", bound, two, four);
+    }
   }
   std::printf("static vertex data uploaded: %.2f MB (static path), %.3f MB (streamed path)\n\n",
               double(r_static.value().vertex_bytes()) / 1e6,

@@ -172,7 +172,7 @@ talkface_test(gles2_renderer_gl_test platform/gles2_renderer_gl_test.cpp COST 10
 talkface_test(gl_vs_cpu_gl_test platform/gl_vs_cpu_gl_test.cpp LIBS talkface::platform_render talkface::platform_face)
 add_dependencies(gl_vs_cpu_gl_test talkface_default_face)
 talkface_test(one_pass_gl_test platform/one_pass_gl_test.cpp COST 25 LIBS talkface::platform_render talkface::platform_face)
-add_dependencies(one_pass_gl_test talkface_default_face)
+add_dependencies(one_pass_gl_test talkface_default_face talkface_lexicon)
 # Motion 0 draws the frames drawn without the head transform, on both renderers (docs/motion.md).
 talkface_test(motion_zero_gl_test platform/motion_zero_gl_test.cpp COST 15
   LIBS talkface::platform_render talkface::platform_face)

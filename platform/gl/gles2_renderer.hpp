@@ -82,7 +82,7 @@ class Gles2Renderer {
   /// Passes refused so far (bad key or pair index).
   std::uint32_t skipped_passes() const { return skipped_; }
   /// Whether draw() would draw `d` in one pass: passes Auto, 2-4 passes, keys and pairs in
-  /// range, and every pair of its keys within the bound.
+  /// range, and its weighted spread (core::PassSpread::weighted_px) within the bound.
   bool draws_in_one_pass(const core::FrameDescription& d) const;
   /// Frames drawn in one pass so far, and frames drawn with one pass per key.
   std::uint32_t one_pass_frames() const { return one_pass_frames_; }

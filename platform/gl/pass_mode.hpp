@@ -11,13 +11,14 @@
 namespace talkface::platform::gl {
 
 enum class PassMode : std::uint8_t {
-  Auto,   ///< one pass when every pair of the frame's keys is within the one-pass bound
+  Auto,   ///< one pass when the frame's weighted spread is within the one-pass bound
   Exact,  ///< always one pass per key: the paper's equation as the CPU reference draws it
 };
 
-/// The default bound on core::PassSpread under which a frame is drawn in one pass (pixels),
-/// chosen by the PSNR table in docs/rendering.md.
-inline constexpr float kOnePassBoundPx = 8.0f;
+/// The default bound on a frame's weighted spread (core::PassSpread::weighted_px, pixels) under
+/// which it is drawn in one pass, chosen by the PSNR table in docs/rendering.md. A pair of keys
+/// whose spread is within twice this is drawn in one pass at every c.
+inline constexpr float kOnePassBoundPx = 3.5f;
 
 /// "auto" or "exact"; nothing for anything else.
 inline std::optional<PassMode> parse_pass_mode(std::string_view s) {

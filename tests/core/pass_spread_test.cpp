@@ -1,12 +1,15 @@
 // PassSpread and mean_positions on the synthetic test face: the spread is the largest distance
-// between the two passes of a pair over every node and every c, the one-pass choice follows it,
-// and the mean geometry is the weighted mean of the sampler's pass positions.
+// between the two passes of a pair over every node and every c, a frame's weighted spread weighs
+// its pairs by their blend weights and bounds how far one pass misplaces a key, and the mean
+// geometry is the weighted mean of the sampler's pass positions.
 #include "talkface/core/warp/pass_spread.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include "warp_fixture.hpp"
 
@@ -39,28 +42,7 @@ TEST(PassSpreadTest, IsTheLargestPassDistanceOverNodesAndBlendPositions) {
   EXPECT_EQ(s.px(2, 2), 0.0f);
 }
 
-TEST(PassSpreadTest, BoundsTheSamplersPassPositions) {
-  const DisplacementBank& bank = test::basic_bank();
-  const PassSpread s = PassSpread::measure(bank);
-  const FrameSampler sampler(bank);
-  FrameDescription d;
-  FrameGeometry g(bank.node_count());
-  for (const auto& [a, b] : test::ordered_pairs())
-    for (const std::uint16_t c :
-         {std::uint16_t(1), std::uint16_t(8192), std::uint16_t(16384), std::uint16_t(32767)}) {
-      ASSERT_TRUE(sampler.sample({std::uint16_t(a), std::uint16_t(b), c}, d, g));
-      ASSERT_EQ(d.pass_count, 2);
-      float worst = 0;
-      for (std::size_t i = 0; i < g.positions[0].size(); i += 2)
-        worst = std::max(worst, std::hypot(float(g.positions[0][i] - g.positions[1][i]),
-                                           float(g.positions[0][i + 1] - g.positions[1][i + 1])) /
-                                    16.0f);
-      // Each pass rounds to 1/16 px: the difference may exceed the spread by sqrt(2)/16.
-      EXPECT_LE(worst, s.px(a, b) + 0.09f) << a << "->" << b << " c=" << c;
-    }
-}
-
-TEST(PassSpreadTest, ChoosesOnePassOnlyWhenEveryPairOfTheFrameIsWithinTheBound) {
+TEST(PassSpreadTest, WeighsEachPairOfTheFrameByItsBlendWeights) {
   const DisplacementBank& bank = test::basic_bank();
   const PassSpread s = PassSpread::measure(bank);
   const FrameSampler sampler(bank);
@@ -70,22 +52,58 @@ TEST(PassSpreadTest, ChoosesOnePassOnlyWhenEveryPairOfTheFrameIsWithinTheBound) 
   b.keys = {KeyWeight{0, 10000}, KeyWeight{1, 10000}, KeyWeight{3, 12768}, KeyWeight{}};
   ASSERT_TRUE(sampler.describe(b, d));
   ASSERT_EQ(d.pass_count, 3);
-  const float worst = std::max({s.px(0, 1), s.px(0, 3), s.px(1, 3)});
-  EXPECT_TRUE(s.within(d, worst));  // the bound is inclusive
-  EXPECT_FALSE(s.within(d, worst - 0.01f));
-  // A pair within the bound does not make the frame qualify when another pair is not.
-  const float least = std::min({s.px(0, 1), s.px(0, 3), s.px(1, 3)});
-  if (least < worst) {
-    EXPECT_FALSE(s.within(d, least));
+  // sum over k and j != k of w_k w_j spread(k, j), written out for these weights.
+  const double w0 = 10000 / 32768.0, w1 = 10000 / 32768.0, w3 = 12768 / 32768.0;
+  const double expected = 2 * (w0 * w1 * s.px(0, 1) + w0 * w3 * s.px(0, 3) + w1 * w3 * s.px(1, 3));
+  EXPECT_NEAR(s.weighted_px(d), expected, 1e-4);
+  EXPECT_TRUE(s.within(d, float(expected) + 1e-4f));  // the bound is inclusive
+  EXPECT_FALSE(s.within(d, float(expected) - 0.01f));
+  // Two keys: 2 c (1 - c) spread, half the spread at c = 0.5, less towards either key.
+  for (const std::uint16_t c : {std::uint16_t(16384), std::uint16_t(3277), std::uint16_t(31000)}) {
+    ASSERT_TRUE(sampler.describe(FrameState{1, 2, c}, d));
+    const double t = c / 32768.0;
+    EXPECT_NEAR(s.weighted_px(d), 2 * t * (1 - t) * s.px(1, 2), 1e-4) << c;
   }
   // One pass (c = 0) needs no choice: it is within any bound.
   ASSERT_TRUE(sampler.describe(FrameState{1, 2, 0}, d));
   ASSERT_EQ(d.pass_count, 1);
+  EXPECT_EQ(s.weighted_px(d), 0.0f);
   EXPECT_TRUE(s.within(d, 0.0f));
   // A key the spread does not know is never drawn in one pass.
   ASSERT_TRUE(sampler.describe(FrameState{1, 2, 16384}, d));
   d.passes[1].key = std::uint16_t(bank.key_count());
   EXPECT_FALSE(s.within(d, 1e9f));
+}
+
+// The sampler's pass positions: two passes are never further apart than the pair's spread,
+// and at every node their blend-weighted distance from their mean, sum_k w_k |p_k - p| (what one
+// pass misplaces each key's texture by), is within the frame's weighted spread.
+TEST(PassSpreadTest, BoundsTheSamplersPassPositions) {
+  const DisplacementBank& bank = test::basic_bank();
+  const PassSpread s = PassSpread::measure(bank);
+  const FrameSampler sampler(bank);
+  FrameDescription d;
+  FrameGeometry g(bank.node_count());
+  for (const auto& [a, b] : test::ordered_pairs())
+    for (const std::uint16_t c :
+         {std::uint16_t(1), std::uint16_t(1000), std::uint16_t(8192), std::uint16_t(16384),
+          std::uint16_t(30000), std::uint16_t(32767)}) {
+      ASSERT_TRUE(sampler.sample({std::uint16_t(a), std::uint16_t(b), c}, d, g));
+      ASSERT_EQ(d.pass_count, 2);
+      const std::vector<std::int16_t>&p0 = g.positions[0], &p1 = g.positions[1];
+      const double w0 = d.passes[0].blend_q15 / 32768.0, w1 = d.passes[1].blend_q15 / 32768.0;
+      double apart = 0, weighted = 0;
+      for (std::size_t i = 0; i < p0.size(); i += 2) {
+        apart = std::max(apart, std::hypot(p0[i] - p1[i], p0[i + 1] - p1[i + 1]) / 16.0);
+        const double mx = w0 * p0[i] + w1 * p1[i], my = w0 * p0[i + 1] + w1 * p1[i + 1];
+        weighted = std::max(weighted, (w0 * std::hypot(p0[i] - mx, p0[i + 1] - my) +
+                                       w1 * std::hypot(p1[i] - mx, p1[i + 1] - my)) /
+                                          16.0);
+      }
+      // Each pass rounds to 1/16 px: the difference may exceed the spread by sqrt(2)/16.
+      EXPECT_LE(apart, s.px(a, b) + 0.09) << a << "->" << b << " c=" << c;
+      EXPECT_LE(weighted, s.weighted_px(d) + 0.09) << a << "->" << b << " c=" << c;
+    }
 }
 
 TEST(PassSpreadTest, CountsThePairsWithinABound) {

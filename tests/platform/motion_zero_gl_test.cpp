@@ -125,7 +125,7 @@ std::vector<Frame> motion_zero_frames() {
   int within = 0;
   for (int a = 0; a < spread.key_count() && within < 3; ++a)
     for (int b = a + 1; b < spread.key_count() && within < 3; ++b)
-      if (spread.px(a, b) <= gl::kOnePassBoundPx) {
+      if (spread.px(a, b) <= 2.0f * gl::kOnePassBoundPx) {  // one pass at c = 0.5
         Frame f{0.25 * within, {}};
         EXPECT_TRUE(
             sampler.describe(core::FrameState{std::uint16_t(a), std::uint16_t(b), 16384}, f.d));

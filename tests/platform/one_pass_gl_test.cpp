@@ -1,24 +1,29 @@
-// One pass per frame (docs/rendering.md) on the generated default face: the frames whose keys
-// are all within the bound are drawn in one pass and stay >= 40 dB of the CPU reference (the
-// paper's per-key equation), for two keys on both vertex paths and for sets of 3 and 4 keys
-// within the bound; the choice is made per frame by the pairs' spread; --passes exact
-// draws every frame with one pass per key.
+// One pass per frame (docs/rendering.md) on the generated default face: the frames whose
+// weighted spread (core::PassSpread::weighted_px) is within the bound are drawn in one pass and
+// stay >= 40 dB of the CPU reference (the paper's per-key equation): pairs at the heaviest blend
+// the bound takes, on both vertex paths, and the 3- and 4-key frames of co-articulated speech;
+// the choice is made per frame by that spread; --passes exact draws every frame with one pass
+// per key.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "default_render_face.hpp"
 #include "face/face_loader.hpp"
 #include "gl/headless_context.hpp"
 #include "gl/offscreen_target.hpp"
 #include "image_compare.hpp"
 #include "render/frame_source.hpp"
+#include "talkface/core/text/phonemizer.hpp"
+#include "talkface/core/text/text_normalizer.hpp"
 #include "talkface/core/text/track.hpp"
 #include "talkface/core/warp/head_transform.hpp"
 
@@ -29,19 +34,13 @@ namespace gl = talkface::platform::gl;
 namespace render = talkface::platform::render;
 using core::ImageRgba8;
 
-const render::RenderFace& default_face() {
-  static const render::RenderFace face = [] {
-    talkface::platform::face::FaceLoadOptions lo;
-    lo.check_fold_overs = false;
-    auto f = talkface::platform::face::load_face(
-        std::string(TALKFACE_BUILD_ASSETS_DIR) + "/faces/default", lo);
-    if (!f) {
-      ADD_FAILURE() << f.error().message;
-      std::abort();
-    }
-    return std::move(render::prepare_face(std::move(f.value())).value());
-  }();
-  return face;
+const render::RenderFace& default_face() { return talkface::test::default_render_face(); }
+
+// 2 w_a w_b spread(a, b) from the description's own weights: the weighted spread of a pair,
+// written out as docs/rendering.md defines it.
+double pair_weighted_px(const core::PassSpread& s, const core::FrameDescription& d) {
+  const double wa = d.passes[0].blend_q15 / 32768.0, wb = d.passes[1].blend_q15 / 32768.0;
+  return 2.0 * wa * wb * double(s.px(d.passes[0].key, d.passes[1].key));
 }
 
 class OnePassTest : public ::testing::Test {
@@ -96,97 +95,85 @@ TEST_F(OnePassTest, TwoKeyFramesWithinTheBoundMeet40DbAgainstTheReference) {
     o.path = path;
     auto r = make(o);
     ASSERT_TRUE(r.ok()) << r.error().message;
-    const core::PassSpread& s = r.value().pass_spread();
     const int k = r.value().key_count();
     double worst = std::numeric_limits<double>::infinity();
     std::string worst_at;
-    int drawn = 0, pair = 0;
+    int drawn = 0, pair = 0, every_c = 0;
     for (int a = 0; a < k; ++a)
-      for (int b = a + 1; b < k; ++b) {
-        if (s.px(a, b) > gl::kOnePassBoundPx) continue;
-        // Every qualifying pair at c = 0.5; every third also near the ends, where one key is
-        // faint and the mean geometry nearly the other key's.
-        std::vector<float> cs = {0.5f};
-        if (pair++ % 3 == 0) cs = {0.1f, 0.5f, 0.9f};
-        for (float c : cs) {
-          const core::FrameDescription d = two(a, b, c);
-          ASSERT_TRUE(r.value().draws_in_one_pass(d));
+      for (int b = a + 1; b < k; ++b, ++pair) {
+        // Each pair at the heaviest blend of these that the bound takes, the hardest for one
+        // pass (c = 0.5 when the pair's spread is within twice the bound); every third pair
+        // also mirrored, where the other key is the faint one.
+        float c = 0;
+        for (const float t : {0.5f, 0.25f, 0.1f, 0.05f})
+          if (r.value().draws_in_one_pass(two(a, b, t))) {
+            c = t;
+            break;
+          }
+        ASSERT_GT(c, 0.0f) << a << ">" << b << ": not in one pass even at c = 0.05";
+        every_c += c == 0.5f;
+        std::vector<float> cs = {c};
+        if (pair % 3 == 0 && c < 0.5f) cs.push_back(1.0f - c);
+        for (float t : cs) {
+          const core::FrameDescription d = two(a, b, t);
+          ASSERT_TRUE(r.value().draws_in_one_pass(d)) << a << ">" << b << " c=" << t;
           const double p = talkface::test::psnr(draw(r.value(), d), reference(d));
           ++drawn;
           if (p < worst) {
             worst = p;
             worst_at = default_face().face.keys[std::size_t(a)].name + ">" +
-                       default_face().face.keys[std::size_t(b)].name + " c=" + std::to_string(c);
+                       default_face().face.keys[std::size_t(b)].name + " c=" + std::to_string(t);
           }
         }
       }
-    ASSERT_GT(drawn, 0) << "no pair of the default face within the bound";
     EXPECT_EQ(r.value().one_pass_frames(), std::uint32_t(drawn));
     EXPECT_EQ(r.value().per_key_frames(), 0u);
     EXPECT_GE(worst, 40.0) << worst_at;
     std::printf(
-        "[ figures  ] %s: %d one-pass frames of %d pairs, worst PSNR vs CPU %.2f dB at %s\n",
-        path == gl::VertexPath::Static ? "static" : "streamed", drawn, pair, worst,
+        "[ figures  ] %s: %d one-pass frames of %d pairs (%d of them in one pass at c = 0.5), "
+        "worst PSNR vs CPU %.2f dB at %s\n",
+        path == gl::VertexPath::Static ? "static" : "streamed", drawn, pair, every_c, worst,
         worst_at.c_str());
   }
 }
 
-// The default face has 2 sets of 3 keys and none of 4 within the default bound (the 3-4-key
-// frames of speech are all beyond it: docs/rendering.md), so the program of 3 and of 4 keys is
-// held to 40 dB on the 8 sets of each size whose largest pair spread is least, with the bound
-// lifted to just take them in.
-TEST_F(OnePassTest, ThreeAndFourKeyFramesInOnePassMeet40DbAgainstTheReference) {
-  const core::PassSpread s = core::PassSpread::measure(default_face().bank);
-  const int k = s.key_count();
-  const std::uint16_t weights[] = {14000, 9000, 6000, 3768};  // heaviest first, as speech gives
-  core::FrameSampler sampler(default_face().bank);
-  for (int n : {3, 4}) {
-    struct Set {
-      float spread;
-      std::vector<int> keys;
-    };
-    std::vector<Set> sets;
-    std::vector<int> keys(static_cast<std::size_t>(n), 0);
-    // Every n-set of keys, as an odometer of increasing indices.
-    for (int i = 0; i < n; ++i) keys[std::size_t(i)] = i;
-    while (true) {
-      float worst = 0;
-      for (int i = 0; i < n; ++i)
-        for (int j = i + 1; j < n; ++j)
-          worst = std::max(worst, s.px(keys[std::size_t(i)], keys[std::size_t(j)]));
-      sets.push_back({worst, keys});
-      int i = n - 1;
-      while (i >= 0 && keys[std::size_t(i)] == k - n + i) --i;
-      if (i < 0) break;
-      ++keys[std::size_t(i)];
-      for (int j = i + 1; j < n; ++j) keys[std::size_t(j)] = keys[std::size_t(j - 1)] + 1;
-    }
-    std::sort(sets.begin(), sets.end(),
-              [](const Set& x, const Set& y) { return x.spread < y.spread; });
-    sets.resize(8);
-    gl::RendererOptions o;
-    o.one_pass_bound_px = std::max(gl::kOnePassBoundPx, sets.back().spread);
-    auto r = make(o);
-    ASSERT_TRUE(r.ok()) << r.error().message;
-    double worst = std::numeric_limits<double>::infinity();
-    for (const Set& set : sets) {
-      core::BlendState bs;
-      bs.count = std::uint8_t(n);
-      for (std::size_t i = 0; i < std::size_t(n); ++i)
-        bs.keys[i] = {std::uint16_t(set.keys[i]), weights[i]};
+// The 3- and 4-key frames of co-articulated speech that the bound takes, drawn in one pass, with
+// the programs of 3 and of 4 keys.
+TEST_F(OnePassTest, CoarticulatedFramesOfThreeAndFourKeysMeet40DbAgainstTheReference) {
+  auto r = make();
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  const core::FrameSampler sampler(default_face().bank);
+  const double fps = std::getenv("TALKFACE_TEST_REDUCED") != nullptr ? 5 : 15;
+  int frames[5] = {}, drawn[5] = {};
+  double worst[5] = {0, 0, 0, std::numeric_limits<double>::infinity(),
+                     std::numeric_limits<double>::infinity()};
+  for (const char* text : {"The quick brown fox jumps over the lazy dog, and then it rests.",
+                           "Please stay a moment: the stew is ready, the room is warm."}) {
+    const core::Track track(core::time_utterance(
+        core::phonemize(core::normalize_text(text), talkface::test::build_lexicon(), nullptr), {}));
+    for (int i = 0; i <= int(track.duration() * fps); ++i) {
       core::FrameDescription d;
-      ASSERT_TRUE(sampler.describe(bs, d));
-      ASSERT_EQ(d.pass_count, n);
-      ASSERT_TRUE(r.value().draws_in_one_pass(d));
-      worst = std::min(worst, talkface::test::psnr(draw(r.value(), d), reference(d)));
+      ASSERT_TRUE(sampler.describe(
+          talkface::test::blend_state(default_face().face,
+                                      track.sample(i / fps, core::Coarticulation::On)),
+          d));
+      const int n = d.pass_count;
+      if (n < 3) continue;
+      ++frames[n];
+      if (!r.value().draws_in_one_pass(d)) continue;
+      ++drawn[n];
+      worst[n] = std::min(worst[n], talkface::test::psnr(draw(r.value(), d), reference(d)));
     }
-    EXPECT_EQ(r.value().one_pass_frames(), sets.size());
-    EXPECT_GE(worst, 40.0) << n << " keys";
-    std::printf(
-        "[ figures  ] %zu sets of %d keys in one pass (spread %.2f to %.2f px), worst PSNR vs CPU "
-        "%.2f dB\n",
-        sets.size(), n, sets.front().spread, sets.back().spread, worst);
   }
+  for (int n : {3, 4}) {
+    EXPECT_GT(drawn[n], 0) << "no frame of " << n << " keys within the bound";
+    EXPECT_GE(worst[n], 40.0) << n << " keys";
+    std::printf("[ figures  ] frames of %d keys: %d of %d in one pass, worst PSNR vs CPU %.2f dB\n",
+                n, drawn[n], frames[n], worst[n]);
+  }
+  EXPECT_EQ(r.value().one_pass_frames(), std::uint32_t(drawn[3] + drawn[4]));
+  // Most of them: the bound is for the faint keys' misplacement, not for the pairs' worst.
+  EXPECT_GT(2 * drawn[4], frames[4]);
 }
 
 // The head transform at its extremes (head_rig.hpp) on the pairs within the bound: drawn in one
@@ -202,7 +189,7 @@ TEST_F(OnePassTest, OnePassFramesCarryTheHeadTransform) {
   int drawn = 0;
   for (int a = 0; a < s.key_count(); ++a)
     for (int b = a + 1; b < s.key_count(); ++b) {
-      if (s.px(a, b) > gl::kOnePassBoundPx) continue;
+      if (!s.within(two(a, b, 0.5f), gl::kOnePassBoundPx)) continue;
       for (const core::HeadPose pose : {core::HeadPose{0.0349f, shift, 0, 0.01f},
                                         core::HeadPose{-0.0349f, 0, -shift, -0.01f}}) {
         core::FrameDescription d = two(a, b, 0.5f);
@@ -221,7 +208,7 @@ TEST_F(OnePassTest, OnePassFramesCarryTheHeadTransform) {
       drawn, worst);
 }
 
-TEST_F(OnePassTest, TheChoiceIsMadePerFrameByTheSpreadOfItsPairs) {
+TEST_F(OnePassTest, TheChoiceIsMadePerFrameByItsWeightedSpread) {
   auto r = make();
   ASSERT_TRUE(r.ok()) << r.error().message;
   const core::PassSpread& s = r.value().pass_spread();
@@ -230,20 +217,33 @@ TEST_F(OnePassTest, TheChoiceIsMadePerFrameByTheSpreadOfItsPairs) {
   for (int a = 0; a < k; ++a)
     for (int b = 0; b < k; ++b) {
       if (a == b) continue;
-      const bool one = s.px(a, b) <= gl::kOnePassBoundPx;
-      EXPECT_EQ(r.value().draws_in_one_pass(two(a, b, 0.3f)), one) << a << ">" << b;
+      for (const float c : {0.02f, 0.3f, 0.5f, 0.85f}) {
+        const core::FrameDescription d = two(a, b, c);
+        const bool one = pair_weighted_px(s, d) <= double(gl::kOnePassBoundPx) + 1e-4;
+        EXPECT_EQ(r.value().draws_in_one_pass(d), one) << a << ">" << b << " c=" << c;
+        EXPECT_NEAR(s.weighted_px(d), pair_weighted_px(s, d), 1e-4) << a << ">" << b;
+        if (c == 0.5f) (one ? within : beyond)++;
+      }
       // A frame of one key (c = 0 or 1) is one pass either way: the per-key path draws it.
       EXPECT_FALSE(r.value().draws_in_one_pass(two(a, b, 0.0f)));
       EXPECT_FALSE(r.value().draws_in_one_pass(two(a, b, 1.0f)));
-      (one ? within : beyond)++;
     }
-  EXPECT_EQ(within, s.pairs_within(gl::kOnePassBoundPx));
+  // At c = 0.5 the weighted spread is half the pair's: within the bound at every c.
+  EXPECT_EQ(within, s.pairs_within(2.0f * gl::kOnePassBoundPx));
   ASSERT_GT(beyond, 0) << "the default face needs both paths for the test to mean something";
+  // Near a key even the pair of the largest spread takes one pass: its faint key is faint.
+  int fa = 0, fb = 1;
+  for (int a = 0; a < k; ++a)
+    for (int b = 0; b < k; ++b)
+      if (a != b && s.px(a, b) > s.px(fa, fb)) fa = a, fb = b;
+  EXPECT_EQ(s.px(fa, fb), s.max_px());
+  EXPECT_FALSE(r.value().draws_in_one_pass(two(fa, fb, 0.5f)));
+  EXPECT_TRUE(r.value().draws_in_one_pass(two(fa, fb, 0.02f)));
   // The counters follow what draw() did: one frame of each kind.
   int a_in = -1, b_in = -1, a_out = -1, b_out = -1;
   for (int a = 0; a < k; ++a)
     for (int b = 0; b < k; ++b)
-      if (a != b && s.px(a, b) <= gl::kOnePassBoundPx) {
+      if (a != b && s.px(a, b) <= 2.0f * gl::kOnePassBoundPx) {
         a_in = a;
         b_in = b;
       } else if (a != b) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace talkface::core {
 
@@ -30,13 +31,19 @@ PassSpread PassSpread::measure(const DisplacementBank& bank) {
   return s;
 }
 
-bool PassSpread::within(const FrameDescription& d, float bound_px) const {
+float PassSpread::weighted_px(const FrameDescription& d) const {
+  double sum = 0;
   for (int i = 0; i < d.pass_count; ++i) {
-    if (d.passes[std::size_t(i)].key >= keys_) return false;
-    for (int j = i + 1; j < d.pass_count; ++j)
-      if (px(d.passes[std::size_t(i)].key, d.passes[std::size_t(j)].key) > bound_px) return false;
+    const PassDescription& pi = d.passes[std::size_t(i)];
+    if (pi.key >= keys_) return std::numeric_limits<float>::infinity();
+    for (int j = i + 1; j < d.pass_count; ++j) {
+      const PassDescription& pj = d.passes[std::size_t(j)];
+      if (pj.key >= keys_) return std::numeric_limits<float>::infinity();
+      // Both orders (k, j) and (j, k) of the sum: twice w_i w_j spread(i, j).
+      sum += 2.0 * double(pi.blend_q15) * double(pj.blend_q15) * px(pi.key, pj.key);
+    }
   }
-  return true;
+  return float(sum / (32768.0 * 32768.0));
 }
 
 int PassSpread::pairs_within(float bound_px) const {

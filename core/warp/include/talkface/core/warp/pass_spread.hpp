@@ -35,9 +35,19 @@ class PassSpread {
   float px(int a, int b) const {
     return a == b ? 0.0f : spread_q4_[std::size_t(a) * std::size_t(keys_) + std::size_t(b)] / 16.0f;
   }
-  /// True when every pair of the frame's pass keys is within `bound_px`, so the frame may be
-  /// drawn in one pass. A frame of one pass is trivially within; a key out of range is not.
-  bool within(const FrameDescription& d, float bound_px) const;
+  /// The frame's weighted spread (pixels): sum over its passes k and j != k of w_k w_j
+  /// spread(k, j), with w the blend weights. At every node the passes p_k lie about their mean
+  /// p = sum_j w_j p_j with sum_k w_k |p_k - p| <= sum_k w_k sum_j w_j |p_k - p_j|, which is
+  /// this when each pass pair is within its spread (exactly so for 2 keys, by measure for 3-4):
+  /// the blend-weighted distance by which one pass moves what each key's texture shows. For 2
+  /// keys it is 2 c (1 - c) spread(a, b): half the spread at c = 0.5, nothing at the ends,
+  /// where the faint key's misplacement is weighed by its faintness. A frame of one pass is 0;
+  /// a key out of range gives infinity.
+  float weighted_px(const FrameDescription& d) const;
+  /// True when the frame's weighted spread is within `bound_px`, so it may be drawn in one pass.
+  bool within(const FrameDescription& d, float bound_px) const {
+    return weighted_px(d) <= bound_px;
+  }
   /// Ordered pairs (a != b) whose spread is within `bound_px`.
   int pairs_within(float bound_px) const;
   /// The largest spread of any pair (pixels).
