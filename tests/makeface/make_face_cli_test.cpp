@@ -408,11 +408,13 @@ void expect_refused(const BadCase& c) {
   EXPECT_NE(m.log.find(c.says), std::string::npos) << "expected \"" << c.says << "\" in:\n"
                                                    << m.log;
   EXPECT_FALSE(fs::exists(m.out)) << "something was written to " << m.out;
-  // No temporary folder left beside it either.
+  // No temporary folder left beside it either. (Appended, not "." + std::string: GCC 12 warns
+  // wrongly of overlapping memcpy in that operator+, its bug 105329.)
+  std::string tmp = ".";
+  tmp += c.name;
+  tmp += ".tmp";
   for (const auto& entry : fs::directory_iterator(scratch()))
-    EXPECT_EQ(entry.path().filename().string().find("." + std::string(c.name) + ".tmp"),
-              std::string::npos)
-        << entry.path();
+    EXPECT_EQ(entry.path().filename().string().find(tmp), std::string::npos) << entry.path();
 }
 
 TEST(MakeFaceBadInput, EachIsAClearErrorAndLeavesNothing) {
