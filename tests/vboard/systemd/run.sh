@@ -22,9 +22,11 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 usage="usage: run.sh PKG_DIR [WORK_DIR]"
-pkg=$(cd "${1:?$usage}" && pwd)
-work=${2:-$pkg/vboard-systemd}
 fail() { echo "vboard: systemd: FAIL: $*" >&2; exit 1; }
+make_deb="cmake --preset pkg && cmake --build --preset pkg && cpack --preset pkg"
+[ -d "${1:?$usage}" ] || fail "$1: no such folder, so no .deb to install (make it first: $make_deb)"
+pkg=$(cd "$1" && pwd)
+work=${2:-$pkg/vboard-systemd}
 start=$(date +%s.%N)
 step() { printf 'vboard: systemd: [%6.1f s] %s\n' "$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { print b - a }')" "$*"; }
 
@@ -32,9 +34,8 @@ command -v qemu-system-x86_64 >/dev/null || fail "qemu-system-x86_64 not found (
 for t in dpkg-deb dpkg-query python3 tar modinfo make gcc; do
   command -v $t >/dev/null || fail "$t not found (tests/vboard/install.sh installs what the board needs)"
 done
-deb=$(ls -t "$pkg"/talkface_*_amd64.deb 2>/dev/null | head -n 1) ||
-  fail "no talkface_*_amd64.deb in $pkg (cmake --preset pkg && cmake --build --preset pkg && cpack --preset pkg)"
-[ -n "$deb" ] || fail "no talkface_*_amd64.deb in $pkg (cmake --preset pkg && cmake --build --preset pkg && cpack --preset pkg)"
+deb=$(ls -t "$pkg"/talkface_*_amd64.deb 2>/dev/null | head -n 1) || fail "no talkface_*_amd64.deb in $pkg ($make_deb)"
+[ -n "$deb" ] || fail "no talkface_*_amd64.deb in $pkg ($make_deb)"
 depends=$(dpkg-deb -f "$deb" Depends) || fail "$deb: cannot read its Depends"
 
 # The kernel: whatever linux-image-amd64 (the meta package) depends on now, as the x86-64 board.
