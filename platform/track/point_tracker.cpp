@@ -191,11 +191,12 @@ struct PointTracker::State {
     lk(from, to, start, guess, status, err);
   }
   /// The same, with each point's mean absolute difference between the two windows (grey
-  /// levels); `lip_levels` (>= 0) the pyramid levels for the lips instead of options.levels.
+  /// levels); `lip_levels` (>= 0) the pyramid levels for the lips instead of options.levels;
+  /// `lips_only`: the other points are not followed (status 0, guess unchanged).
   void lk(const std::vector<cv::Mat>& from, const std::vector<cv::Mat>& to, const CvPoints& start,
           CvPoints& guess, std::vector<std::uint8_t>& status, std::vector<float>& err,
-          int lip_levels = -1) const {
-    if (lip_window == window && lip_levels < 0) {
+          int lip_levels = -1, bool lips_only = false) const {
+    if (lip_window == window && lip_levels < 0 && !lips_only) {
       cv::calcOpticalFlowPyrLK(from, to, start, guess, status, err, window, options.levels,
                                criteria, cv::OPTFLOW_USE_INITIAL_FLOW);
       return;
@@ -204,6 +205,7 @@ struct PointTracker::State {
     status.assign(kPoints, 0);
     err.assign(kPoints, 0.f);
     for (const bool lips : {true, false}) {
+      if (!lips && lips_only) break;
       const std::size_t begin = lips ? 0 : kLipPoints, end = lips ? kLipPoints : kPoints;
       const auto first = std::ptrdiff_t(begin), last = std::ptrdiff_t(end);
       const CvPoints from_points(start.begin() + first, start.begin() + last);
@@ -400,7 +402,7 @@ core::Result<TrackStep> PointTracker::step(const GrayFrame& next) {
     CvPoints fine_back = s.current;
     std::vector<std::uint8_t> fine_ok;
     std::vector<float> unused;
-    s.lk(next_pyramid, s.prev_pyramid, forward, fine_back, fine_ok, unused, 0);
+    s.lk(next_pyramid, s.prev_pyramid, forward, fine_back, fine_ok, unused, 0, true);
     for (std::size_t i = 0; i < kLipPoints; ++i)
       if (!good[i] && fwd_ok[i] && fine_ok[i] &&
           distance(fine_back[i], s.current[i]) <= o.max_fb_error_px &&
