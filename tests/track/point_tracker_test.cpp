@@ -1,5 +1,6 @@
 // The point tracker on a textured synthetic image moved by known sub-pixel motions: followed
-// within 0.2 px, an occluded point flagged and placed from its neighbours, a frame of another
+// within 0.2 px, an occluded point flagged and placed from its neighbours (lost lips by the
+// head, under a sliding jaw), a frame of another
 // size refused, and forwards then backwards back where it started. Small frames (192x160) so
 // that the ASan and qemu runs stay quick.
 #include "track/point_tracker.hpp"
@@ -33,11 +34,12 @@ struct Texture {
     double kx, ky, phase, amp;
   };
   std::vector<Wave> waves;
-  explicit Texture(unsigned seed = 7) {
+  explicit Texture(unsigned seed = 7, double shortest = 6, double longest = 20) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> u(0, 1);
     for (int i = 0; i < 16; ++i) {
-      const double ang = kPi * (i + u(rng)) / 16, wavelength = 6 + 14 * u(rng);
+      const double ang = kPi * (i + u(rng)) / 16,
+                   wavelength = shortest + (longest - shortest) * u(rng);
       waves.push_back({std::cos(ang) * 2 * kPi / wavelength, std::sin(ang) * 2 * kPi / wavelength,
                        2 * kPi * u(rng), 0.5 + 0.5 * u(rng)});
     }
@@ -185,6 +187,112 @@ TEST(PointTracker, OccludedPointIsFlaggedAndPlacedFromItsNeighbours) {
   EXPECT_LT(error(tracker.points()[hidden],
                   moved(start, {per.angle_deg * 30, per.dx * 30, per.dy * 30})[hidden]),
             0.2);
+}
+
+// A face-shaped layout of the 17 points in a larger frame (256x240) whose lower part, a jaw
+// below a line between the lips, slides down as a mouth opens while the whole head turns and
+// moves; the band the jaw leaves is a dark mouth. The top of the upper lip and the bottom of the
+// lower lip are covered in the middle frames. A lost top of the upper lip must go as the head
+// went, not with its nearest neighbours, one of which the jaw takes down; a lost lower lip's
+// bottom as the head went and as far again as the chin went against the head. (This jaw slides
+// without turning, so the jaws' own rule, the fallback, would place that one as well: the case
+// holds the rule to the truth, it does not tell the two apart.)
+TEST(PointTracker, LostLipsGoByTheHeadNotByTheirNeighbours) {
+  using FP = core::FeaturePoint;
+  constexpr int kFw = 256, kFh = 240;
+  const double kFcx = kFw / 2.0, kFcy = kFh / 2.0, kJawLine = 152, kJawPerFrame = 0.5;
+  // Waves of 12-32 px: this frame is large enough for the tracker's 3 pyramid levels (the
+  // 192x160 ones get 2), where 6 px waves alias at the top level and lose the points.
+  const Texture tex(7, 12, 32);
+  const Motion per{0.03, 0.2, 0.1};
+  // Frame k: the head's motion about the frame's centre, the jaw k * kJawPerFrame further down.
+  auto head = [&](int k) {
+    const double a = per.angle_deg * k * kPi / 180;
+    return std::array<double, 4>{std::cos(a), std::sin(a), per.dx * k, per.dy * k};
+  };
+  auto truth_of = [&](core::Vec2 p, bool jaw, int k) {
+    const auto [c, sn, dx, dy] = head(k);
+    const double x = p.x - kFcx, y = p.y + (jaw ? kJawPerFrame * k : 0) - kFcy;
+    return core::Vec2{float(c * x - sn * y + kFcx + dx), float(sn * x + c * y + kFcy + dy)};
+  };
+  struct Cover {
+    core::Vec2 at;
+    int half = 0;
+  };
+  auto frame = [&](int k, const std::vector<Cover>& covers) {
+    const auto [c, sn, dx, dy] = head(k);
+    GrayFrame f{kFw, kFh, std::vector<std::uint8_t>(std::size_t(kFw) * kFh)};
+    for (int y = 0; y < kFh; ++y)
+      for (int x = 0; x < kFw; ++x) {
+        // The head's motion undone, then the jaw's.
+        const double px = x + 0.5 - kFcx - dx, py = y + 0.5 - kFcy - dy;
+        const double u = c * px + sn * py + kFcx, v = -sn * px + c * py + kFcy;
+        const double open = kJawPerFrame * k;
+        double g = v < kJawLine          ? tex.at(u, v)
+                   : v < kJawLine + open ? 30.0  // the mouth's inside
+                                         : tex.at(u, v - open);
+        for (const Cover& cv : covers)
+          if (std::abs(x + 0.5 - cv.at.x) < cv.half && std::abs(y + 0.5 - cv.at.y) < cv.half)
+            g = 120;
+        f.pixels[std::size_t(y) * kFw + std::size_t(x)] =
+            std::uint8_t(std::lround(std::clamp(g, 0.0, 255.0)));
+      }
+    return f;
+  };
+  core::FeaturePoints start{};
+  auto set = [&](FP p, float x, float y) { start[std::size_t(p)] = {x, y}; };
+  set(FP::Forehead, 128, 24);
+  set(FP::TempleLeft, 50, 50);
+  set(FP::TempleRight, 206, 50);
+  set(FP::CheekLeft, 36, 110);
+  set(FP::CheekRight, 220, 110);
+  set(FP::NoseTip, 128, 90);
+  set(FP::UpperLipTop, 128, 124);
+  set(FP::MouthLeft, 84, 138);
+  set(FP::MouthRight, 172, 138);
+  set(FP::UpperLipBottom, 128, 144);
+  set(FP::LowerLipTop, 128, 166);  // the jaw's, below the line
+  set(FP::LowerLipLeft, 98, 180);
+  set(FP::LowerLipRight, 158, 180);
+  set(FP::LowerLipBottom, 128, 190);
+  set(FP::JawLeft, 58, 182);
+  set(FP::JawRight, 198, 182);
+  set(FP::Chin, 128, 218);
+  auto on_jaw = [&](std::size_t i) { return start[i].y > kJawLine; };
+  const std::size_t ult = std::size_t(FP::UpperLipTop), llb = std::size_t(FP::LowerLipBottom);
+  platform::track::TrackOptions options = grid_options();  // no lips' shape: these are tracked
+  options.outline_inset_px = 0;
+  PointTracker tracker(frame(0, {}), start, options);
+  // Covers still over where each point is at frame 14, through frames 8-20 (it moves 4-8 px).
+  const std::vector<Cover> covers = {{truth_of(start[ult], false, 14), 13},
+                                     {truth_of(start[llb], true, 14), 9}};
+  double worst[2] = {0, 0};
+  int lost[2] = {0, 0};
+  for (int k = 1; k <= 28; ++k) {
+    const bool covered = k >= 8 && k <= 20;
+    auto step = tracker.step(frame(k, covered ? covers : std::vector<Cover>{}));
+    ASSERT_TRUE(step.ok()) << step.error().message;
+    const TrackStep& st = step.value();
+    int n = 0;
+    for (const std::size_t i : {ult, llb}) {
+      const double e = error(st.points[i], truth_of(start[i], on_jaw(i), k));
+      if (covered) {
+        lost[n] += (st.reestimated >> i) & 1u;
+        worst[n] = std::max(worst[n], e);
+      }
+      EXPECT_LT(e, 1.0) << "frame " << k << " point " << i;
+      ++n;
+    }
+  }
+  // Moved as its nearest neighbours, one of them the jaw's, it was 1.4 px off by frame 20.
+  EXPECT_LT(worst[0], 0.5) << "the top of the upper lip went with the jaw";
+  EXPECT_GE(lost[0], 10)
+      << "the cover did not lose the top of the upper lip: the case shows nothing";
+  EXPECT_GE(lost[1], 10) << "the cover did not lose the lower lip's bottom: the case shows nothing";
+  std::printf(
+      "covered, worst: top of the upper lip %.3f px (lost in %d frames), lower lip's bottom "
+      "%.3f px (%d)\n",
+      worst[0], lost[0], worst[1], lost[1]);
 }
 
 // A textured disc (a head) moving over a still textured backdrop, the outline's 8 points on its
