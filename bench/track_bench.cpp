@@ -132,6 +132,8 @@ int main(int argc, char** argv) {
       options.max_anchor_difference = std::atof(value().c_str());
     else if (a == "--refine-fb")
       options.max_refine_fb_error_px = std::atof(value().c_str());
+    else if (a == "--side-search")
+      options.side_search_px = std::atof(value().c_str());
     else
       die("unknown option " + a);
   }

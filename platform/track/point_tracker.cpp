@@ -52,6 +52,8 @@ std::string check_options(const TrackOptions& o) {
     return "track: outline_inset_px " + std::to_string(o.outline_inset_px) + " must be 0..200";
   if (o.neighbours < 1 || o.neighbours > int(kPoints) - 1)
     return "track: neighbours " + std::to_string(o.neighbours) + " must be 1..16";
+  if (!(o.side_search_px >= 0) || o.side_search_px > 64)
+    return "track: side_search_px " + std::to_string(o.side_search_px) + " must be 0..64";
   return {};
 }
 
@@ -127,7 +129,48 @@ void shape_lips(const CvPoints& labelled, double scale, CvPoints& p) {
   }
 }
 
+/// `p` moved along `across` (a unit vector) to where the strip of `labelled` about `label`
+/// matches `frame` best, within `range` pixels (find_lip_side).
+cv::Point2f search_across(const cv::Mat& labelled, cv::Point2f label, const cv::Mat& frame,
+                          cv::Point2f p, cv::Point2f across, double range) {
+  if (!(range > 0)) return p;
+  const cv::Size strip(7, 15);  // along the lip x across it: the edge, lip above, skin below
+  cv::Mat want, have;
+  cv::getRectSubPix(labelled, strip, label, want, CV_32F);
+  constexpr double kStep = 0.5;
+  const int n = int(std::floor(range / kStep));
+  std::vector<double> sad(std::size_t(2 * n + 1));
+  for (int k = -n; k <= n; ++k) {
+    cv::getRectSubPix(frame, strip, p + across * float(k * kStep), have, CV_32F);
+    sad[std::size_t(k + n)] = cv::norm(want, have, cv::NORM_L1);
+  }
+  const auto best = std::size_t(std::min_element(sad.begin(), sad.end()) - sad.begin());
+  if (best == 0 || best + 1 == sad.size()) return p;  // nothing in range looks like the side
+  // The parabola through the best and its two neighbours, for a place between the steps.
+  const double a = sad[best - 1], b = sad[best], c = sad[best + 1], den = a - 2 * b + c;
+  const double t = (double(best) - n + (den > 0 ? 0.5 * (a - c) / den : 0.0)) * kStep;
+  return p + across * float(t);
+}
+
+cv::Mat view(const GrayFrame& f) {
+  return cv::Mat(f.height, f.width, CV_8UC1, const_cast<std::uint8_t*>(f.pixels.data()));
+}
+
 }  // namespace
+
+core::Vec2 find_lip_side(const GrayFrame& labelled, core::Vec2 label, const GrayFrame& frame,
+                         core::Vec2 start, core::Vec2 across, double range_px) {
+  const bool sized = labelled.width > 0 && labelled.height > 0 &&
+                     labelled.pixels.size() == std::size_t(labelled.width) * labelled.height &&
+                     frame.width > 0 && frame.height > 0 &&
+                     frame.pixels.size() == std::size_t(frame.width) * frame.height;
+  const float length = std::hypot(across.x, across.y);
+  if (!sized || !(length > 1e-6f)) return start;
+  // Points to OpenCV's pixel centres (-0.5); the direction as it is.
+  return from_cv(search_across(view(labelled), {label.x - 0.5f, label.y - 0.5f}, view(frame),
+                               {start.x - 0.5f, start.y - 0.5f},
+                               {across.x / length, across.y / length}, range_px));
+}
 
 std::uint32_t shaped_points(const TrackOptions& options) {
   return options.lip_shape ? kShapedLips : 0u;
@@ -478,6 +521,10 @@ core::Result<TrackStep> PointTracker::step(const GrayFrame& next) {
     reported[i] = placed[i] - cv::Point2f(pose.linear(cv::Point2d(s.inset[i])));
   if (o.lip_shape) {
     shape_lips(s.labelled, std::hypot(pose.a, pose.b), reported);
+    const MouthFrame mouth(reported);
+    for (const FP side : {FP::LowerLipLeft, FP::LowerLipRight})
+      reported[at(side)] = search_across(s.labelled_pyramid[0], s.labels[at(side)], next_pyramid[0],
+                                         reported[at(side)], mouth.across, o.side_search_px);
     // Followed from there (they have no stand-in) in the next step.
     for (std::size_t i = 0; i < kPoints; ++i)
       if ((shaped >> i) & 1u || i == at(FP::UpperLipTop) || i == at(FP::LowerLipBottom))

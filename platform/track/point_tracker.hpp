@@ -16,7 +16,8 @@
 /// flagged. The face's outline points are followed at stand-ins inside the face and reported at
 /// their labelled offset (TrackOptions::outline_inset_px); the lips' inner edges and the lower
 /// lip's sides are placed from the outer lips by the labelled mouth's shape
-/// (TrackOptions::lip_shape).
+/// (TrackOptions::lip_shape), the sides then looked for across the mouth's line by the labelled
+/// frame's strip about them (TrackOptions::side_search_px).
 ///
 /// Coordinates are image pixels as face.json's: x right, y down, 0 at the top-left corner of the
 /// top-left pixel, so a pixel's centre is at +0.5.
@@ -53,6 +54,15 @@ GrayFrame to_gray(const core::ImageRgba8& image);
 core::FeaturePoints place_lips_by_shape(const core::FeaturePoints& labelled, double scale,
                                         core::FeaturePoints points);
 
+/// A lower lip's side placed at `start` (by the lips' shape, above) looked for along `across`
+/// (the normal of the corners' line; normalised here) within `range_px`: the place where the
+/// strip of `labelled` about `label` (7 px along the lip, 15 px across it: the lip's outer edge
+/// against the skin below) matches `frame` best, by the sum of absolute differences, to a
+/// fraction of a pixel. `start` when the best lies at the end of the range (nothing there looks
+/// like the side), or for an empty frame or a zero direction (TrackOptions::side_search_px).
+core::Vec2 find_lip_side(const GrayFrame& labelled, core::Vec2 label, const GrayFrame& frame,
+                         core::Vec2 start, core::Vec2 across, double range_px);
+
 struct TrackOptions;
 /// The points TrackOptions::lip_shape places (bit i for point i; 0 when it is off): their
 /// motion is the outer lips', so measures of the lips' motion leave them out.
@@ -77,6 +87,11 @@ struct TrackOptions {
   /// and the lower lip's bottom. Their own windows see the teeth and the mouth's dark come and
   /// go, which LK cannot follow (docs/make-face.md, Lips). false: tracked as the others.
   bool lip_shape = true;
+  /// The lower lip's sides, once the lips' shape has placed them, are looked for across the
+  /// corners' line within this distance (pixels; 0: not): the place where the labelled frame's
+  /// strip about the side (the lip's outer edge against the skin below) matches best. The
+  /// shape of one example puts them up to 6 px low on a rounded mouth (docs/make-face.md).
+  double side_search_px = 8;
   int levels = 3;  ///< pyramid levels above the full image (OpenCV's maxLevel)
   /// A point whose track back to the previous frame lands further than this from where it
   /// started has failed the forward-backward check.

@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -531,6 +532,9 @@ TEST(PointTracker, EmptyLabelledFrameAndBadOptionsAreErrors) {
   platform::track::TrackOptions negative;
   negative.max_fine_back_difference = -1;
   expect_refused(negative, "max_fine_back_difference");
+  platform::track::TrackOptions no_side_search;
+  no_side_search.side_search_px = std::numeric_limits<double>::quiet_NaN();
+  expect_refused(no_side_search, "side_search_px");
 }
 
 TEST(PointTracker, ForwardsThenBackwardsReturnsToTheStart) {
