@@ -2,10 +2,11 @@
 // pass per frame"). For the default face, every unordered pair of keys at c = 0.05 ... 0.95
 // and the 3- and 4-key frames of co-articulated sentences are drawn three ways: in one pass (the
 // mean geometry, bound lifted so that every frame takes it), with one pass per key (exact), and
-// by the CPU reference. The frames are grouped by their weighted spread (what the bound holds:
-// core::PassSpread::weighted_px), and again by the largest spread of their pairs (the first
-// bound's measure), and the worst PSNR of each group printed, with the count of ordered pairs
-// within each spread.
+// by the CPU reference. The frames are grouped by the largest spread of their pairs (the first
+// bound's measure), by their weighted spread (core::PassSpread::weighted_px, what the bound
+// holds for 2 keys) and by their passes' deviation (core::pass_deviation_px, what it holds for
+// 3-4 keys), and the worst PSNR of each group printed, with the count of ordered pairs within
+// each spread.
 //
 //   one_pass_table [--step N] [--spread-only] [--own-layouts]
 //     --step N: every N-th pair only, for a quick look; --spread-only: the spread figures, no
@@ -240,8 +241,9 @@ int main(int argc, char** argv) {
     }
   }
 
-  Group groups[2][kGroups];                   // [0] pairs, [1] 3-4 keys
-  Group weighted_groups[2][kWeightedGroups];  // the same frames by their weighted spread
+  Group groups[2][kGroups];                    // [0] pairs, [1] 3-4 keys
+  Group weighted_groups[2][kWeightedGroups];   // the same frames by their weighted spread
+  Group deviation_groups[2][kWeightedGroups];  // ... and by their passes' deviation
   core::ImageRgba8 g1, g2, c;
   for (std::size_t f = 0; f < frames.size(); ++f) {
     const core::FrameDescription& d = frames[f];
@@ -260,9 +262,12 @@ int main(int argc, char** argv) {
     const float weighted = spread.weighted_px(d);
     int wi = 0;
     while (wi + 1 < kWeightedGroups && weighted >= kWeightedEdges[wi + 1]) ++wi;
+    const float deviation = core::pass_deviation_px(rf.bank, d);
+    int di = 0;
+    while (di + 1 < kWeightedGroups && deviation >= kWeightedEdges[di + 1]) ++di;
     const double one_exact = psnr(g1, g2), one_cpu = psnr(g1, c), exact_cpu = psnr(g2, c);
-    for (Group* gr :
-         {&groups[f < pair_frames ? 0 : 1][gi], &weighted_groups[f < pair_frames ? 0 : 1][wi]}) {
+    const int kind = f < pair_frames ? 0 : 1;
+    for (Group* gr : {&groups[kind][gi], &weighted_groups[kind][wi], &deviation_groups[kind][di]}) {
       ++gr->frames;
       gr->one_vs_exact = std::min(gr->one_vs_exact, one_exact);
       gr->one_vs_cpu = std::min(gr->one_vs_cpu, one_cpu);
@@ -274,5 +279,6 @@ int main(int argc, char** argv) {
 
   print_table("largest pair spread (px)", groups, kEdges, kGroups);
   print_table("weighted spread (px)", weighted_groups, kWeightedEdges, kWeightedGroups);
+  print_table("passes' deviation (px)", deviation_groups, kWeightedEdges, kWeightedGroups);
   return 0;
 }

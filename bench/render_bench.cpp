@@ -217,12 +217,14 @@ int main(int argc, char** argv) {
       four_one += s.describe(b, d) && r_auto.value().draws_in_one_pass(d);
     std::printf("of the sentence's frames, %d of %d of 2 keys and %d of %zu of 4 keys\n", two_one,
                 two_keys, four_one, blends4.size());
-    // Other bounds, for the choice of the default (docs/rendering.md).
+    // Other bounds, for the choice of the default (docs/rendering.md): 2 keys by their weighted
+    // spread, 4 by their passes' deviation, as the renderer chooses.
     for (const float bound : {2.0f, 3.0f, 4.0f, 5.0f}) {
       int two = 0, four = 0;
       for (const core::FrameState& st : states)
         two += s.describe(st, d) && d.pass_count == 2 && spread.within(d, bound);
-      for (const core::BlendState& b : blends4) four += s.describe(b, d) && spread.within(d, bound);
+      for (const core::BlendState& b : blends4)
+        four += s.describe(b, d) && core::pass_deviation_px(rf.bank, d) <= bound;
       std::printf("  within %.1f px: %d of 2 keys, %d of 4 keys\n", bound, two, four);
     }
   }

@@ -238,7 +238,8 @@ endif()
 # the spool of frames tracked backwards.
 if(TARGET talkface::platform_track)
   talkface_test(point_tracker_test track/point_tracker_test.cpp LIBS talkface::platform_track)
-  # The lower lip's sides found on the default face's keys (docs/make-face.md, The lips' sides).
+  # The lower lip's sides found on the default face's keys (docs/make-face.md, The lower lip's
+  # sides looked for).
   talkface_test(lip_sides_test track/lip_sides_test.cpp
     LIBS talkface::platform_track talkface::platform_face)
   add_dependencies(lip_sides_test talkface_default_face)

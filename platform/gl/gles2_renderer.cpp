@@ -169,6 +169,7 @@ core::Result<Gles2Renderer> Gles2Renderer::create(const core::FaceModel& face,
 
   // One pass per frame: measured per pair now, chosen per frame in draw().
   r.spread_ = core::PassSpread::measure(bank);
+  r.bank_ = &bank;
   if (options.passes == PassMode::Auto) {
     OnePassPainter::Borrowed names;
     for (const Texture& t : r.textures_) names.textures.push_back(t.get());
@@ -198,7 +199,12 @@ bool Gles2Renderer::draws_in_one_pass(const core::FrameDescription& d) const {
     for (int t = 0; t < pass.term_count; ++t)
       if (pass.terms[std::size_t(t)].pair >= pair_count_) return false;
   }
-  return spread_.within(d, options_.one_pass_bound_px);
+  // Two keys by the pairs' spread measured at load, which costs the frame nothing (the static
+  // path computes no positions on the CPU); three or four by their passes' own positions, which
+  // their one pass computes on the CPU anyway: each of their passes moves towards several keys
+  // at once, and the pairs' bound on them is loose (docs/rendering.md, One pass per frame).
+  if (d.pass_count == 2) return spread_.within(d, options_.one_pass_bound_px);
+  return core::pass_deviation_px(*bank_, d) <= options_.one_pass_bound_px;
 }
 
 void Gles2Renderer::set_transform(int width, int height) {

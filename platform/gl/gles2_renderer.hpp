@@ -82,7 +82,8 @@ class Gles2Renderer {
   /// Passes refused so far (bad key or pair index).
   std::uint32_t skipped_passes() const { return skipped_; }
   /// Whether draw() would draw `d` in one pass: passes Auto, 2-4 passes, keys and pairs in
-  /// range, and its weighted spread (core::PassSpread::weighted_px) within the bound.
+  /// range, and within the bound: 2 keys by their weighted spread (core::PassSpread::weighted_px),
+  /// 3-4 keys by their passes' deviation from their mean (core::pass_deviation_px).
   bool draws_in_one_pass(const core::FrameDescription& d) const;
   /// Frames drawn in one pass so far, and frames drawn with one pass per key.
   std::uint32_t one_pass_frames() const { return one_pass_frames_; }
@@ -130,6 +131,7 @@ class Gles2Renderer {
   core::FrameGeometry geometry_;
 
   // One pass per frame (PassMode::Auto): the frames within the bound.
+  const core::DisplacementBank* bank_ = nullptr;  ///< outlives the renderer, as create() says
   core::PassSpread spread_;
   std::optional<OnePassPainter> one_pass_;
 };

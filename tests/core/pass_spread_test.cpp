@@ -1,7 +1,8 @@
 // PassSpread and mean_positions on the synthetic test face: the spread is the largest distance
 // between the two passes of a pair over every node and every c, a frame's weighted spread weighs
 // its pairs by their blend weights and bounds how far one pass misplaces a key, and the mean
-// geometry is the weighted mean of the sampler's pass positions.
+// geometry is the weighted mean of the sampler's pass positions, and the passes' deviation is
+// their blend-weighted distance from it.
 #include "talkface/core/warp/pass_spread.hpp"
 
 #include <gtest/gtest.h>
@@ -9,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "warp_fixture.hpp"
@@ -23,6 +25,27 @@ float pass_distance(const DisplacementBank& bank, int a, int b, int n, float c) 
   const float x = (ra[i] + c * ab[i]) - (rb[i] + (1 - c) * ba[i]);
   const float y = (ra[i + 1] + c * ab[i + 1]) - (rb[i + 1] + (1 - c) * ba[i + 1]);
   return std::hypot(x, y) / 16.0f;
+}
+
+// Every ordered pair at 20000 / 12768, and one frame each of 4 and of 3 keys (the first three
+// of the four: weights that describe() brings to 32768).
+std::vector<BlendState> blends_of_two_three_and_four() {
+  std::vector<BlendState> blends;
+  for (const auto& [a, b] : test::ordered_pairs()) {
+    BlendState two;
+    two.count = 2;
+    two.keys[0] = {std::uint16_t(a), 20000};
+    two.keys[1] = {std::uint16_t(b), 12768};
+    blends.push_back(two);
+  }
+  BlendState four;
+  four.count = 4;
+  four.keys = {KeyWeight{0, 9000}, KeyWeight{1, 4000}, KeyWeight{2, 12000}, KeyWeight{3, 7768}};
+  blends.push_back(four);
+  BlendState three = four;
+  three.count = 3;
+  blends.push_back(three);
+  return blends;
 }
 
 TEST(PassSpreadTest, IsTheLargestPassDistanceOverNodesAndBlendPositions) {
@@ -123,22 +146,7 @@ TEST(MeanPositionsTest, AreTheWeightedMeanOfTheSamplersPasses) {
   FrameDescription d;
   FrameGeometry g(bank.node_count());
   std::vector<std::int16_t> mean(std::size_t(2 * bank.node_count()));
-  std::vector<BlendState> blends;
-  for (const auto& [a, b] : test::ordered_pairs()) {
-    BlendState two;
-    two.count = 2;
-    two.keys[0] = {std::uint16_t(a), 20000};
-    two.keys[1] = {std::uint16_t(b), 12768};
-    blends.push_back(two);
-  }
-  BlendState four;
-  four.count = 4;
-  four.keys = {KeyWeight{0, 9000}, KeyWeight{1, 4000}, KeyWeight{2, 12000}, KeyWeight{3, 7768}};
-  blends.push_back(four);
-  BlendState three = four;
-  three.count = 3;
-  blends.push_back(three);
-  for (const BlendState& bs : blends) {
+  for (const BlendState& bs : blends_of_two_three_and_four()) {
     ASSERT_TRUE(sampler.describe(bs, d));
     sampler.positions(d, g);
     mean_positions(bank, d, mean);
@@ -156,6 +164,53 @@ TEST(MeanPositionsTest, AreTheWeightedMeanOfTheSamplersPasses) {
   mean_positions(bank, d, mean);
   const auto rest = bank.rest(2);
   EXPECT_TRUE(std::equal(mean.begin(), mean.end(), rest.begin()));
+}
+
+// The passes' deviation: the largest over the nodes of sum_k w_k |p_k - p| from the sampler's
+// own pass positions, for frames of 2, 3 and 4 keys; for 2 keys within the pair's weighted
+// spread, which bounds it; nothing for one pass; infinity for a key or pair out of range.
+TEST(PassDeviationTest, IsTheBlendWeightedDistanceOfThePassesFromTheirMean) {
+  const DisplacementBank& bank = test::basic_bank();
+  const PassSpread s = PassSpread::measure(bank);
+  const FrameSampler sampler(bank);
+  FrameDescription d;
+  FrameGeometry g(bank.node_count());
+  int multi = 0;
+  for (const BlendState& bs : blends_of_two_three_and_four()) {
+    ASSERT_TRUE(sampler.describe(bs, d));
+    sampler.positions(d, g);
+    double worst = 0;
+    for (std::size_t i = 0; i < g.positions[0].size(); i += 2) {
+      double mx = 0, my = 0;
+      for (int p = 0; p < d.pass_count; ++p) {
+        const double w = d.passes[std::size_t(p)].blend_q15 / 32768.0;
+        mx += w * g.positions[std::size_t(p)][i];
+        my += w * g.positions[std::size_t(p)][i + 1];
+      }
+      double sum = 0;
+      for (int p = 0; p < d.pass_count; ++p)
+        sum += d.passes[std::size_t(p)].blend_q15 / 32768.0 *
+               std::hypot(g.positions[std::size_t(p)][i] - mx,
+                          g.positions[std::size_t(p)][i + 1] - my);
+      worst = std::max(worst, sum / 16.0);
+    }
+    const float deviation = pass_deviation_px(bank, d);
+    // The sampler's positions are each rounded to 1/16 px; pass_deviation_px's are not.
+    EXPECT_NEAR(deviation, worst, 0.09) << int(d.pass_count) << " passes";
+    if (d.pass_count == 2)
+      EXPECT_LE(deviation, s.weighted_px(d) + 1e-3f) << "the pairs' bound holds for 2 keys";
+    multi += d.pass_count > 2 && deviation > 0.1f;
+  }
+  EXPECT_EQ(multi, 2) << "the frames of 3 and 4 keys have passes apart";
+  ASSERT_TRUE(sampler.describe(FrameState{2, 0, 0}, d));
+  EXPECT_EQ(pass_deviation_px(bank, d), 0.0f);
+  ASSERT_TRUE(sampler.describe(FrameState{1, 2, 16384}, d));
+  FrameDescription bad = d;
+  bad.passes[1].key = std::uint16_t(bank.key_count());
+  EXPECT_EQ(pass_deviation_px(bank, bad), std::numeric_limits<float>::infinity());
+  bad = d;
+  bad.passes[0].terms[0].pair = std::uint16_t(bank.pair_count());
+  EXPECT_EQ(pass_deviation_px(bank, bad), std::numeric_limits<float>::infinity());
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // One pass per frame (docs/rendering.md) on the generated default face: the frames whose
-// weighted spread (core::PassSpread::weighted_px) is within the bound are drawn in one pass and
+// weighted spread (core::PassSpread::weighted_px; for 3-4 keys their passes' deviation,
+// core::pass_deviation_px) is within the bound are drawn in one pass and
 // stay >= 40 dB of the CPU reference (the paper's per-key equation): pairs at the heaviest blend
 // the bound takes, on both vertex paths, and the 3- and 4-key frames of co-articulated speech;
 // the choice is made per frame by that spread; --passes exact draws every frame with one pass
@@ -137,8 +138,8 @@ TEST_F(OnePassTest, TwoKeyFramesWithinTheBoundMeet40DbAgainstTheReference) {
   }
 }
 
-// The 3- and 4-key frames of co-articulated speech that the bound takes, drawn in one pass, with
-// the programs of 3 and of 4 keys.
+// The 3- and 4-key frames of co-articulated speech that the bound takes (by their passes'
+// deviation, core::pass_deviation_px), drawn in one pass, with the programs of 3 and of 4 keys.
 TEST_F(OnePassTest, CoarticulatedFramesOfThreeAndFourKeysMeet40DbAgainstTheReference) {
   auto r = make();
   ASSERT_TRUE(r.ok()) << r.error().message;
@@ -160,7 +161,10 @@ TEST_F(OnePassTest, CoarticulatedFramesOfThreeAndFourKeysMeet40DbAgainstTheRefer
       const int n = d.pass_count;
       if (n < 3) continue;
       ++frames[n];
-      if (!r.value().draws_in_one_pass(d)) continue;
+      // Chosen by the passes' own deviation from their mean, not by the pairs' table.
+      const bool within = core::pass_deviation_px(default_face().bank, d) <= gl::kOnePassBoundPx;
+      EXPECT_EQ(r.value().draws_in_one_pass(d), within) << text << " at " << i / fps << " s";
+      if (!within) continue;
       ++drawn[n];
       worst[n] = std::min(worst[n], talkface::test::psnr(draw(r.value(), d), reference(d)));
     }

@@ -1,6 +1,7 @@
 #include "talkface/core/warp/pass_spread.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -56,6 +57,46 @@ int PassSpread::pairs_within(float bound_px) const {
 float PassSpread::max_px() const {
   const auto it = std::max_element(spread_q4_.begin(), spread_q4_.end());
   return it == spread_q4_.end() ? 0.0f : *it / 16.0f;
+}
+
+float pass_deviation_px(const DisplacementBank& bank, const FrameDescription& d) {
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  if (d.pass_count < 1 || d.pass_count > kMaxBlendKeys) return kInf;
+  for (int p = 0; p < d.pass_count; ++p) {
+    const PassDescription& pass = d.passes[std::size_t(p)];
+    if (pass.key >= bank.key_count() || pass.term_count > kMaxBlendKeys - 1) return kInf;
+    for (int t = 0; t < pass.term_count; ++t)
+      if (pass.terms[std::size_t(t)].pair >= bank.pair_count()) return kInf;
+  }
+  const std::size_t block = std::size_t(2 * bank.node_count());
+  const std::int16_t* all = bank.all().data();
+  double worst = 0;
+  for (std::size_t i = 0; i < block; i += 2) {
+    // Each pass's position, Q12.4 x 2^15 (rest_k 2^15 + sum_t w_t D_t), as mean_positions has it.
+    std::array<double, kMaxBlendKeys> x{}, y{}, w{};
+    double mx = 0, my = 0;
+    for (int p = 0; p < d.pass_count; ++p) {
+      const PassDescription& pass = d.passes[std::size_t(p)];
+      const std::span<const std::int16_t> rest = bank.rest(pass.key);
+      std::int64_t vx = std::int64_t(rest[i]) * kQ15One, vy = std::int64_t(rest[i + 1]) * kQ15One;
+      for (int t = 0; t < pass.term_count; ++t) {
+        const std::int16_t* m = all + std::size_t(pass.terms[std::size_t(t)].pair) * block + i;
+        vx += std::int64_t(pass.terms[std::size_t(t)].weight_q15) * m[0];
+        vy += std::int64_t(pass.terms[std::size_t(t)].weight_q15) * m[1];
+      }
+      const std::size_t k = std::size_t(p);
+      x[k] = double(vx);
+      y[k] = double(vy);
+      w[k] = pass.blend_q15 / double(kQ15One);
+      mx += w[k] * x[k];
+      my += w[k] * y[k];
+    }
+    double sum = 0;
+    for (std::size_t k = 0; k < std::size_t(d.pass_count); ++k)
+      sum += w[k] * std::hypot(x[k] - mx, y[k] - my);
+    worst = std::max(worst, sum);
+  }
+  return float(worst / (double(kQ15One) * 16.0));
 }
 
 void mean_positions(const DisplacementBank& bank, const FrameDescription& d,

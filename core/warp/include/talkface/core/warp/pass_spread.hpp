@@ -58,6 +58,15 @@ class PassSpread {
   std::vector<float> spread_q4_;  ///< keys x keys, Q12.4 units (1/16 px), diagonal 0
 };
 
+/// The largest over the nodes of sum_k w_k |p_k - p| (pixels): how far, blend-weighted, the
+/// passes of frame `d` put a node from their weighted mean p, from the passes' own positions
+/// (those FrameSampler::positions gives, unrounded). What PassSpread::weighted_px bounds from
+/// the pairs' table; for 3-4 keys, whose passes each move towards several keys at once, that
+/// bound is loose and this is the measure (docs/rendering.md). `d` must come from
+/// FrameSampler::describe on `bank`; a key or pair out of range gives infinity. Allocates
+/// nothing: about nodes x passes x terms multiply-adds.
+float pass_deviation_px(const DisplacementBank& bank, const FrameDescription& d);
+
 /// The weighted mean of the passes' node positions of frame `d`, sum_k w_k p_k with p_k the
 /// position FrameSampler::positions gives pass k (unrounded), rounded once to Q12.4 into `out`
 /// (2 * node_count values). `d` must come from FrameSampler::describe on `bank`. Allocates
