@@ -3,6 +3,13 @@
 function(talkface_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                          -Wno-sign-conversion)
+  # GCC 12 (Debian 12's) warns of an overlapping memcpy wherever a one-character literal is
+  # copied into a std::string ("u" + s, s = "u"): its bug 105329, a false positive of
+  # -Wrestrict in libstdc++'s inlined code, four places in this tree.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
+     AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 14)
+    target_compile_options(${target} PRIVATE -Wno-restrict)
+  endif()
 endfunction()
 
 # talkface_host_tool(var name): the path of a build-time tool. Natively it is the target itself;
