@@ -197,8 +197,9 @@ TEST(PassDeviationTest, IsTheBlendWeightedDistanceOfThePassesFromTheirMean) {
     const float deviation = pass_deviation_px(bank, d);
     // The sampler's positions are each rounded to 1/16 px; pass_deviation_px's are not.
     EXPECT_NEAR(deviation, worst, 0.09) << int(d.pass_count) << " passes";
-    if (d.pass_count == 2)
+    if (d.pass_count == 2) {
       EXPECT_LE(deviation, s.weighted_px(d) + 1e-3f) << "the pairs' bound holds for 2 keys";
+    }
     multi += d.pass_count > 2 && deviation > 0.1f;
   }
   EXPECT_EQ(multi, 2) << "the frames of 3 and 4 keys have passes apart";
